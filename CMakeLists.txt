@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(ancf VERSION 0.1.0 LANGUAGES C)
+
+# Gradient-deficient ANCF beams and shells (Liu, Tian, Hu, Nonlinear Dyn 2012)
+# on SUNDIALS (KINSOL, IDA), SuiteSparse KLU and libyaml, Debian packages only.
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+add_compile_definitions(_DEFAULT_SOURCE)
+
+find_package(SUNDIALS 6 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+
+add_library(ancf
+  engine/status.c
+  engine/options.c
+  engine/model.c
+  engine/mesh.c
+  engine/case_yaml.c
+  engine/case.c
+  engine/assembly.c
+  engine/solver.c
+  engine/statics.c
+  engine/output.c
+  engine/run.c
+  engine/compare.c
+  elements/element_registry.c
+  elements/beam.c
+)
+target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
+                                       ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ancf PUBLIC
+  SUNDIALS::kinsol_shared
+  SUNDIALS::sunlinsolklu_shared
+  SUNDIALS::sunmatrixsparse_shared
+  SUNDIALS::nvecserial_shared
+  PkgConfig::YAML
+  m)
+
+add_executable(ancf_cli engine/main.c)
+set_target_properties(ancf_cli PROPERTIES OUTPUT_NAME ancf)
+target_link_libraries(ancf_cli PRIVATE ancf)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,532 @@
+/* beam.c - the spatial curved slender-beam element of gradient-deficient ANCF.
+ *
+ * What it computes
+ *   Strain energy, elastic force f = dU/de, its Jacobian K = df/de, the
+ *   consistent mass matrix and the gravity force of the two-node, 12-dof beam
+ *   of Liu, Tian, Hu, "New spatial curved beam and cylindrical shell elements
+ *   of gradient-deficient ANCF", Nonlinear Dyn 70 (2012) 1903-1918, Sect. 2
+ *   and 4.1, as corrected in shared/SEED-ERRATA.md (beam part):
+ *     e = [r_i, r_i,x, r_j, r_j,x]                                  Eq. (1)
+ *     r(xi) = S(xi) e, S1 = 1 - 3xi^2 + 2xi^3, S2 = l (xi - 2xi^2 + xi^3),
+ *     S3 = 3xi^2 - 2xi^3, S4 = l (-xi^2 + xi^3), xi in [0,1]       Eq. (2)
+ *     eps = 1/2 (r_xi.r_xi / |r0_xi|^2 - 1)                          Eq. (6)
+ *     kbar = |r_xi x r_xixi| / |r_xi|, kbar0 alike on the reference  Eq. (17)
+ *     U = 1/2 Int [EA eps^2 + EI |r0_xi|^-4 (kbar - kbar0)^2] dl,
+ *     dl = |r0_xi| dxi (reference arc length)                Eqs. (8), (18), (19)
+ *   integrated by Gauss-Legendre quadrature in xi.
+ *
+ * How the force and Jacobian are formed (same content as Eqs. (51)-(55))
+ *   With a = r_xi, b = r_xixi, R = a.a, N = a.b (Eq. (54)'s R and N) and the
+ *   part of b normal to the tangent q = b - (N/R) a, Eq. (53) reads
+ *   kbar^2 = b.b - N^2/R = q.q; it is evaluated as q.q (no cancellation).
+ *   Per node block c (Theta_c = dS_c/dxi, Lambda_c = d^2S_c/dxi^2 and
+ *   mu_c = Lambda_c - (N/R) Theta_c):
+ *     g_c = d(kbar^2)/de_c = 2 mu_c q            (= (Psi_1 e)_c of Eq. (54))
+ *     H_cd = d^2(kbar^2)/de_c de_d
+ *          = 2 mu_c mu_d (I - a a^T/R) - (2/R) w_c w_d^T,  w_c = mu_c a + Theta_c q
+ *   which is Psi_1 - (2/R^3)(Psi_2 e)(Psi_2 e)^T of Eq. (55) written in the
+ *   3-vectors a and q. With the bending energy density phi(kbar^2) at a point,
+ *   K = phi' H + phi'' g g^T (Eqs. (49), (52)); the axial part is
+ *   Theta_c Theta_d [alpha I + beta a a^T]. So each 3x3 block of the 12x12 is a
+ *   multiple of I3 plus three rank-one terms, and the Jacobian is assembled as
+ *   (4x4 scalars) (x) I3 plus three symmetric rank-one updates of 12-vectors
+ *   per quadrature point, on the upper triangle, mirrored at the end.
+ *
+ * Choices (documented because the paper leaves them open)
+ *   - Element length l. S2 and S4 need l, and l = Int_0^1 |S_xi(l) e0| dxi
+ *     depends on them. l is the fixed point of that map, iterated from the
+ *     chord |r_j - r_i| to 1e-14 relative with a 20-point Gauss rule. The mesh
+ *     generator passes unit tangents as nodal gradients; then a straight
+ *     element gets its exact length after one step, and a circular arc
+ *     converges linearly with a small rate (36 deg: rate 0.026, 9 steps,
+ *     l 2.2e-4 below R*angle; 90 deg: rate 0.14, 17 steps). Failure to
+ *     converge in 100 steps is reported as bad input.
+ *     The strain (6) is measured against |r0_xi| itself, so the reference has
+ *     zero strain even if the nodal gradients are not unit vectors.
+ *   - Straight reference: where kbar0 <= 1e-8 |r0_xi| (turning angle per
+ *     element below 1e-8 rad) the point is treated as straight, kbar0 = 0,
+ *     and the bending energy is EI/2 Int |r0_xi|^-4 kbar^2 dl: smooth in e,
+ *     no division by kbar; an exactly straight current state is regular.
+ *   - Curved reference: (kbar - kbar0)^2 = (|q| - kbar0)^2 has a genuine
+ *     cone-shaped kink at q = 0 (a curved beam bent exactly straight). It is
+ *     regularised: kbar -> kbar_d = sqrt(kbar^2 + delta^2) and
+ *     kbar0 -> sqrt(kbar0^2 + delta^2), delta = 1e-6 kbar0 at that point;
+ *     energy, force and Jacobian are all those of the regularised energy
+ *     (force = exact gradient everywhere, values finite when bent straight,
+ *     reference state still exactly stress free). The relative change of the
+ *     bending energy density is about delta^2/(kbar kbar0) = 1e-12 kbar0/kbar:
+ *     < 1e-9 while kbar > 1e-3 kbar0, and 2e-6 at kbar = 0. At the kink the
+ *     Jacobian has a negative transverse stiffness about kbar0/delta = 1e6
+ *     times the bending stiffness of a straight beam: the straightened state
+ *     is an energy maximum in the transverse direction (cone tip).
+ *   - Mass (rho A Int S^T S dl) and gravity (rho A Int S^T g dl) are constant;
+ *     they are integrated once in init_reference with the 20-point rule used
+ *     for l, so u^T M u = rho A l for a unit rigid translation u.
+ *   - Gauss points of the stiffness kernels: default 5 (gauss_points = 0),
+ *     chosen by the convergence study in tests/test_beam_element.c: for a
+ *     straight reference 5 points integrate the axial energy (a polynomial of
+ *     degree 8 in xi), its force and its Jacobian exactly; at a random
+ *     large-deformation state the energy is within 3e-5 and the force within
+ *     5e-5 of a 20-point reference for both references (4 points: 6e-4 and
+ *     1.5e-3; 6 points gain little: 7e-6 / 2e-5 for the curved one).
+ *     Override with gauss_points in 1..20.
+ *   - The reference is rejected if |r0_xi| <= 1e-10 l at a Gauss point or at
+ *     65 sample points, or if r0_xi reverses between samples (a folded
+ *     element whose tangent passes through zero between the Gauss points).
+ *
+ * Known limits
+ *   - The bending energy depends only on the magnitude of the curvature, not
+ *     on its direction: a curved beam bent to the same |kappa| the other way,
+ *     or out of its plane, has no bending energy.
+ *   - No torsion: a twist about the tangent does no work and has no energy
+ *     (the nodal coordinates carry no cross-section orientation).
+ *   - Euler-Bernoulli slender beam: no shear, isotropic bending stiffness EI,
+ *     bending strain linear in y (Eq. (16)); Poisson's ratio is not used.
+ *   - The reference data hold room for 20 Gauss points: data_size is
+ *     ~2.7 kB per element whatever gauss_points is.
+ *   - The energy is not defined where r_xi = 0 at a quadrature point: energy,
+ *     force and Jacobian return non-zero there, and on non-finite output.
+ */
+#include "element.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "dense.h"
+
+#define BEAM_NODES 2
+#define BEAM_NDOF 12
+#define BEAM_MAX_GAUSS_POINTS 20
+#define BEAM_DEFAULT_GAUSS_POINTS 5
+#define BEAM_ARC_GAUSS_POINTS 20       /* rule for l, mass and gravity     */
+#define BEAM_LENGTH_TOLERANCE 1e-14    /* relative, fixed point for l      */
+#define BEAM_LENGTH_MAX_ITERATIONS 100
+#define BEAM_STRAIGHT_THRESHOLD 1e-8   /* kbar0 / |r0_xi| below: straight */
+#define BEAM_REGULARISATION 1e-6       /* delta / kbar0                    */
+#define BEAM_MIN_TANGENT 1e-10         /* |r0_xi| / l below: degenerate    */
+#define BEAM_TANGENT_SAMPLES 64        /* intervals for the fold check     */
+
+/* Reference data at one quadrature point of the stiffness rule. */
+typedef struct beam_point {
+  double dshape[4];        /* Theta_c = dS_c/dxi (S2, S4 include l)        */
+  double d2shape[4];       /* Lambda_c = d^2 S_c/dxi^2                      */
+  double ref_metric;       /* R0 = r0_xi . r0_xi = |r0_xi|^2                */
+  double inv_ref_metric;   /* 1 / R0                                        */
+  double axial_weight;     /* EA w |r0_xi|        (Eq. (8), dl = |r0_xi| dxi) */
+  double bending_weight;   /* EI w / (2 |r0_xi|^3)              (Eq. (18)) */
+  double ref_kappa_sq;     /* kbar0^2 (0 at a straight point)               */
+  double ref_kappa_reg;    /* sqrt(kbar0^2 + delta^2)                       */
+  double delta_sq;         /* delta^2 = (1e-6 kbar0)^2                      */
+  int curved;              /* 0: straight reference point, kbar0 = 0        */
+} beam_point;
+
+/* Per-element reference data (ancf_beam_element.data_size bytes). */
+typedef struct beam_data {
+  int npoints;                              /* stiffness Gauss points      */
+  double length;                            /* reference arc length l      */
+  double mass_coef[16];                     /* rho A Int S_c S_d dl, [c+4d] */
+  double gravity_coef[4];                   /* rho A Int S_c dl            */
+  beam_point point[BEAM_MAX_GAUSS_POINTS];
+} beam_data;
+
+/* State at one quadrature point of the current configuration. */
+typedef struct beam_point_state {
+  double tangent[3];   /* a = r_xi                                  */
+  double normal[3];    /* q = r_xixi - (N/R) r_xi                   */
+  double metric;       /* R = a.a                                   */
+  double ratio;        /* N/R, N = a . r_xixi                       */
+  double strain;       /* eps, Eq. (6)                               */
+  double phi;          /* bending density / bending_weight           */
+  double dphi;         /* d phi / d(kbar^2)                          */
+  double d2phi;        /* d^2 phi / d(kbar^2)^2                      */
+} beam_point_state;
+
+/* Gauss-Legendre rule on [0,1]: nodes x[n], weights w[n] (Newton on P_n). */
+static void beam_gauss_legendre(int n, double *x, double *w) {
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < (n + 1) / 2; ++i) {
+    double t = cos(pi * (i + 0.75) / (n + 0.5));
+    double p_n = 1.0, dp_n = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p_prev = 1.0;
+      p_n = t;
+      for (int k = 2; k <= n; ++k) {
+        double p_next = ((2 * k - 1) * t * p_n - (k - 1) * p_prev) / k;
+        p_prev = p_n;
+        p_n = p_next;
+      }
+      dp_n = n * (t * p_n - p_prev) / (t * t - 1.0);
+      double step = p_n / dp_n;
+      t -= step;
+      if (fabs(step) <= 1e-16) break;
+    }
+    double weight = 2.0 / ((1.0 - t * t) * dp_n * dp_n);
+    x[i] = 0.5 * (1.0 - t);
+    x[n - 1 - i] = 0.5 * (1.0 + t);
+    w[i] = w[n - 1 - i] = 0.5 * weight;
+  }
+}
+
+/* Eq. (2) (errata): S_c(xi), dS_c/dxi, d^2S_c/dxi^2 for element length l. */
+static void beam_shape(double xi, double l, double S[4], double dS[4],
+                       double d2S[4]) {
+  double xi2 = xi * xi, xi3 = xi2 * xi;
+  S[0] = 1.0 - 3.0 * xi2 + 2.0 * xi3;
+  S[1] = l * (xi - 2.0 * xi2 + xi3);
+  S[2] = 3.0 * xi2 - 2.0 * xi3;
+  S[3] = l * (-xi2 + xi3);
+  dS[0] = -6.0 * xi + 6.0 * xi2;
+  dS[1] = l * (1.0 - 4.0 * xi + 3.0 * xi2);
+  dS[2] = 6.0 * xi - 6.0 * xi2;
+  dS[3] = l * (-2.0 * xi + 3.0 * xi2);
+  d2S[0] = -6.0 + 12.0 * xi;
+  d2S[1] = l * (-4.0 + 6.0 * xi);
+  d2S[2] = 6.0 - 12.0 * xi;
+  d2S[3] = l * (-2.0 + 6.0 * xi);
+}
+
+/* v = sum_c coef_c e_c over the four 3-blocks of e. */
+static inline void beam_interpolate(const double coef[4], const double *e,
+                                    double v[3]) {
+  for (int k = 0; k < 3; ++k)
+    v[k] = coef[0] * e[k] + coef[1] * e[3 + k] + coef[2] * e[6 + k] +
+           coef[3] * e[9 + k];
+}
+
+/* Eq. (53): kbar^2 = b.b - (a.b)^2/(a.a) = q.q with q = b - (N/R) a.
+ * Returns kbar^2; fills R, N/R and q (not finite if R = 0: callers check R). */
+static inline double beam_curvature_sq(const double a[3], const double b[3],
+                                       double *metric, double *ratio,
+                                       double q[3]) {
+  double R = ancf_dot3(a, a);
+  double rho = ancf_dot3(a, b) / R;
+  for (int k = 0; k < 3; ++k) q[k] = b[k] - rho * a[k];
+  *metric = R;
+  *ratio = rho;
+  return ancf_dot3(q, q);
+}
+
+/* Kinematics and bending density phi(kbar^2) at one point; order 0: phi,
+ * 1: also phi', 2: also phi''. Returns non-zero if r_xi = 0 (or not finite). */
+static inline int beam_point_evaluate(const beam_point *pt, const double *e,
+                                      int order, beam_point_state *s) {
+  double b[3];
+  beam_interpolate(pt->dshape, e, s->tangent);
+  beam_interpolate(pt->d2shape, e, b);
+  double kappa_sq =
+      beam_curvature_sq(s->tangent, b, &s->metric, &s->ratio, s->normal);
+  if (!(s->metric > 0.0)) return ANCF_ERR_SOLVE; /* r_xi = 0: undefined */
+  /* Eq. (6): eps = (R - R0) / (2 R0), exactly 0 at the reference. */
+  s->strain = 0.5 * (s->metric - pt->ref_metric) * pt->inv_ref_metric;
+  if (!pt->curved) {
+    /* Straight reference: (kbar - 0)^2 = kbar^2, smooth (Eq. (18)). */
+    s->phi = kappa_sq;
+    s->dphi = 1.0;
+    s->d2phi = 0.0;
+    return ANCF_OK;
+  }
+  /* Curved reference, regularised: phi = (kbar_d - kbar0_d)^2 with
+   * kbar_d = sqrt(kbar^2 + delta^2); kbar_d - kbar0_d is formed as
+   * (kbar^2 - kbar0^2)/(kbar_d + kbar0_d) so that it is exact near 0. */
+  double kappa_reg = sqrt(kappa_sq + pt->delta_sq);
+  double diff = (kappa_sq - pt->ref_kappa_sq) / (kappa_reg + pt->ref_kappa_reg);
+  s->phi = diff * diff;
+  if (order >= 1) s->dphi = diff / kappa_reg; /* 1 - kbar0_d/kbar_d, Eq. (51) */
+  if (order >= 2)                              /* Eq. (52) */
+    s->d2phi = 0.5 * pt->ref_kappa_reg / (kappa_reg * kappa_reg * kappa_reg);
+  return ANCF_OK;
+}
+
+static int beam_energy(const void *data, const double *e, double *U) {
+  const beam_data *d = data;
+  double energy = 0.0;
+  for (int p = 0; p < d->npoints; ++p) {
+    const beam_point *pt = &d->point[p];
+    beam_point_state s;
+    ANCF_CALL(beam_point_evaluate(pt, e, 0, &s));
+    /* Eq. (19): EA/2 eps^2 + EI/2 |r0_xi|^-4 (kbar - kbar0)^2, dl = |r0_xi| dxi */
+    energy += 0.5 * pt->axial_weight * s.strain * s.strain +
+              pt->bending_weight * s.phi;
+  }
+  *U = energy;
+  return isfinite(energy) ? ANCF_OK : ANCF_ERR_SOLVE;
+}
+
+/* Adds the force of one point: f_c += alpha Theta_c a + g mu_c q, with
+ * alpha = EA w |r0_xi| eps / R0 (from Eq. (8)) and g = 2 bending_weight phi'
+ * (Eqs. (48), (51), (54)). Fills mu[4]. */
+static inline void beam_point_force(const beam_point *pt,
+                                    const beam_point_state *s, double alpha,
+                                    double g, double mu[4], double *f) {
+  for (int c = 0; c < 4; ++c) {
+    mu[c] = pt->d2shape[c] - s->ratio * pt->dshape[c];
+    double ca = alpha * pt->dshape[c], cq = g * mu[c];
+    for (int k = 0; k < 3; ++k)
+      f[3 * c + k] += ca * s->tangent[k] + cq * s->normal[k];
+  }
+}
+
+static int beam_check_finite(const double *v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!isfinite(v[i])) return ANCF_ERR_SOLVE;
+  return ANCF_OK;
+}
+
+static int beam_elastic_force(const void *data, const double *e, double *f) {
+  const beam_data *d = data;
+  memset(f, 0, BEAM_NDOF * sizeof *f);
+  for (int p = 0; p < d->npoints; ++p) {
+    const beam_point *pt = &d->point[p];
+    beam_point_state s;
+    double mu[4];
+    ANCF_CALL(beam_point_evaluate(pt, e, 1, &s));
+    double alpha = pt->axial_weight * s.strain * pt->inv_ref_metric;
+    double g = 2.0 * pt->bending_weight * s.dphi;
+    beam_point_force(pt, &s, alpha, g, mu, f);
+  }
+  return beam_check_finite(f, BEAM_NDOF);
+}
+
+/* K = sum over points of
+ *   [alpha Theta Theta^T + g mu mu^T] (x) I3                  (identity part)
+ *   + beta X X^T + h Y Y^T - (g/R) W W^T                      (rank-one part)
+ * with X_c = Theta_c a, Y_c = mu_c q, W_c = mu_c a + Theta_c q,
+ * beta = EA w |r0_xi| / R0^2, h = 4 bending_weight phi'' (Eqs. (49), (55)). */
+static int beam_elastic_jacobian(const void *data, const double *e, double *f,
+                                 double *K) {
+  const beam_data *d = data;
+  double force[BEAM_NDOF] = {0.0};
+  double iso[16] = {0.0}; /* identity coefficients of block (c,d), [c+4d] */
+  memset(K, 0, BEAM_NDOF * BEAM_NDOF * sizeof *K);
+  for (int p = 0; p < d->npoints; ++p) {
+    const beam_point *pt = &d->point[p];
+    beam_point_state s;
+    double mu[4], X[BEAM_NDOF], Y[BEAM_NDOF], W[BEAM_NDOF];
+    ANCF_CALL(beam_point_evaluate(pt, e, 2, &s));
+    double alpha = pt->axial_weight * s.strain * pt->inv_ref_metric;
+    double beta = pt->axial_weight * pt->inv_ref_metric * pt->inv_ref_metric;
+    double g = 2.0 * pt->bending_weight * s.dphi;
+    double h = 4.0 * pt->bending_weight * s.d2phi;
+    double g_over_R = g / s.metric;
+    beam_point_force(pt, &s, alpha, g, mu, force);
+    for (int c = 0; c < 4; ++c) {
+      const double theta = pt->dshape[c];
+      for (int k = 0; k < 3; ++k) {
+        X[3 * c + k] = theta * s.tangent[k];
+        Y[3 * c + k] = mu[c] * s.normal[k];
+        W[3 * c + k] = mu[c] * s.tangent[k] + theta * s.normal[k];
+      }
+      for (int dd = c; dd < 4; ++dd)
+        iso[c + 4 * dd] += alpha * theta * pt->dshape[dd] + g * mu[c] * mu[dd];
+    }
+    for (int j = 0; j < BEAM_NDOF; ++j) {
+      double *col = K + BEAM_NDOF * j;
+      const double bx = beta * X[j], hy = h * Y[j], gw = g_over_R * W[j];
+      for (int i = 0; i <= j; ++i) col[i] += bx * X[i] + hy * Y[i] - gw * W[i];
+    }
+  }
+  for (int c = 0; c < 4; ++c)
+    for (int dd = c; dd < 4; ++dd)
+      for (int k = 0; k < 3; ++k)
+        K[(3 * c + k) + BEAM_NDOF * (3 * dd + k)] += iso[c + 4 * dd];
+  for (int j = 0; j < BEAM_NDOF; ++j)
+    for (int i = j + 1; i < BEAM_NDOF; ++i)
+      K[i + BEAM_NDOF * j] = K[j + BEAM_NDOF * i];
+  if (f) memcpy(f, force, sizeof force);
+  ANCF_CALL(beam_check_finite(force, BEAM_NDOF));
+  return beam_check_finite(K, BEAM_NDOF * BEAM_NDOF);
+}
+
+static void beam_mass(const void *data, double *M) {
+  const beam_data *d = data;
+  memset(M, 0, BEAM_NDOF * BEAM_NDOF * sizeof *M);
+  for (int c = 0; c < 4; ++c)
+    for (int dd = 0; dd < 4; ++dd)
+      for (int k = 0; k < 3; ++k)
+        M[(3 * c + k) + BEAM_NDOF * (3 * dd + k)] = d->mass_coef[c + 4 * dd];
+}
+
+static void beam_gravity(const void *data, const double g[3], double *f) {
+  const beam_data *d = data;
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k < 3; ++k) f[3 * c + k] = d->gravity_coef[c] * g[k];
+}
+
+static void beam_position(const void *data, const double *e, const double *xi,
+                          double r[3]) {
+  const beam_data *d = data;
+  double S[4], dS[4], d2S[4];
+  beam_shape(xi[0], d->length, S, dS, d2S);
+  beam_interpolate(S, e, r); /* Eq. (2) */
+}
+
+/* Int_0^1 |S_xi(l) e0| dxi with the rule (x, w, n). */
+static double beam_arc_length(const double *e0, double l, const double *x,
+                              const double *w, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double S[4], dS[4], d2S[4], a[3];
+    beam_shape(x[i], l, S, dS, d2S);
+    beam_interpolate(dS, e0, a);
+    sum += w[i] * sqrt(ancf_dot3(a, a));
+  }
+  return sum;
+}
+
+static int beam_check_params(const ancf_element_params *p, ancf_error *err) {
+  if (!(isfinite(p->E) && p->E > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "beam: Young's modulus E = %g must be finite and > 0", p->E);
+  if (!(isfinite(p->area) && p->area > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "beam: cross-section area A = %g must be finite and > 0",
+                     p->area);
+  if (!(isfinite(p->inertia) && p->inertia > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "beam: second moment of area I = %g must be finite and > 0",
+                     p->inertia);
+  if (!(isfinite(p->rho) && p->rho >= 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "beam: density rho = %g must be finite and >= 0", p->rho);
+  if (p->gauss_points < 0 || p->gauss_points > BEAM_MAX_GAUSS_POINTS)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "beam: gauss_points = %d out of range: use 1..%d, or 0 for "
+                     "the default %d",
+                     p->gauss_points, BEAM_MAX_GAUSS_POINTS,
+                     BEAM_DEFAULT_GAUSS_POINTS);
+  return ANCF_OK;
+}
+
+/* Solves l = Int_0^1 |S_xi(l) e0| dxi by fixed-point iteration from the chord. */
+static int beam_reference_length(const double *e0, const double *x,
+                                 const double *w, int n, double *length,
+                                 ancf_error *err) {
+  double chord[3];
+  for (int k = 0; k < 3; ++k) chord[k] = e0[6 + k] - e0[k];
+  double l = sqrt(ancf_dot3(chord, chord));
+  if (!(l > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "beam: degenerate reference element: its two nodes "
+                     "coincide (chord length %g); split the curve into more "
+                     "elements", l);
+  for (int it = 0; it < BEAM_LENGTH_MAX_ITERATIONS; ++it) {
+    double next = beam_arc_length(e0, l, x, w, n);
+    if (!(isfinite(next) && next > 0.0)) break;
+    double change = fabs(next - l);
+    l = next;
+    if (change <= BEAM_LENGTH_TOLERANCE * l) {
+      *length = l;
+      return ANCF_OK;
+    }
+  }
+  return ancf_fail(err, ANCF_ERR_INPUT,
+                   "beam: the reference arc length l = Int |S_xi(l) e0| dxi did "
+                   "not converge in %d fixed-point steps (last l = %g, chord %g); "
+                   "the nodal gradients should be unit tangents of the "
+                   "reference curve",
+                   BEAM_LENGTH_MAX_ITERATIONS, l, sqrt(ancf_dot3(chord, chord)));
+}
+
+static int beam_init_reference(void *data, const double *e0,
+                               const ancf_element_params *p, ancf_error *err) {
+  if (!data || !e0 || !p)
+    return ancf_fail(err, ANCF_ERR_INTERNAL,
+                     "beam: init_reference called with a NULL argument");
+  ANCF_CALL(beam_check_params(p, err));
+  for (int i = 0; i < BEAM_NDOF; ++i)
+    if (!isfinite(e0[i]))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "beam: reference nodal coordinate %d is not finite", i);
+  beam_data *d = data;
+  memset(d, 0, sizeof *d);
+  d->npoints = p->gauss_points ? p->gauss_points : BEAM_DEFAULT_GAUSS_POINTS;
+
+  /* Element length, mass and gravity with the high-order arc rule. */
+  double x[BEAM_MAX_GAUSS_POINTS], w[BEAM_MAX_GAUSS_POINTS];
+  beam_gauss_legendre(BEAM_ARC_GAUSS_POINTS, x, w);
+  ANCF_CALL(beam_reference_length(e0, x, w, BEAM_ARC_GAUSS_POINTS, &d->length,
+                                  err));
+  const double l = d->length, rho_area = p->rho * p->area;
+  for (int i = 0; i < BEAM_ARC_GAUSS_POINTS; ++i) {
+    double S[4], dS[4], d2S[4], a[3];
+    beam_shape(x[i], l, S, dS, d2S);
+    beam_interpolate(dS, e0, a);
+    double jac = sqrt(ancf_dot3(a, a)); /* dl = |r0_xi| dxi */
+    if (!(jac > BEAM_MIN_TANGENT * l))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "beam: degenerate reference element: |r0_xi| = %g at "
+                       "xi = %g (length %g); check the nodal gradients",
+                       jac, x[i], l);
+    const double weight = rho_area * w[i] * jac;
+    for (int c = 0; c < 4; ++c) {
+      d->gravity_coef[c] += weight * S[c];
+      for (int dd = c; dd < 4; ++dd)
+        d->mass_coef[c + 4 * dd] += weight * S[c] * S[dd];
+    }
+  }
+  for (int c = 0; c < 4; ++c) /* symmetric by construction */
+    for (int dd = 0; dd < c; ++dd)
+      d->mass_coef[c + 4 * dd] = d->mass_coef[dd + 4 * c];
+
+  /* r0_xi must neither vanish nor reverse between the points: sampled. */
+  double a_prev[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i <= BEAM_TANGENT_SAMPLES; ++i) {
+    double xi = (double)i / BEAM_TANGENT_SAMPLES, S[4], dS[4], d2S[4], a[3];
+    beam_shape(xi, l, S, dS, d2S);
+    beam_interpolate(dS, e0, a);
+    if (!(sqrt(ancf_dot3(a, a)) > BEAM_MIN_TANGENT * l) ||
+        (i > 0 && !(ancf_dot3(a, a_prev) > 0.0)))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "beam: degenerate reference element: the tangent r0_xi "
+                       "vanishes or reverses near xi = %g (length %g); check "
+                       "the nodal gradients (unit tangents expected)",
+                       xi, l);
+    memcpy(a_prev, a, sizeof a);
+  }
+
+  /* Reference data of the stiffness rule. */
+  const double EA = p->E * p->area, EI = p->E * p->inertia;
+  beam_gauss_legendre(d->npoints, x, w);
+  for (int i = 0; i < d->npoints; ++i) {
+    beam_point *pt = &d->point[i];
+    double S[4], a[3], b[3], q[3], ratio;
+    beam_shape(x[i], l, S, pt->dshape, pt->d2shape);
+    beam_interpolate(pt->dshape, e0, a);
+    beam_interpolate(pt->d2shape, e0, b);
+    double R0 = ancf_dot3(a, a), jac = sqrt(R0);
+    if (!(jac > BEAM_MIN_TANGENT * l))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "beam: degenerate reference element: |r0_xi| = %g at "
+                       "Gauss point xi = %g (length %g); check the nodal "
+                       "gradients",
+                       jac, x[i], l);
+    double kappa0_sq = beam_curvature_sq(a, b, &R0, &ratio, q); /* Eq. (53) */
+    pt->ref_metric = R0;
+    pt->inv_ref_metric = 1.0 / R0;
+    pt->axial_weight = EA * w[i] * jac;
+    pt->bending_weight = 0.5 * EI * w[i] / (R0 * jac);
+    pt->curved = sqrt(kappa0_sq) > BEAM_STRAIGHT_THRESHOLD * jac;
+    if (pt->curved) {
+      pt->ref_kappa_sq = kappa0_sq;
+      pt->delta_sq = BEAM_REGULARISATION * BEAM_REGULARISATION * kappa0_sq;
+      pt->ref_kappa_reg = sqrt(kappa0_sq + pt->delta_sq);
+    }
+  }
+  return ANCF_OK;
+}
+
+const ancf_element_type ancf_beam_element = {
+    .name = "beam",
+    .dim = 1,
+    .nodes = BEAM_NODES,
+    .coords_per_node = BEAM_NDOF / BEAM_NODES,
+    .ndof = BEAM_NDOF,
+    .data_size = sizeof(beam_data),
+    .init_reference = beam_init_reference,
+    .energy = beam_energy,
+    .elastic_force = beam_elastic_force,
+    .elastic_jacobian = beam_elastic_jacobian,
+    .mass = beam_mass,
+    .gravity = beam_gravity,
+    .position = beam_position,
+};

@@ -1,0 +1,75 @@
+/* element.h - the ops table behind which every element type lives.
+ *
+ * An element type is one file in elements/ that fills one ancf_element_type
+ * and registers it in element_registry.c. The element works on its own
+ * nodal coordinates e (size ndof) and its own precomputed reference data
+ * (data_size bytes, filled once by init_reference); it never sees global
+ * vectors, YAML, solvers or output. Dense element matrices are column-major,
+ * ndof x ndof. Kernels allocate nothing.
+ *
+ * Coordinates of a node are stored as consecutive blocks of 3:
+ *   beam  node (6):  r, r_x            (r_x = dr/dX, X the reference arc length)
+ *   shell node (9):  r, r_x, r_y       (gradients along the element edges)
+ * and e is the concatenation of the element's nodes in its local node order.
+ */
+#ifndef ANCF_ELEMENT_H
+#define ANCF_ELEMENT_H
+
+#include <stddef.h>
+
+#include "../engine/status.h"
+
+/* Material and section data an element needs; each type reads what it uses. */
+typedef struct ancf_element_params {
+  double E;          /* Young's modulus                                   */
+  double nu;         /* Poisson's ratio                                   */
+  double rho;        /* mass density                                      */
+  double area;       /* beam: cross-section area A                        */
+  double inertia;    /* beam: second moment of area I (bending, isotropic) */
+  double thickness;  /* shell: thickness t                                */
+  int gauss_points;  /* quadrature points per direction; 0 = type default */
+} ancf_element_params;
+
+typedef struct ancf_element_type {
+  const char *name;      /* as in the case file and summary.json ("beam")   */
+  int dim;               /* parametric dimension: 1 (beam) or 2 (shell)      */
+  int nodes;             /* nodes per element                                */
+  int coords_per_node;   /* 6 for the beam, 9 for the shell                  */
+  int ndof;              /* nodes * coords_per_node                          */
+  size_t data_size;      /* bytes of per-element reference data              */
+
+  /* Precomputes reference data from the reference nodal coordinates
+   * e0[ndof] and the parameters. Fails (ANCF_ERR_INPUT) on a degenerate
+   * reference element or parameters out of range. */
+  int (*init_reference)(void *data, const double *e0,
+                        const ancf_element_params *p, ancf_error *err);
+
+  /* Strain energy U(e). Returns non-zero if e is degenerate (e.g. a zero
+   * tangent) or a value is not finite. */
+  int (*energy)(const void *data, const double *e, double *U);
+
+  /* Elastic force f = dU/de, f[ndof]. Same return convention. */
+  int (*elastic_force)(const void *data, const double *e, double *f);
+
+  /* Elastic force f[ndof] (may be NULL) and Jacobian K = d f / d e,
+   * K[ndof*ndof] column-major. Same return convention. */
+  int (*elastic_jacobian)(const void *data, const double *e, double *f,
+                          double *K);
+
+  /* Constant consistent mass matrix M[ndof*ndof], column-major. */
+  void (*mass)(const void *data, double *M);
+
+  /* Generalized gravity force f[ndof] = Int rho S^T g dV0. */
+  void (*gravity)(const void *data, const double g[3], double *f);
+
+  /* Position r(xi) on the element (xi[dim] in [0,1]^dim), for output. */
+  void (*position)(const void *data, const double *e, const double *xi,
+                   double r[3]);
+} ancf_element_type;
+
+/* Registry: the element types compiled in, looked up by name. */
+const ancf_element_type *ancf_element_type_find(const char *name);
+
+extern const ancf_element_type ancf_beam_element;
+
+#endif

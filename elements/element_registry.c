@@ -1,0 +1,15 @@
+/* element_registry.c - the element types compiled in. A new element type is
+ * one file in elements/ and one line here. */
+#include <string.h>
+
+#include "element.h"
+
+static const ancf_element_type *const ancf_element_types[] = {
+    &ancf_beam_element, NULL};
+
+const ancf_element_type *ancf_element_type_find(const char *name) {
+  for (int i = 0; ancf_element_types[i]; i++)
+    if (strcmp(ancf_element_types[i]->name, name) == 0)
+      return ancf_element_types[i];
+  return NULL;
+}

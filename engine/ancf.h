@@ -1,0 +1,38 @@
+/* ancf.h - the public interface of libancf.
+ *
+ * Data flows case file -> model -> assembly -> solver -> output:
+ *   ancf_case_load()   reads and checks a YAML case (case.h)
+ *   ancf_run()         runs the case's solver and writes its outputs
+ *   ancf_compare()     checks a run's probes against a reference table
+ * Lower layers (model.h, assembly.h, solver.h, output.h, elements/element.h)
+ * are public too, for users who drive the engine from C.
+ * Every function returns an ancf_status and fills an ancf_error (status.h).
+ */
+#ifndef ANCF_H
+#define ANCF_H
+
+#include <stdio.h>
+
+#include "assembly.h"
+#include "case.h"
+#include "model.h"
+#include "output.h"
+#include "solver.h"
+#include "status.h"
+
+#define ANCF_VERSION "0.1.0"
+
+/* Runs m's solver, writing into dir (NULL: the case's output.directory).
+ * stats may be NULL. Returns the solver's status; outputs are written also
+ * when the solve fails (every converged step). */
+int ancf_run(const ancf_model *m, const char *dir, int progress,
+             ancf_run_stats *stats, ancf_error *err);
+
+/* Compares dir/probes.csv with a reference table (format in
+ * docs/reference-tables.md) and prints the table to report. Returns ANCF_OK
+ * if every point is within tolerance, ANCF_ERR_COMPARE if one is not. */
+#define ANCF_ERR_COMPARE 3
+int ancf_compare(const char *probes_csv, const char *reference_csv,
+                 FILE *report, ancf_error *err);
+
+#endif

@@ -1,0 +1,328 @@
+/* assembly.c - global residual and sparse Jacobian (see assembly.h).
+ *
+ * Pattern: every pair of free coordinates that share an element is a
+ * structural entry (kept even when its value is 0, so KLU's symbolic
+ * analysis stays valid, SOLVER-NOTES.md). Built once: sorted unique
+ * (column, row) keys -> CSC; then each element's ndof x ndof block gets its
+ * position map by binary search. Evaluation only scatters.
+ */
+#include "assembly.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int cmp_i64(const void *a, const void *b) {
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+/* Position of (row, col) in the CSC arrays, or -1. */
+static int64_t csc_find(const ancf_assembly *a, int64_t row, int64_t col) {
+  int64_t lo = a->colptr[col], hi = a->colptr[col + 1] - 1;
+  while (lo <= hi) {
+    int64_t mid = (lo + hi) / 2;
+    if (a->rowind[mid] == row)
+      return mid;
+    if (a->rowind[mid] < row)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
+  }
+  return -1;
+}
+
+/* Free index of local coordinate i of element k (or -1). */
+static void element_dofs(const ancf_model *m, int k, int *dofs) {
+  int pos = 0;
+  for (int a = m->element_node_start[k]; a < m->element_node_start[k + 1];
+       a++) {
+    int node = m->element_nodes[a];
+    for (int c = 0; c < m->node_ncoord[node]; c++)
+      dofs[pos++] = m->dof_of_coord[m->node_offset[node] + c];
+  }
+}
+
+int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
+                         ancf_error *err) {
+  *out = NULL;
+  ancf_assembly *a = calloc(1, sizeof *a);
+  if (!a)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  a->model = m;
+  a->n = m->ndof;
+  int nd = m->max_element_ndof;
+  int *dofs = malloc((size_t)nd * sizeof(int));
+  size_t nkeys = 0;
+  for (int k = 0; k < m->nelements; k++)
+    nkeys += (size_t)m->element_type[k]->ndof * (size_t)m->element_type[k]->ndof;
+  int64_t *keys = malloc((nkeys ? nkeys : 1) * sizeof *keys);
+  a->element_map_start = malloc(((size_t)m->nelements + 1) * sizeof(int64_t));
+  a->element_map = malloc((nkeys ? nkeys : 1) * sizeof(int64_t));
+  a->colptr = calloc((size_t)a->n + 1, sizeof(int64_t));
+  a->q = malloc((size_t)m->ncoord * sizeof(double));
+  a->e = malloc((size_t)nd * sizeof(double));
+  a->f = malloc((size_t)nd * sizeof(double));
+  a->K = malloc((size_t)nd * (size_t)nd * sizeof(double));
+  a->node_diag_start = malloc(((size_t)m->nnodes + 1) * sizeof(int64_t));
+  if (!dofs || !keys || !a->element_map_start || !a->element_map ||
+      !a->colptr || !a->q || !a->e || !a->f || !a->K || !a->node_diag_start) {
+    free(dofs);
+    free(keys);
+    ancf_assembly_free(a);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory building the "
+                                           "sparsity pattern");
+  }
+  size_t nk = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    int ndof = m->element_type[k]->ndof;
+    element_dofs(m, k, dofs);
+    for (int j = 0; j < ndof; j++)
+      for (int i = 0; i < ndof; i++)
+        if (dofs[i] >= 0 && dofs[j] >= 0)
+          keys[nk++] = (int64_t)dofs[j] * a->n + dofs[i];
+  }
+  qsort(keys, nk, sizeof *keys, cmp_i64);
+  size_t nu = 0;
+  for (size_t i = 0; i < nk; i++)
+    if (nu == 0 || keys[i] != keys[nu - 1])
+      keys[nu++] = keys[i];
+  a->nnz = (int64_t)nu;
+  a->rowind = malloc((nu ? nu : 1) * sizeof(int64_t));
+  if (!a->rowind) {
+    free(dofs);
+    free(keys);
+    ancf_assembly_free(a);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  for (size_t i = 0; i < nu; i++) {
+    int64_t col = keys[i] / a->n;
+    a->rowind[i] = keys[i] % a->n;
+    a->colptr[col + 1]++;
+  }
+  for (int64_t c = 0; c < a->n; c++)
+    a->colptr[c + 1] += a->colptr[c];
+  free(keys);
+  int64_t pos = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    int ndof = m->element_type[k]->ndof;
+    a->element_map_start[k] = pos;
+    element_dofs(m, k, dofs);
+    for (int j = 0; j < ndof; j++)
+      for (int i = 0; i < ndof; i++)
+        a->element_map[pos++] =
+            (dofs[i] >= 0 && dofs[j] >= 0) ? csc_find(a, dofs[i], dofs[j]) : -1;
+  }
+  a->element_map_start[m->nelements] = pos;
+  /* per-node diagonal blocks, for state-dependent loads (end moments) */
+  size_t ndiag = 0;
+  for (int k = 0; k < m->nnodes; k++)
+    ndiag += (size_t)m->node_ncoord[k] * (size_t)m->node_ncoord[k];
+  a->node_diag_map = malloc((ndiag ? ndiag : 1) * sizeof(int64_t));
+  if (!a->node_diag_map) {
+    free(dofs);
+    ancf_assembly_free(a);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  pos = 0;
+  for (int k = 0; k < m->nnodes; k++) {
+    int nc = m->node_ncoord[k], off = m->node_offset[k];
+    a->node_diag_start[k] = pos;
+    for (int j = 0; j < nc; j++)
+      for (int i = 0; i < nc; i++) {
+        int di = m->dof_of_coord[off + i], dj = m->dof_of_coord[off + j];
+        a->node_diag_map[pos++] = (di >= 0 && dj >= 0) ? csc_find(a, di, dj) : -1;
+      }
+  }
+  a->node_diag_start[m->nnodes] = pos;
+  free(dofs);
+  *out = a;
+  return ANCF_OK;
+}
+
+void ancf_assembly_free(ancf_assembly *a) {
+  if (!a)
+    return;
+  free(a->colptr);
+  free(a->rowind);
+  free(a->element_map);
+  free(a->element_map_start);
+  free(a->node_diag_map);
+  free(a->node_diag_start);
+  free(a->q);
+  free(a->e);
+  free(a->f);
+  free(a->K);
+  free(a);
+}
+
+static int element_failure(const ancf_model *m, int k, double t,
+                           ancf_error *err) {
+  int b = 0;
+  while (b + 1 < m->nbodies && k >= m->bodies[b + 1].first_element)
+    b++;
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "at t = %.6g: element %d of body '%s' (%s) reached a "
+                   "degenerate state (zero tangent, or a value that is not "
+                   "finite); try smaller load increments",
+                   t, k - m->bodies[b].first_element, m->bodies[b].name,
+                   m->element_type[k]->name);
+}
+
+/* Adds -Q(q, t) into R (over free coordinates; skipped if R is NULL); with
+ * vals != NULL also the load stiffness -dQ/dq into the CSC values. */
+static int add_external_loads(ancf_assembly *a, double t, double *R,
+                              double *vals) {
+  const ancf_model *m = a->model;
+  const double *q = a->q;
+  for (int l = 0; l < m->nloads; l++) {
+    const ancf_load *ld = &m->loads[l];
+    double s = ancf_ramp_value(&ld->ramp, t);
+    if (ld->kind == ANCF_LOAD_POINT_FORCE) {
+      if (!R)
+        continue;
+      int off = m->node_offset[ld->node];
+      for (int c = 0; c < 3; c++) {
+        int d = m->dof_of_coord[off + c];
+        if (d >= 0)
+          R[d] -= s * ld->value[c];
+      }
+    } else if (ld->kind == ANCF_LOAD_END_MOMENT) {
+      /* Virtual work of a moment on the gradient: the tangent turns by
+       * dtheta = (r_x x dr_x)/|r_x|^2, so Q_rx = (M x r_x)/|r_x|^2. */
+      int off = m->node_offset[ld->node] + 3;
+      const double *r = q + off;
+      double M[3] = {s * ld->value[0], s * ld->value[1], s * ld->value[2]};
+      double rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      if (!(rr > 0.0))
+        return ANCF_ERR_SOLVE;
+      double Q[3] = {(M[1] * r[2] - M[2] * r[1]) / rr,
+                     (M[2] * r[0] - M[0] * r[2]) / rr,
+                     (M[0] * r[1] - M[1] * r[0]) / rr};
+      for (int c = 0; R && c < 3; c++) {
+        int d = m->dof_of_coord[off + c];
+        if (d >= 0)
+          R[d] -= Q[c];
+      }
+      if (vals) {
+        /* dQ/dr = [M]x/|r|^2 - 2 Q r^T/|r|^2 */
+        double X[9] = {0, M[2], -M[1], -M[2], 0, M[0], M[1], -M[0], 0};
+        const int64_t *map = a->node_diag_map + a->node_diag_start[ld->node];
+        int nc = m->node_ncoord[ld->node];
+        for (int j = 0; j < 3; j++)
+          for (int i = 0; i < 3; i++) {
+            int64_t p = map[(3 + j) * nc + (3 + i)];
+            if (p >= 0)
+              vals[p] -= X[j * 3 + i] / rr - 2.0 * Q[i] * r[j] / rr;
+          }
+      }
+    } else { /* gravity */
+      if (!R)
+        continue;
+      double g[3] = {s * ld->value[0], s * ld->value[1], s * ld->value[2]};
+      for (int k = 0; k < m->nelements; k++) {
+        if (ld->body >= 0 && (k < m->bodies[ld->body].first_element ||
+                              k >= m->bodies[ld->body].first_element +
+                                       m->bodies[ld->body].nelements))
+          continue;
+        const ancf_element_type *T = m->element_type[k];
+        T->gravity(ancf_model_element_data(m, k), g, a->f);
+        int pos = 0;
+        for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
+             n++) {
+          int node = m->element_nodes[n];
+          for (int c = 0; c < m->node_ncoord[node]; c++) {
+            int d = m->dof_of_coord[m->node_offset[node] + c];
+            if (d >= 0)
+              R[d] -= a->f[pos];
+            pos++;
+          }
+        }
+      }
+    }
+  }
+  return ANCF_OK;
+}
+
+static void scatter_vector(const ancf_model *m, int k, const double *f,
+                           double *R) {
+  int pos = 0;
+  for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
+       n++) {
+    int node = m->element_nodes[n];
+    for (int c = 0; c < m->node_ncoord[node]; c++) {
+      int d = m->dof_of_coord[m->node_offset[node] + c];
+      if (d >= 0)
+        R[d] += f[pos];
+      pos++;
+    }
+  }
+}
+
+int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
+                                  double *R, ancf_error *err) {
+  const ancf_model *m = a->model;
+  ancf_model_expand(m, u, a->q);
+  memset(R, 0, (size_t)a->n * sizeof *R);
+  for (int k = 0; k < m->nelements; k++) {
+    const ancf_element_type *T = m->element_type[k];
+    ancf_model_gather(m, k, a->q, a->e);
+    a->element_force_calls++;
+    if (T->elastic_force(ancf_model_element_data(m, k), a->e, a->f) != 0)
+      return element_failure(m, k, t, err);
+    scatter_vector(m, k, a->f, R);
+  }
+  if (add_external_loads(a, t, R, NULL) != ANCF_OK)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "at t = %.6g: an end moment acts on a node whose "
+                     "gradient vanished",
+                     t);
+  return ANCF_OK;
+}
+
+int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
+                                  double *values, double *R, ancf_error *err) {
+  const ancf_model *m = a->model;
+  ancf_model_expand(m, u, a->q);
+  memset(values, 0, (size_t)a->nnz * sizeof *values);
+  if (R)
+    memset(R, 0, (size_t)a->n * sizeof *R);
+  for (int k = 0; k < m->nelements; k++) {
+    const ancf_element_type *T = m->element_type[k];
+    int ndof = T->ndof;
+    ancf_model_gather(m, k, a->q, a->e);
+    a->element_jacobian_calls++;
+    if (T->elastic_jacobian(ancf_model_element_data(m, k), a->e,
+                            R ? a->f : NULL, a->K) != 0)
+      return element_failure(m, k, t, err);
+    const int64_t *map = a->element_map + a->element_map_start[k];
+    for (int i = 0; i < ndof * ndof; i++)
+      if (map[i] >= 0)
+        values[map[i]] += a->K[i];
+    if (R)
+      scatter_vector(m, k, a->f, R);
+  }
+  if (add_external_loads(a, t, R, values) != ANCF_OK)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "at t = %.6g: an end moment acts on a node whose "
+                     "gradient vanished",
+                     t);
+  return ANCF_OK;
+}
+
+int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,
+                                ancf_error *err) {
+  const ancf_model *m = a->model;
+  ancf_model_expand(m, u, a->q);
+  double sum = 0.0;
+  for (int k = 0; k < m->nelements; k++) {
+    double Uk;
+    ancf_model_gather(m, k, a->q, a->e);
+    if (m->element_type[k]->energy(ancf_model_element_data(m, k), a->e, &Uk) !=
+        0)
+      return element_failure(m, k, 0.0, err);
+    sum += Uk;
+  }
+  *U = sum;
+  return ANCF_OK;
+}

@@ -1,0 +1,55 @@
+/* assembly.h - global residual and sparse Jacobian of a model.
+ *
+ * The sparsity pattern (CSC, 64-bit indices to match SUNDIALS' sunindextype
+ * and KLU's klu_l_*) is built once per scene from element connectivity over
+ * the free coordinates; each element's dense block is scattered through a
+ * precomputed map (element-local entry -> position in the value array, or -1
+ * for an eliminated coordinate). The pattern never changes afterwards, so KLU
+ * reuses its symbolic analysis for every factorization. No allocation happens
+ * in the evaluation functions.
+ *
+ * Residual convention (statics): R(u, t) = F(q) - Q(q, t), q = expand(u), with
+ * F the elastic force and Q the external load at load factor t.
+ * Jacobian: dR/du = K(q) - dQ/dq (the load stiffness of end moments).
+ */
+#ifndef ANCF_ASSEMBLY_H
+#define ANCF_ASSEMBLY_H
+
+#include <stdint.h>
+
+#include "model.h"
+#include "status.h"
+
+typedef struct ancf_assembly {
+  const ancf_model *model;
+  int64_t n;         /* number of free coordinates                           */
+  int64_t nnz;
+  int64_t *colptr;   /* [n+1]                                                */
+  int64_t *rowind;   /* [nnz]                                                */
+  int64_t *element_map;       /* per element ndof*ndof positions or -1        */
+  int64_t *element_map_start; /* [nelements]                                  */
+  int64_t *node_diag_map;     /* per node, ncoord*ncoord positions or -1 (loads) */
+  int64_t *node_diag_start;   /* [nnodes]                                     */
+  /* work space, sized for the largest element */
+  double *q, *e, *f, *K;
+  int mass_assembled;         /* for summary.json: 1 once a mass was built    */
+  long element_force_calls, element_jacobian_calls;
+} ancf_assembly;
+
+int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
+                         ancf_error *err);
+void ancf_assembly_free(ancf_assembly *a);
+
+/* R[n] = F(q) - Q(q,t). On an element failure (degenerate state, NaN)
+ * returns ANCF_ERR_SOLVE naming the element. */
+int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
+                                  double *R, ancf_error *err);
+/* values[nnz] = dR/du in the pattern's order; R[n] also if R != NULL. */
+int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
+                                  double *values, double *R, ancf_error *err);
+
+/* Total strain energy at u. */
+int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,
+                                ancf_error *err);
+
+#endif

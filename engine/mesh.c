@@ -1,0 +1,79 @@
+/* mesh.c - beam mesh generators (straight line, circular arc).
+ *
+ * Nodal gradients are exact unit tangents dr/dX (X the reference arc
+ * length), so neighbouring elements share them and a curved reference
+ * configuration e_0 is the exact arc sampled at the nodes (Sect. 2; the
+ * element's Hermite interpolation between nodes approximates the arc). */
+#include "mesh.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "status.h"
+
+static int ancf_mesh_alloc(ancf_mesh *mesh, int nnodes, int nelements,
+                           int cpn, int npe) {
+  memset(mesh, 0, sizeof *mesh);
+  mesh->nnodes = nnodes;
+  mesh->nelements = nelements;
+  mesh->coords_per_node = cpn;
+  mesh->nodes_per_element = npe;
+  mesh->q = calloc((size_t)nnodes * (size_t)cpn, sizeof *mesh->q);
+  mesh->connectivity =
+      malloc((size_t)nelements * (size_t)npe * sizeof *mesh->connectivity);
+  if (!mesh->q || !mesh->connectivity) {
+    ancf_mesh_free(mesh);
+    return ANCF_ERR_MEMORY;
+  }
+  return ANCF_OK;
+}
+
+static void ancf_mesh_chain(ancf_mesh *mesh) {
+  for (int k = 0; k < mesh->nelements; k++) {
+    mesh->connectivity[2 * k] = k;
+    mesh->connectivity[2 * k + 1] = k + 1;
+  }
+}
+
+int ancf_mesh_beam_line(const double a[3], const double b[3], int n,
+                        ancf_mesh *mesh) {
+  ANCF_CALL(ancf_mesh_alloc(mesh, n + 1, n, 6, 2));
+  double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  double L = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (int i = 0; i <= n; i++) {
+    double s = (double)i / n;
+    for (int c = 0; c < 3; c++) {
+      mesh->q[6 * i + c] = a[c] + s * d[c];
+      mesh->q[6 * i + 3 + c] = d[c] / L;
+    }
+  }
+  ancf_mesh_chain(mesh);
+  mesh->length_scale = L / n;
+  return ANCF_OK;
+}
+
+int ancf_mesh_beam_arc(const double c[3], double R, const double u[3],
+                       const double v[3], double phi0, double phi1, int n,
+                       ancf_mesh *mesh) {
+  ANCF_CALL(ancf_mesh_alloc(mesh, n + 1, n, 6, 2));
+  double sgn = phi1 > phi0 ? 1.0 : -1.0;
+  for (int i = 0; i <= n; i++) {
+    double phi = phi0 + (phi1 - phi0) * i / n;
+    double cp = cos(phi), sp = sin(phi);
+    for (int k = 0; k < 3; k++) {
+      mesh->q[6 * i + k] = c[k] + R * (cp * u[k] + sp * v[k]);
+      mesh->q[6 * i + 3 + k] = sgn * (-sp * u[k] + cp * v[k]);
+    }
+  }
+  ancf_mesh_chain(mesh);
+  mesh->length_scale = R * fabs(phi1 - phi0) / n;
+  return ANCF_OK;
+}
+
+void ancf_mesh_free(ancf_mesh *mesh) {
+  free(mesh->q);
+  free(mesh->connectivity);
+  mesh->q = NULL;
+  mesh->connectivity = NULL;
+}

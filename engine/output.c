@@ -1,0 +1,304 @@
+/* output.c - probes.csv, summary.json and vtk/ (see output.h). */
+#include "output.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+double ancf_wall_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* mkdir -p */
+static int make_dirs(const char *path, ancf_error *err) {
+  char buf[1100];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *p = buf + 1; *p; p++)
+    if (*p == '/') {
+      *p = '\0';
+      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+        return ancf_fail(err, ANCF_ERR_IO, "cannot create directory %s: %s",
+                         buf, strerror(errno));
+      *p = '/';
+    }
+  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot create directory %s: %s", buf,
+                     strerror(errno));
+  return ANCF_OK;
+}
+
+int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
+                     int progress, ancf_error *err) {
+  memset(out, 0, sizeof *out);
+  out->model = m;
+  out->progress = progress;
+  out->start_wall = ancf_wall_seconds();
+  out->t_end = 1.0;
+  snprintf(out->directory, sizeof out->directory, "%s",
+           dir ? dir : m->output.directory);
+  ANCF_CALL(make_dirs(out->directory, err));
+  char path[1200];
+  snprintf(path, sizeof path, "%s/probes.csv", out->directory);
+  out->probes = fopen(path, "w");
+  if (!out->probes)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                     strerror(errno));
+  fprintf(out->probes, "step,t");
+  for (int p = 0; p < m->nprobes; p++) {
+    const char *n = m->probes[p].name;
+    fprintf(out->probes, ",%s.x,%s.y,%s.z,%s.ux,%s.uy,%s.uz", n, n, n, n, n, n);
+  }
+  fprintf(out->probes, "\n");
+  fflush(out->probes);
+  out->last_q = malloc((size_t)m->ncoord * sizeof(double));
+  if (!out->last_q)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  memcpy(out->last_q, m->q_ref, (size_t)m->ncoord * sizeof(double));
+  if (m->output.vtk) {
+    snprintf(path, sizeof path, "%s/vtk", out->directory);
+    ANCF_CALL(make_dirs(path, err));
+    snprintf(path, sizeof path, "%s/vtk/%s.pvd", out->directory, m->case_name);
+    out->pvd = fopen(path, "w");
+    if (!out->pvd)
+      return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                       strerror(errno));
+    fprintf(out->pvd, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
+                      "version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                      "<Collection>\n");
+  }
+  return ANCF_OK;
+}
+
+/* Beams as poly-lines of vtk_samples segments per element; point data: the
+ * displacement from the reference configuration. */
+static int write_vtu(ancf_output *out, long step, double t, const double *q,
+                     ancf_error *err) {
+  const ancf_model *m = out->model;
+  char name[256], path[1400];
+  snprintf(name, sizeof name, "%s_%06ld.vtu", m->case_name, step);
+  snprintf(path, sizeof path, "%s/vtk/%s", out->directory, name);
+  FILE *f = fopen(path, "w");
+  if (!f)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                     strerror(errno));
+  int ns = m->output.vtk_samples;
+  long npts = 0, ncells = 0;
+  for (int k = 0; k < m->nelements; k++)
+    if (m->element_type[k]->dim == 1) {
+      npts += ns + 1;
+      ncells++;
+    }
+  fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+             "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+             "<Piece NumberOfPoints=\"%ld\" NumberOfCells=\"%ld\">\n",
+          npts, ncells);
+  double *e = malloc((size_t)m->max_element_ndof * sizeof(double));
+  double *e0 = malloc((size_t)m->max_element_ndof * sizeof(double));
+  if (!e || !e0) {
+    free(e);
+    free(e0);
+    fclose(f);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+             "format=\"ascii\">\n");
+  for (int k = 0; k < m->nelements; k++) {
+    if (m->element_type[k]->dim != 1)
+      continue;
+    ancf_model_gather(m, k, q, e);
+    for (int s = 0; s <= ns; s++) {
+      double xi = (double)s / ns, r[3];
+      m->element_type[k]->position(ancf_model_element_data(m, k), e, &xi, r);
+      fprintf(f, "%.10g %.10g %.10g\n", r[0], r[1], r[2]);
+    }
+  }
+  fprintf(f, "</DataArray>\n</Points>\n<PointData Vectors=\"displacement\">\n"
+             "<DataArray type=\"Float64\" Name=\"displacement\" "
+             "NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (int k = 0; k < m->nelements; k++) {
+    if (m->element_type[k]->dim != 1)
+      continue;
+    ancf_model_gather(m, k, q, e);
+    ancf_model_gather(m, k, m->q_ref, e0);
+    for (int s = 0; s <= ns; s++) {
+      double xi = (double)s / ns, r[3], r0[3];
+      const void *d = ancf_model_element_data(m, k);
+      m->element_type[k]->position(d, e, &xi, r);
+      m->element_type[k]->position(d, e0, &xi, r0);
+      fprintf(f, "%.10g %.10g %.10g\n", r[0] - r0[0], r[1] - r0[1],
+              r[2] - r0[2]);
+    }
+  }
+  fprintf(f, "</DataArray>\n</PointData>\n<Cells>\n<DataArray type=\"Int64\" "
+             "Name=\"connectivity\" format=\"ascii\">\n");
+  long p = 0;
+  for (long c = 0; c < ncells; c++) {
+    for (int s = 0; s <= ns; s++)
+      fprintf(f, "%ld ", p++);
+    fprintf(f, "\n");
+  }
+  fprintf(f, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
+             "format=\"ascii\">\n");
+  for (long c = 1; c <= ncells; c++)
+    fprintf(f, "%ld\n", c * (ns + 1));
+  fprintf(f, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
+             "format=\"ascii\">\n");
+  for (long c = 0; c < ncells; c++)
+    fprintf(f, "4\n"); /* VTK_POLY_LINE */
+  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
+             "</VTKFile>\n");
+  free(e);
+  free(e0);
+  if (fclose(f) != 0)
+    return ancf_fail(err, ANCF_ERR_IO, "error writing %s", path);
+  fprintf(out->pvd, "<DataSet timestep=\"%.12g\" part=\"0\" file=\"%s\"/>\n", t,
+          name);
+  fflush(out->pvd);
+  out->vtk_files++;
+  return ANCF_OK;
+}
+
+int ancf_output_step(ancf_output *out, long step, double t, const double *q,
+                     int newton_iterations, ancf_error *err) {
+  const ancf_model *m = out->model;
+  fprintf(out->probes, "%ld,%.12g", step, t);
+  for (int p = 0; p < m->nprobes; p++) {
+    int off = m->node_offset[m->probes[p].node];
+    fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g", q[off],
+            q[off + 1], q[off + 2], q[off] - m->q_ref[off],
+            q[off + 1] - m->q_ref[off + 1], q[off + 2] - m->q_ref[off + 2]);
+  }
+  fprintf(out->probes, "\n");
+  fflush(out->probes);
+  memcpy(out->last_q, q, (size_t)m->ncoord * sizeof(double));
+  out->last_t = t;
+  out->steps_written++;
+  if (m->output.vtk && (step % m->output.vtk_every == 0 || t >= out->t_end))
+    ANCF_CALL(write_vtu(out, step, t, q, err));
+  if (out->progress) {
+    double el = ancf_wall_seconds() - out->start_wall;
+    double left = t > 0.0 ? el * (out->t_end - t) / t : 0.0;
+    fprintf(stderr, "\rstep %6ld  t = %-10.6g  newton %2d  elapsed %7.2f s  "
+                    "left ~%7.2f s ",
+            step, t, newton_iterations, el, left);
+    fflush(stderr);
+  }
+  return ANCF_OK;
+}
+
+/* JSON string with escapes. */
+static void json_string(FILE *f, const char *s) {
+  fputc('"', f);
+  for (; *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"' || c == '\\')
+      fprintf(f, "\\%c", c);
+    else if (c == '\n')
+      fputs("\\n", f);
+    else if (c < 0x20)
+      fprintf(f, "\\u%04x", c);
+    else
+      fputc(c, f);
+  }
+  fputc('"', f);
+}
+
+static void json_number(FILE *f, double v) {
+  if (isfinite(v))
+    fprintf(f, "%.12g", v);
+  else
+    fputs("null", f);
+}
+
+int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
+                      const char *message, ancf_error *err) {
+  const ancf_model *m = out->model;
+  if (out->progress)
+    fprintf(stderr, "\n");
+  if (out->probes)
+    fclose(out->probes);
+  out->probes = NULL;
+  if (out->pvd) {
+    fprintf(out->pvd, "</Collection>\n</VTKFile>\n");
+    fclose(out->pvd);
+    out->pvd = NULL;
+  }
+  char path[1200], tmp[1300];
+  snprintf(path, sizeof path, "%s/summary.json", out->directory);
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (!f) {
+    free(out->last_q);
+    out->last_q = NULL;
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", tmp,
+                     strerror(errno));
+  }
+  fprintf(f, "{\n  \"case\": ");
+  json_string(f, m->case_name);
+  fprintf(f, ",\n  \"case_file\": ");
+  json_string(f, m->case_path);
+  fprintf(f, ",\n  \"solver\": ");
+  json_string(f, m->solver->name);
+  fprintf(f, ",\n  \"status\": \"%s\",\n  \"message\": ",
+          status == ANCF_OK ? "ok" : "failed");
+  json_string(f, message ? message : "");
+  fprintf(f, ",\n  \"wall_seconds\": ");
+  json_number(f, st->wall_seconds);
+  fprintf(f, ",\n  \"dofs\": %d,\n  \"coordinates\": %d,\n  \"nodes\": %d,\n"
+             "  \"multipliers\": %ld,\n  \"mass_matrix\": %s,\n"
+             "  \"elements\": {",
+          m->ndof, m->ncoord, m->nnodes, st->multipliers,
+          st->mass_matrix ? "true" : "false");
+  const char *names[16];
+  int counts[16];
+  int nt = ancf_model_element_counts(m, names, counts, 16);
+  for (int i = 0; i < nt; i++) {
+    fprintf(f, "%s", i ? ", " : "");
+    json_string(f, names[i]);
+    fprintf(f, ": %d", counts[i]);
+  }
+  fprintf(f, "},\n  \"steps\": %ld,\n  \"failed_steps\": %ld,\n"
+             "  \"newton_iterations\": %ld,\n  \"jacobian_evaluations\": %ld,\n"
+             "  \"residual_evaluations\": %ld,\n  \"t_reached\": ",
+          st->steps, st->failed_steps, st->newton_iterations,
+          st->jacobian_evaluations, st->residual_evaluations);
+  json_number(f, st->t_reached);
+  fprintf(f, ",\n  \"step_size\": {\"min\": ");
+  json_number(f, st->steps ? st->min_step : NAN);
+  fprintf(f, ", \"max\": ");
+  json_number(f, st->steps ? st->max_step : NAN);
+  fprintf(f, ", \"rejected\": %ld},\n  \"probes\": {", st->failed_steps);
+  for (int p = 0; p < m->nprobes; p++) {
+    int off = m->node_offset[m->probes[p].node];
+    const double *q = out->last_q;
+    fprintf(f, "%s\n    ", p ? "," : "");
+    json_string(f, m->probes[p].name);
+    fprintf(f, ": {\"x\": ");
+    json_number(f, q[off]);
+    fprintf(f, ", \"y\": ");
+    json_number(f, q[off + 1]);
+    fprintf(f, ", \"z\": ");
+    json_number(f, q[off + 2]);
+    fprintf(f, ", \"ux\": ");
+    json_number(f, q[off] - m->q_ref[off]);
+    fprintf(f, ", \"uy\": ");
+    json_number(f, q[off + 1] - m->q_ref[off + 1]);
+    fprintf(f, ", \"uz\": ");
+    json_number(f, q[off + 2] - m->q_ref[off + 2]);
+    fprintf(f, "}");
+  }
+  fprintf(f, "%s},\n  \"t\": ", m->nprobes ? "\n  " : "");
+  json_number(f, out->last_t);
+  fprintf(f, "\n}\n");
+  free(out->last_q);
+  out->last_q = NULL;
+  if (fclose(f) != 0 || rename(tmp, path) != 0)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", path);
+  return ANCF_OK;
+}

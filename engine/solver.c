@@ -1,0 +1,19 @@
+/* solver.c - the solver registry: `solver.type` name -> solver. A new solver
+ * is one file in engine/ and one line here. */
+#include "solver.h"
+
+#include <string.h>
+
+extern const ancf_solver_type ancf_static_solver;
+
+static const ancf_solver_type *const ancf_solvers[] = {&ancf_static_solver,
+                                                        NULL};
+
+const ancf_solver_type *ancf_solver_find(const char *name) {
+  for (int i = 0; ancf_solvers[i]; i++)
+    if (strcmp(ancf_solvers[i]->name, name) == 0)
+      return ancf_solvers[i];
+  return NULL;
+}
+
+const char *ancf_solver_names(void) { return "static"; }

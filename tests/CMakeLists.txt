@@ -1,0 +1,61 @@
+# Tests: correctness only (no wall-clock thresholds). Labels:
+#   unit       element and engine unit tests
+#   reference  case results against published or closed-form tables
+#   input      malformed case files must give exit 2 and file:line:column
+#   slow       long reference runs (CI runs them too: ctest -L slow)
+
+add_executable(test_beam_element test_beam_element.c)
+target_link_libraries(test_beam_element PRIVATE ancf)
+add_test(NAME beam_element COMMAND test_beam_element)
+set_tests_properties(beam_element PROPERTIES LABELS unit)
+
+add_executable(test_assembly test_assembly.c)
+target_link_libraries(test_assembly PRIVATE ancf)
+add_test(NAME assembly_jacobian_semicircle
+         COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_beam.yaml)
+set_tests_properties(assembly_jacobian_semicircle PROPERTIES LABELS unit)
+
+# Reference comparisons (published tables and closed forms in tests/reference/)
+set(ANCF $<TARGET_FILE:ancf_cli>)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(REF ${PROJECT_SOURCE_DIR}/tests/reference)
+set(CASES ${PROJECT_SOURCE_DIR}/cases)
+
+function(ancf_reference_test name case_file reference)
+  add_test(NAME reference_${name}
+           COMMAND ${ANCF} compare ${case_file} ${reference} -o ${OUT}/${name} ${ARGN})
+  set_tests_properties(reference_${name} PROPERTIES LABELS reference)
+endfunction()
+
+ancf_reference_test(semicircle_beam_closed_form
+  ${CASES}/paper/semicircle_beam.yaml ${REF}/semicircle_beam_closed_form.csv)
+ancf_reference_test(semicircle_beam_extensible_40
+  ${CASES}/paper/semicircle_beam.yaml ${REF}/semicircle_beam_extensible.csv
+  --set bodies.0.elements=40)
+ancf_reference_test(cantilever_tip_load
+  ${CASES}/benchmarks/cantilever_tip_load.yaml ${REF}/cantilever_tip_load_closed_form.csv)
+
+# A perturbed element must fail its comparison (exit 3 = out of tolerance):
+# E scaled by 1.01 moves the cantilever's tip by 1%, ten times the tolerance.
+add_test(NAME reference_cantilever_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3
+                 ${ANCF} compare ${CASES}/benchmarks/cantilever_tip_load.yaml
+                 ${REF}/cantilever_tip_load_closed_form.csv -o ${OUT}/cantilever_perturbed
+                 --set materials.steel.E=1.01*E)
+set_tests_properties(reference_cantilever_perturbed_E_fails PROPERTIES LABELS reference)
+add_test(NAME reference_semicircle_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3
+                 ${ANCF} compare ${CASES}/paper/semicircle_beam.yaml
+                 ${REF}/semicircle_beam_extensible.csv -o ${OUT}/semicircle_perturbed
+                 --set bodies.0.elements=40 --set materials.steel.E=1.01*E)
+set_tests_properties(reference_semicircle_perturbed_E_fails PROPERTIES LABELS reference)
+
+add_test(NAME convergence_semicircle_beam
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/convergence_semicircle.sh ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/convergence)
+set_tests_properties(convergence_semicircle_beam PROPERTIES LABELS reference)
+
+add_test(NAME static_summary_pays_for_what_it_uses
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/check_static_summary.sh ${ANCF}
+                 ${CASES}/paper/semicircle_beam.yaml ${OUT}/summary_check)
+set_tests_properties(static_summary_pays_for_what_it_uses PROPERTIES LABELS unit)
