@@ -172,7 +172,7 @@ static int element_failure(const ancf_model *m, int k, double t,
 /* Adds -Q(q, t) into R (over free coordinates; skipped if R is NULL); with
  * vals != NULL also the load stiffness -dQ/dq into the CSC values. */
 static int add_external_loads(ancf_assembly *a, double t, double *R,
-                              double *vals) {
+                              double *vals, ancf_error *err) {
   const ancf_model *m = a->model;
   const double *q = a->q;
   for (int l = 0; l < m->nloads; l++) {
@@ -195,7 +195,10 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
       double M[3] = {s * ld->value[0], s * ld->value[1], s * ld->value[2]};
       double rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
       if (!(rr > 0.0))
-        return ANCF_ERR_SOLVE;
+        return ancf_fail(err, ANCF_ERR_SOLVE,
+                         "at t = %.6g: an end moment acts on node %d whose "
+                         "gradient vanished",
+                         t, ld->node);
       double Q[3] = {(M[1] * r[2] - M[2] * r[1]) / rr,
                      (M[2] * r[0] - M[0] * r[2]) / rr,
                      (M[0] * r[1] - M[1] * r[0]) / rr};
@@ -272,12 +275,7 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
       return element_failure(m, k, t, err);
     scatter_vector(m, k, a->f, R);
   }
-  if (add_external_loads(a, t, R, NULL) != ANCF_OK)
-    return ancf_fail(err, ANCF_ERR_SOLVE,
-                     "at t = %.6g: an end moment acts on a node whose "
-                     "gradient vanished",
-                     t);
-  return ANCF_OK;
+  return add_external_loads(a, t, R, NULL, err);
 }
 
 int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
@@ -302,12 +300,7 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
     if (R)
       scatter_vector(m, k, a->f, R);
   }
-  if (add_external_loads(a, t, R, values) != ANCF_OK)
-    return ancf_fail(err, ANCF_ERR_SOLVE,
-                     "at t = %.6g: an end moment acts on a node whose "
-                     "gradient vanished",
-                     t);
-  return ANCF_OK;
+  return add_external_loads(a, t, R, values, err);
 }
 
 int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,

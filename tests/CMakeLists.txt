@@ -59,3 +59,16 @@ add_test(NAME static_summary_pays_for_what_it_uses
          COMMAND ${PROJECT_SOURCE_DIR}/tests/check_static_summary.sh ${ANCF}
                  ${CASES}/paper/semicircle_beam.yaml ${OUT}/summary_check)
 set_tests_properties(static_summary_pays_for_what_it_uses PROPERTIES LABELS unit)
+
+ancf_reference_test(cantilever_self_weight
+  ${CASES}/benchmarks/cantilever_self_weight.yaml ${REF}/cantilever_self_weight_closed_form.csv)
+
+add_test(NAME outputs_complete_and_readable
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_outputs.py ${ANCF}
+                 ${CASES}/paper/semicircle_beam.yaml ${OUT}/outputs_check)
+set_tests_properties(outputs_complete_and_readable PROPERTIES LABELS unit)
+
+add_test(NAME static_solve_failure_keeps_results
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_solve_failure.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/solve_failure)
+set_tests_properties(static_solve_failure_keeps_results PROPERTIES LABELS unit)

@@ -3,7 +3,7 @@
 # those). Uses sudo when not run as root. Idempotent: does nothing when all
 # are present.
 set -eu
-packages="cmake make gcc pkg-config libsundials-dev libsuitesparse-dev libyaml-dev gnuplot-nox"
+packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev gnuplot-nox"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
