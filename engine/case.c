@@ -981,6 +981,8 @@ static int load_solver(loader *L, cnode *s) {
       snprintf(o->key, sizeof o->key, "%s", s->keys[i]);
       snprintf(o->value, sizeof o->value, "%s", v->scalar);
       snprintf(o->where, sizeof o->where, "%s", where(L, v));
+      snprintf(o->key_where, sizeof o->key_where, "%s",
+               where(L, s->keynodes[i]));
       ancf_error ignore;
       o->is_number = !v->quoted &&
                      cn_number(v, &L->params, &o->number, &ignore) == ANCF_OK;

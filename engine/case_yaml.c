@@ -25,7 +25,7 @@ const char *cn_where(const cnode *n, char *buf, int size) {
   if (!n)
     snprintf(buf, (size_t)size, "?");
   else if (n->line == 0)
-    snprintf(buf, (size_t)size, "%s", n->origin);
+    snprintf(buf, (size_t)size, "--set %s", n->origin);
   else
     snprintf(buf, (size_t)size, "%s:%d:%d", n->origin, n->line, n->col);
   return buf;
@@ -99,6 +99,7 @@ typedef struct cn_build {
   const char *origin;
   long count;
   ancf_error *err;
+  int stack[CN_MAX_DEPTH + 2]; /* node indices on the path from the root */
 } cn_build;
 
 static int cn_convert(cn_build *b, int index, int depth, cnode **out) {
@@ -107,15 +108,24 @@ static int cn_convert(cn_build *b, int index, int depth, cnode **out) {
   if (!y)
     return ancf_fail(b->err, ANCF_ERR_INPUT, "%s: empty case file", b->origin);
   int line = (int)y->start_mark.line + 1, col = (int)y->start_mark.column + 1;
+  for (int d = 0; d < depth; d++)
+    if (b->stack[d] == index)
+      return ancf_fail(b->err, ANCF_ERR_INPUT,
+                       "%s:%d:%d: recursive alias: this node contains itself",
+                       b->origin, line, col);
   if (depth > CN_MAX_DEPTH)
     return ancf_fail(b->err, ANCF_ERR_INPUT,
-                     "%s:%d:%d: nesting deeper than %d levels (a recursive "
-                     "alias?)",
-                     b->origin, line, col, CN_MAX_DEPTH);
-  if (++b->count > CN_MAX_NODES)
+                     "%s:%d:%d: nesting deeper than %d levels", b->origin, line,
+                     col, CN_MAX_DEPTH);
+  b->stack[depth] = index;
+  if (++b->count > CN_MAX_NODES) {
+    /* report the top-level value whose aliases expand without bound */
+    yaml_node_t *top = yaml_document_get_node(b->doc, b->stack[depth > 0]);
     return ancf_fail(b->err, ANCF_ERR_INPUT,
-                     "%s:%d:%d: more than %d YAML nodes (alias expansion?)",
-                     b->origin, line, col, CN_MAX_NODES);
+                     "%s:%d:%d: more than %d YAML nodes after alias expansion",
+                     b->origin, (int)top->start_mark.line + 1,
+                     (int)top->start_mark.column + 1, CN_MAX_NODES);
+  }
   if (y->type == YAML_SCALAR_NODE) {
     cnode *n = cn_new(CN_SCALAR, line, col, b->origin);
     if (!n)
@@ -197,19 +207,79 @@ static int cn_convert(cn_build *b, int index, int depth, cnode **out) {
                    b->origin, line, col);
 }
 
+#define CN_MAX_FILE_BYTES (64L << 20)
+
+/* libyaml's time grows with the square of the flow-collection depth
+ * ([[[[...), and the tree depth is only checked after loading: reject deep
+ * flow nesting first, with its position (quotes and comments skipped). */
+static int cn_check_flow_depth(const char *text, long n, const char *path,
+                               ancf_error *err) {
+  int depth = 0, line = 1, col = 0;
+  char quote = 0;
+  int comment = 0;
+  for (long i = 0; i < n; i++) {
+    char c = text[i];
+    col++;
+    if (c == '\n') {
+      line++;
+      col = 0;
+      comment = 0;
+      continue;
+    }
+    if (comment)
+      continue;
+    if (quote) {
+      if (c == quote)
+        quote = 0;
+      continue;
+    }
+    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t'))
+      comment = 1;
+    else if (c == '\'' || c == '"')
+      quote = c;
+    else if (c == '[' || c == '{') {
+      if (++depth > CN_MAX_DEPTH)
+        return ancf_fail(err, ANCF_ERR_INPUT,
+                         "%s:%d:%d: nesting deeper than %d levels", path, line,
+                         col, CN_MAX_DEPTH);
+    } else if ((c == ']' || c == '}') && depth > 0)
+      depth--;
+  }
+  return ANCF_OK;
+}
+
 int cn_load_file(const char *path, cnode **root, ancf_error *err) {
   *root = NULL;
   FILE *f = fopen(path, "rb");
   if (!f)
     return ancf_fail(err, ANCF_ERR_INPUT, "%s: cannot open the case file: %s",
                      path, strerror(errno));
+  char *text = malloc(CN_MAX_FILE_BYTES + 1);
+  if (!text) {
+    fclose(f);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory reading %s", path);
+  }
+  long n = (long)fread(text, 1, CN_MAX_FILE_BYTES + 1, f);
+  fclose(f);
+  if (n > CN_MAX_FILE_BYTES) {
+    free(text);
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: the case file is larger than %ld MiB", path,
+                     CN_MAX_FILE_BYTES >> 20);
+  }
+  int prc = cn_check_flow_depth(text, n, path, err);
+  if (prc != ANCF_OK) {
+    free(text);
+    return prc;
+  }
   yaml_parser_t parser;
   yaml_document_t doc;
   if (!yaml_parser_initialize(&parser)) {
-    fclose(f);
+    free(text);
     return ancf_fail(err, ANCF_ERR_MEMORY, "cannot initialise libyaml");
   }
-  yaml_parser_set_input_file(&parser, f);
+  yaml_parser_set_input_string(&parser, (const unsigned char *)text,
+                               (size_t)n);
   int rc = ANCF_OK;
   if (!yaml_parser_load(&parser, &doc)) {
     if (parser.context)
@@ -230,7 +300,11 @@ int cn_load_file(const char *path, cnode **root, ancf_error *err) {
       rc = ancf_fail(err, ANCF_ERR_INPUT, "%s:1:1: the case file is empty",
                      path);
     } else {
-      cn_build b = {&doc, path, 0, err};
+      cn_build b;
+      memset(&b, 0, sizeof b);
+      b.doc = &doc;
+      b.origin = path;
+      b.err = err;
       rc = cn_convert(&b, 1, 0, root);
       if (rc == ANCF_OK && (*root)->kind != CN_MAP) {
         rc = ancf_fail(err, ANCF_ERR_INPUT,
@@ -267,7 +341,7 @@ int cn_load_file(const char *path, cnode **root, ancf_error *err) {
     yaml_document_delete(&doc);
   }
   yaml_parser_delete(&parser);
-  fclose(f);
+  free(text);
   return rc;
 }
 
@@ -455,10 +529,12 @@ static double cn_primary(cn_lexer *L) {
       return cn_fail_expr(L, "missing ')'%s", "");
     L->s++;
   } else if (isdigit((unsigned char)*L->s) || *L->s == '.') {
+    if (L->s[0] == '0' && (L->s[1] == 'x' || L->s[1] == 'X'))
+      return cn_fail_expr(L, "hexadecimal numbers are not accepted%s", "");
     char *end;
     v = strtod(L->s, &end);
     if (end == L->s)
-      return cn_fail_expr(L, "cannot read a number at '%s'", L->s);
+      return cn_fail_expr(L, "cannot read a number at '%.40s'", L->s);
     L->s = end;
   } else if (isalpha((unsigned char)*L->s) || *L->s == '_') {
     char name[64];
@@ -519,7 +595,7 @@ static double cn_primary(cn_lexer *L) {
   } else if (*L->s == '\0') {
     return cn_fail_expr(L, "expression ends too early%s", "");
   } else {
-    return cn_fail_expr(L, "unexpected character at '%s'", L->s);
+    return cn_fail_expr(L, "unexpected character at '%.40s'", L->s);
   }
   L->depth--;
   return v;
@@ -527,22 +603,28 @@ static double cn_primary(cn_lexer *L) {
 
 static double cn_unary(cn_lexer *L) {
   cn_skip(L);
+  if (L->failed)
+    return 0.0;
+  if (++L->depth > 200)
+    return cn_fail_expr(L, "expression nested too deeply%s", "");
+  double v;
   if (*L->s == '-') {
     L->s++;
-    return -cn_unary(L);
-  }
-  if (*L->s == '+') {
+    v = -cn_unary(L);
+  } else if (*L->s == '+') {
     L->s++;
-    return cn_unary(L);
+    v = cn_unary(L);
+  } else {
+    v = cn_primary(L);
+    cn_skip(L);
+    if (*L->s == '^') { /* right-associative, binds tighter than unary minus */
+      L->s++;
+      double e = cn_unary(L);
+      v = pow(v, e);
+    }
   }
-  double base = cn_primary(L);
-  cn_skip(L);
-  if (*L->s == '^') { /* right-associative, binds tighter than unary minus */
-    L->s++;
-    double e = cn_unary(L);
-    return pow(base, e);
-  }
-  return base;
+  L->depth--;
+  return v;
 }
 
 static double cn_term(cn_lexer *L) {
@@ -583,7 +665,7 @@ int cn_eval(const char *text, const cn_params *p, double *out, char *why,
   double v = cn_expr(&L);
   cn_skip(&L);
   if (!L.failed && *L.s != '\0')
-    cn_fail_expr(&L, "unexpected text at '%s'", L.s);
+    cn_fail_expr(&L, "unexpected text at '%.40s'", L.s);
   if (!L.failed && !isfinite(v))
     cn_fail_expr(&L, "the value is not finite (NaN or Inf)%s", "");
   if (L.failed)
@@ -616,7 +698,8 @@ int cn_number(const cnode *n, const cn_params *p, double *out,
                      cn_where(n, w, sizeof w));
   char why[300];
   if (cn_eval(s, p, out, why, sizeof why) != ANCF_OK)
-    return ancf_fail(err, ANCF_ERR_INPUT, "%s: '%s' is not a number: %s",
-                     cn_where(n, w, sizeof w), s, why);
+    return ancf_fail(err, ANCF_ERR_INPUT, "%s: '%.80s%s' is not a number: %.300s",
+                     cn_where(n, w, sizeof w), s, strlen(s) > 80 ? "..." : "",
+                     why);
   return ANCF_OK;
 }

@@ -110,7 +110,7 @@ int ancf_options_check_unused(const ancf_options *o, const char *const *known,
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "%s: unknown key '%s' in %s for this solver (expected "
                      "one of: %s)",
-                     o->items[i].where, o->items[i].key, o->block, list);
+                     o->items[i].key_where, o->items[i].key, o->block, list);
   }
   return ANCF_OK;
 }

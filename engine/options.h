@@ -22,6 +22,7 @@ typedef struct ancf_option {
   double number;   /* value evaluated as a number (expressions allowed)      */
   int is_number;   /* 1 if value is a number                                 */
   char where[ANCF_OPTION_WHERE_SIZE]; /* "file:line:column" of the value      */
+  char key_where[ANCF_OPTION_WHERE_SIZE]; /* ... and of its key                  */
   int used;
 } ancf_option;
 

@@ -72,3 +72,10 @@ add_test(NAME static_solve_failure_keeps_results
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_solve_failure.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/solve_failure)
 set_tests_properties(static_solve_failure_keeps_results PROPERTIES LABELS unit)
+
+# Malformed case files: exit code 2, one line `file:line:column: what`, no
+# crash or hang (tests/bad_input/NN_*.yaml state the expected position).
+add_test(NAME bad_input_files
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/bad_input/run.sh ${ANCF}
+                 ${PROJECT_SOURCE_DIR}/tests/bad_input)
+set_tests_properties(bad_input_files PROPERTIES LABELS input)

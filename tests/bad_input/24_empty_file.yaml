@@ -1,0 +1,2 @@
+# expect-where: 1:1
+# expect: empty
