@@ -43,6 +43,21 @@ static void element_dofs(const ancf_model *m, int k, int *dofs) {
   }
 }
 
+static void scatter_vector(const ancf_model *m, int k, const double *f,
+                           double *R) {
+  int pos = 0;
+  for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
+       n++) {
+    int node = m->element_nodes[n];
+    for (int c = 0; c < m->node_ncoord[node]; c++) {
+      int d = m->dof_of_coord[m->node_offset[node] + c];
+      if (d >= 0)
+        R[d] += f[pos];
+      pos++;
+    }
+  }
+}
+
 int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
                          ancf_error *err) {
   *out = NULL;
@@ -136,6 +151,31 @@ int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
   }
   a->node_diag_start[m->nnodes] = pos;
   free(dofs);
+  a->gravity_force = calloc((size_t)m->nloads + 1, sizeof(double *));
+  if (!a->gravity_force) {
+    ancf_assembly_free(a);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  for (int l = 0; l < m->nloads; l++) {
+    const ancf_load *ld = &m->loads[l];
+    if (ld->kind != ANCF_LOAD_GRAVITY)
+      continue;
+    double *g = calloc((size_t)a->n + 1, sizeof *g);
+    if (!g) {
+      ancf_assembly_free(a);
+      return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    }
+    a->gravity_force[l] = g;
+    for (int k = 0; k < m->nelements; k++) {
+      if (ld->body >= 0 && (k < m->bodies[ld->body].first_element ||
+                            k >= m->bodies[ld->body].first_element +
+                                     m->bodies[ld->body].nelements))
+        continue;
+      m->element_type[k]->gravity(ancf_model_element_data(m, k), ld->value,
+                                  a->f);
+      scatter_vector(m, k, a->f, g);
+    }
+  }
   *out = a;
   return ANCF_OK;
 }
@@ -143,6 +183,9 @@ int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
 void ancf_assembly_free(ancf_assembly *a) {
   if (!a)
     return;
+  for (int l = 0; a->gravity_force && l < a->model->nloads; l++)
+    free(a->gravity_force[l]);
+  free(a->gravity_force);
   free(a->colptr);
   free(a->rowind);
   free(a->element_map);
@@ -219,47 +262,15 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
               vals[p] -= X[j * 3 + i] / rr - 2.0 * Q[i] * r[j] / rr;
           }
       }
-    } else { /* gravity */
+    } else { /* gravity: precomputed at factor 1 in ancf_assembly_create */
       if (!R)
         continue;
-      double g[3] = {s * ld->value[0], s * ld->value[1], s * ld->value[2]};
-      for (int k = 0; k < m->nelements; k++) {
-        if (ld->body >= 0 && (k < m->bodies[ld->body].first_element ||
-                              k >= m->bodies[ld->body].first_element +
-                                       m->bodies[ld->body].nelements))
-          continue;
-        const ancf_element_type *T = m->element_type[k];
-        T->gravity(ancf_model_element_data(m, k), g, a->f);
-        int pos = 0;
-        for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
-             n++) {
-          int node = m->element_nodes[n];
-          for (int c = 0; c < m->node_ncoord[node]; c++) {
-            int d = m->dof_of_coord[m->node_offset[node] + c];
-            if (d >= 0)
-              R[d] -= a->f[pos];
-            pos++;
-          }
-        }
-      }
+      const double *g = a->gravity_force[l];
+      for (int64_t d = 0; d < a->n; d++)
+        R[d] -= s * g[d];
     }
   }
   return ANCF_OK;
-}
-
-static void scatter_vector(const ancf_model *m, int k, const double *f,
-                           double *R) {
-  int pos = 0;
-  for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
-       n++) {
-    int node = m->element_nodes[n];
-    for (int c = 0; c < m->node_ncoord[node]; c++) {
-      int d = m->dof_of_coord[m->node_offset[node] + c];
-      if (d >= 0)
-        R[d] += f[pos];
-      pos++;
-    }
-  }
 }
 
 int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,

@@ -30,6 +30,9 @@ typedef struct ancf_assembly {
   int64_t *element_map_start; /* [nelements]                                  */
   int64_t *node_diag_map;     /* per node, ncoord*ncoord positions or -1 (loads) */
   int64_t *node_diag_start;   /* [nnodes]                                     */
+  /* generalized gravity force of each gravity load at factor 1, [n] each
+   * (NULL for other loads): constant, so integrated once here */
+  double **gravity_force;     /* [nloads]                                     */
   /* work space, sized for the largest element */
   double *q, *e, *f, *K;
   int mass_assembled;         /* for summary.json: 1 once a mass was built    */

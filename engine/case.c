@@ -700,6 +700,12 @@ static int load_boundary_conditions(loader *L, cnode *bcs, cnode *ns) {
       ANCF_CALL(rc);
     }
   }
+  m->coord_node = malloc((size_t)m->ncoord * sizeof(int));
+  if (!m->coord_node)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  for (int k = 0; k < m->nnodes; k++)
+    for (int c = 0; c < m->node_ncoord[k]; c++)
+      m->coord_node[m->node_offset[k] + c] = k;
   m->dof_of_coord = malloc((size_t)m->ncoord * sizeof(int));
   m->coord_of_dof = malloc((size_t)m->ncoord * sizeof(int));
   if (!m->dof_of_coord || !m->coord_of_dof)

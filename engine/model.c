@@ -76,6 +76,7 @@ void ancf_model_free(ancf_model *m) {
   free(m->node_offset);
   free(m->node_body);
   free(m->q_ref);
+  free(m->coord_node);
   free(m->dof_of_coord);
   free(m->coord_of_dof);
   free(m->element_type);

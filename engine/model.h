@@ -76,6 +76,7 @@ typedef struct ancf_model {
   int *node_body;        /* [nnodes]                                         */
   int ncoord;            /* total coordinates                                */
   double *q_ref;         /* [ncoord] reference configuration = fixed values  */
+  int *coord_node;       /* [ncoord] the node a coordinate belongs to        */
 
   /* DOF map */
   int *dof_of_coord;     /* [ncoord] free index or -1 (fixed, eliminated)    */

@@ -154,18 +154,15 @@ static double load_scale(const ancf_model *m, ancf_assembly *a, double L_ref) {
     } else if (ld->kind == ANCF_LOAD_END_MOMENT) {
       F = fmax(F, v / L_ref);
     } else {
-      double W = 0.0, g[3] = {s * ld->value[0], s * ld->value[1],
-                              s * ld->value[2]};
-      for (int k = 0; k < m->nelements; k++) {
-        if (ld->body >= 0 && m->node_body[m->element_nodes[
-                                 m->element_node_start[k]]] != ld->body)
-          continue;
-        const ancf_element_type *T = m->element_type[k];
-        T->gravity(ancf_model_element_data(m, k), g, a->f);
-        /* position entries: the first 3 coordinates of each node */
-        for (int i = 0; i < T->ndof; i++)
-          if (i % T->coords_per_node < 3)
-            W += fabs(a->f[i]);
+      /* weight: the precomputed generalized gravity force on free position
+       * coordinates (the first three of each node) */
+      double W = 0.0;
+      const double *g = a->gravity_force[l];
+      for (int d = 0; d < m->ndof; d++) {
+        int coord = m->coord_of_dof[d];
+        int node = m->coord_node[coord];
+        if (coord - m->node_offset[node] < 3)
+          W += s * fabs(g[d]);
       }
       F = fmax(F, W);
     }
@@ -260,18 +257,9 @@ static int static_run_model(const ancf_model *m, const void *config,
   {
     double *us = N_VGetArrayPointer(uscale), *fs = N_VGetArrayPointer(fscale);
     for (int d = 0; d < m->ndof; d++) {
-      int coord = m->coord_of_dof[d], node = 0;
+      int coord = m->coord_of_dof[d];
       /* component within its node: 0-2 position, >= 3 gradient */
-      int lo = 0, hi = m->nnodes - 1;
-      while (lo < hi) {
-        int mid = (lo + hi + 1) / 2;
-        if (m->node_offset[mid] <= coord)
-          lo = mid;
-        else
-          hi = mid - 1;
-      }
-      node = lo;
-      int comp = coord - m->node_offset[node];
+      int comp = coord - m->node_offset[m->coord_node[coord]];
       us[d] = comp < 3 ? 1.0 / L_ref : 1.0;
       fs[d] = comp < 3 ? 1.0 / F_ref : 1.0 / (F_ref * L_ref);
     }
