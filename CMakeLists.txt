@@ -32,6 +32,7 @@ add_library(ancf
   engine/compare.c
   elements/element_registry.c
   elements/beam.c
+  elements/shell.c
 )
 target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                        ${CMAKE_CURRENT_SOURCE_DIR})

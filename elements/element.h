@@ -71,5 +71,6 @@ typedef struct ancf_element_type {
 const ancf_element_type *ancf_element_type_find(const char *name);
 
 extern const ancf_element_type ancf_beam_element;
+extern const ancf_element_type ancf_shell_element;
 
 #endif

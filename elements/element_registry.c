@@ -5,7 +5,7 @@
 #include "element.h"
 
 static const ancf_element_type *const ancf_element_types[] = {
-    &ancf_beam_element, NULL};
+    &ancf_beam_element, &ancf_shell_element, NULL};
 
 const ancf_element_type *ancf_element_type_find(const char *name) {
   for (int i = 0; ancf_element_types[i]; i++)

@@ -299,6 +299,8 @@ static int add_mesh(loader *L, ancf_body *body, const ancf_mesh *mesh,
   body->nelements = mesh->nelements;
   body->type = type;
   body->length_scale = mesh->length_scale;
+  body->nx = mesh->nx;
+  body->ny = mesh->ny;
   for (int i = 0; i < mesh->nnodes; i++) {
     int node = m->nnodes + i;
     m->node_ncoord[node] = mesh->coords_per_node;
@@ -318,6 +320,139 @@ static int add_mesh(loader *L, ancf_body *body, const ancf_mesh *mesh,
   m->nnodes = nn;
   m->nelements = ne;
   m->ncoord = nc;
+  return ANCF_OK;
+}
+
+/* plane: xy | yz | zx -> the two in-plane axes (u, v) and the normal w */
+static int read_plane(loader *L, cnode *v, double u[3], double w2[3],
+                      double n[3]) {
+  double X[3] = {1, 0, 0}, Y[3] = {0, 1, 0}, Z[3] = {0, 0, 1};
+  const double *pu = X, *pv = Y, *pn = Z;
+  if (v) {
+    ANCF_CALL(expect_kind(L, v, CN_SCALAR, "plane"));
+    if (strcmp(v->scalar, "xy") == 0)
+      pu = X, pv = Y, pn = Z;
+    else if (strcmp(v->scalar, "yz") == 0)
+      pu = Y, pv = Z, pn = X;
+    else if (strcmp(v->scalar, "zx") == 0)
+      pu = Z, pv = X, pn = Y;
+    else
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: plane must be xy, yz or zx (angles measured from "
+                       "the first axis towards the second)",
+                       where(L, v));
+  }
+  memcpy(u, pu, 3 * sizeof *u);
+  memcpy(w2, pv, 3 * sizeof *w2);
+  memcpy(n, pn, 3 * sizeof *n);
+  return ANCF_OK;
+}
+
+/* shell_parallelogram and shell_cylinder bodies (the thin shell element). */
+static int load_shell_body(loader *L, cnode *b, const cnode *type,
+                           cnode *elements, ancf_body *body,
+                           ancf_element_params *p, ancf_mesh *mesh) {
+  cnode *v;
+  int nx = 0, ny = 0;
+  if (elements->kind != CN_SEQ || elements->n != 2)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: a shell's elements must be [nx, ny] (along its "
+                     "first and second edge directions)",
+                     where(L, elements));
+  ANCF_CALL(read_int(L, elements->items[0], "elements nx", 1, 100000, &nx));
+  ANCF_CALL(read_int(L, elements->items[1], "elements ny", 1, 100000, &ny));
+  if ((double)nx * ny > ANCF_MAX_ELEMENTS_PER_BODY)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: %d x %d elements exceed %d per body",
+                     where(L, elements), nx, ny, ANCF_MAX_ELEMENTS_PER_BODY);
+  ANCF_CALL(need(L, b, "thickness", "a shell body", &v));
+  ANCF_CALL(read_positive(L, v, "thickness", &p->thickness));
+  int rc;
+  if (strcmp(type->scalar, "shell_parallelogram") == 0) {
+    double o[3] = {0, 0, 0}, len[2], theta = 90.0, u[3], w[3], nrm[3];
+    if ((v = cn_get(b, "origin")))
+      ANCF_CALL(read_vec3(L, v, "origin", o));
+    ANCF_CALL(need(L, b, "lengths", "a shell_parallelogram body", &v));
+    if (v->kind != CN_SEQ || v->n != 2)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: lengths must be [first edge, second edge]",
+                       where(L, v));
+    ANCF_CALL(read_positive(L, v->items[0], "first edge length", &len[0]));
+    ANCF_CALL(read_positive(L, v->items[1], "second edge length", &len[1]));
+    if ((v = cn_get(b, "angle_deg"))) {
+      ANCF_CALL(read_number(L, v, &theta));
+      if (!(theta > 0.0 && theta < 180.0))
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: angle_deg (between the two edges) must be in "
+                         "(0, 180), got %g",
+                         where(L, v), theta);
+    }
+    ANCF_CALL(read_plane(L, cn_get(b, "plane"), u, w, nrm));
+    ANCF_CALL(cn_check_unused(b, "a shell_parallelogram body",
+                              "name, type, material, thickness, elements, "
+                              "origin, lengths, angle_deg, plane, gauss_points",
+                              L->err));
+    rc = ancf_mesh_shell_parallelogram(o, u, w, len[0], len[1],
+                                       theta * M_PI / 180.0, nx, ny, mesh);
+  } else if (strcmp(type->scalar, "shell_cylinder") == 0) {
+    double c[3], R, ang[2], len, skew = 0.0;
+    double X[3] = {1, 0, 0}, Y[3] = {0, 1, 0}, Z[3] = {0, 0, 1};
+    const double *pu = X, *pv = Y, *pw = Z;
+    ANCF_CALL(need(L, b, "center", "a shell_cylinder body", &v));
+    ANCF_CALL(read_vec3(L, v, "center", c));
+    ANCF_CALL(need(L, b, "radius", "a shell_cylinder body", &v));
+    ANCF_CALL(read_positive(L, v, "radius", &R));
+    ANCF_CALL(need(L, b, "length", "a shell_cylinder body", &v));
+    ANCF_CALL(read_positive(L, v, "length", &len));
+    ANCF_CALL(need(L, b, "angles_deg", "a shell_cylinder body", &v));
+    if (v->kind != CN_SEQ || v->n != 2)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: angles_deg must be [start, end] in degrees",
+                       where(L, v));
+    ANCF_CALL(read_number(L, v->items[0], &ang[0]));
+    ANCF_CALL(read_number(L, v->items[1], &ang[1]));
+    double span = fabs(ang[1] - ang[0]);
+    if (!(span > 0.0) || span > 360.0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: the arc must span more than 0 and at most 360 "
+                       "degrees, got %g",
+                       where(L, v), span);
+    if ((v = cn_get(b, "axis"))) {
+      ANCF_CALL(expect_kind(L, v, CN_SCALAR, "axis"));
+      if (strcmp(v->scalar, "z") == 0)
+        pu = X, pv = Y, pw = Z;
+      else if (strcmp(v->scalar, "x") == 0)
+        pu = Y, pv = Z, pw = X;
+      else if (strcmp(v->scalar, "y") == 0)
+        pu = Z, pv = X, pw = Y;
+      else
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: axis must be x, y or z", where(L, v));
+    }
+    if ((v = cn_get(b, "skew_deg"))) {
+      ANCF_CALL(read_number(L, v, &skew));
+      if (!(fabs(skew) < 80.0))
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: skew_deg must be in (-80, 80), got %g",
+                         where(L, v), skew);
+    }
+    ANCF_CALL(cn_check_unused(b, "a shell_cylinder body",
+                              "name, type, material, thickness, elements, "
+                              "center, axis, radius, angles_deg, length, "
+                              "skew_deg, gauss_points",
+                              L->err));
+    rc = ancf_mesh_shell_cylinder(c, pu, pv, pw, R, ang[0] * M_PI / 180.0,
+                                  ang[1] * M_PI / 180.0, len,
+                                  skew * M_PI / 180.0, nx, ny, mesh);
+  } else {
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: unknown body type '%s' (known: beam_line, beam_arc, "
+                     "shell_parallelogram, shell_cylinder)",
+                     where(L, type), type->scalar);
+  }
+  if (rc != ANCF_OK)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory meshing '%s'",
+                     body->name);
   return ANCF_OK;
 }
 
@@ -349,11 +484,20 @@ static int load_body(loader *L, cnode *b) {
   ANCF_CALL(expect_kind(L, type, CN_SCALAR, "body type"));
   int n = 0;
   ANCF_CALL(need(L, b, "elements", "a body", &v));
-  ANCF_CALL(read_int(L, v, "elements", 1, ANCF_MAX_ELEMENTS_PER_BODY, &n));
+  cnode *elements = v;
   ancf_mesh mesh;
   int rc;
-  if (strcmp(type->scalar, "beam_line") == 0 ||
+  const ancf_element_type *etype = &ancf_beam_element;
+  if (strncmp(type->scalar, "shell_", 6) == 0) {
+    etype = ancf_element_type_find("shell");
+    if (!etype)
+      return ancf_fail(L->err, ANCF_ERR_INTERNAL, "no shell element compiled in");
+    ANCF_CALL(load_shell_body(L, b, type, elements, body, &info->params, &mesh));
+    rc = ANCF_OK;
+  } else if (strcmp(type->scalar, "beam_line") == 0 ||
       strcmp(type->scalar, "beam_arc") == 0) {
+    ANCF_CALL(read_int(L, elements, "elements", 1, ANCF_MAX_ELEMENTS_PER_BODY,
+                       &n));
     ANCF_CALL(need(L, b, "section", "a beam body", &v));
     ANCF_CALL(load_section(L, v, &info->params));
     if (strcmp(type->scalar, "beam_line") == 0) {
@@ -421,13 +565,14 @@ static int load_body(loader *L, cnode *b) {
     }
   } else {
     return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: unknown body type '%s' (known: beam_line, beam_arc)",
+                     "%s: unknown body type '%s' (known: beam_line, beam_arc, "
+                     "shell_parallelogram, shell_cylinder)",
                      where(L, type), type->scalar);
   }
   if (rc != ANCF_OK)
     return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory meshing '%s'",
                      body->name);
-  rc = add_mesh(L, body, &mesh, &ancf_beam_element);
+  rc = add_mesh(L, body, &mesh, etype);
   ancf_mesh_free(&mesh);
   if (rc == ANCF_OK)
     m->nbodies++;
@@ -522,18 +667,62 @@ static int select_nodes(loader *L, cnode *sel, cnode *node_sets, int depth,
   if ((v = cn_get(sel, "tol")))
     ANCF_CALL(read_positive(L, v, "tol", &tol));
   cnode *point = cn_get(sel, "point"), *wh = cn_get(sel, "where"),
-        *nd = cn_get(sel, "node");
-  int forms = (point != NULL) + (wh != NULL) + (nd != NULL);
+        *nd = cn_get(sel, "node"), *edge = cn_get(sel, "edge"),
+        *corner = cn_get(sel, "corner");
+  int forms = (point != NULL) + (wh != NULL) + (nd != NULL) + (edge != NULL) +
+              (corner != NULL);
   if (forms != 1)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: a node selector needs exactly one of point:, "
-                     "where:, node:",
+                     "where:, node:, edge:, corner:",
                      where(L, sel));
   ANCF_CALL(cn_check_unused(sel, "a node selector",
-                            "point, where, node, body, tol", L->err));
+                            "point, where, node, edge, corner, body, tol",
+                            L->err));
   out->nodes = malloc((size_t)m->nnodes * sizeof(int));
   if (!out->nodes)
     return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  if (edge || corner) {
+    cnode *which = edge ? edge : corner;
+    if (body < 0 || m->bodies[body].ny == 0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: %s: needs body: naming a shell body", where(L, sel),
+                       edge ? "edge" : "corner");
+    ANCF_CALL(expect_kind(L, which, CN_SCALAR, edge ? "edge" : "corner"));
+    const ancf_body *bd = &m->bodies[body];
+    int nx = bd->nx, ny = bd->ny;
+    if (edge) {
+      const char *e = which->scalar;
+      int fix_i = -1, fix_j = -1;
+      if (strcmp(e, "i0") == 0)
+        fix_i = 0;
+      else if (strcmp(e, "i1") == 0)
+        fix_i = nx;
+      else if (strcmp(e, "j0") == 0)
+        fix_j = 0;
+      else if (strcmp(e, "j1") == 0)
+        fix_j = ny;
+      else
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: edge must be i0, i1, j0 or j1 (the grid's first "
+                         "or last column or row of nodes)",
+                         where(L, which));
+      for (int j = 0; j <= ny; j++)
+        for (int i = 0; i <= nx; i++)
+          if (i == fix_i || j == fix_j)
+            out->nodes[out->n++] = bd->first_node + j * (nx + 1) + i;
+    } else {
+      const char *c = which->scalar;
+      if (strlen(c) != 4 || c[0] != 'i' || c[2] != 'j' ||
+          (c[1] != '0' && c[1] != '1') || (c[3] != '0' && c[3] != '1'))
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: corner must be i0j0, i1j0, i1j1 or i0j1",
+                         where(L, which));
+      int i = c[1] == '1' ? nx : 0, j = c[3] == '1' ? ny : 0;
+      out->nodes[out->n++] = bd->first_node + j * (nx + 1) + i;
+    }
+    return ANCF_OK;
+  }
   if (nd) {
     if (body < 0)
       return ancf_fail(L->err, ANCF_ERR_INPUT,

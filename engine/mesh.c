@@ -50,6 +50,7 @@ int ancf_mesh_beam_line(const double a[3], const double b[3], int n,
   }
   ancf_mesh_chain(mesh);
   mesh->length_scale = L / n;
+  mesh->nx = n;
   return ANCF_OK;
 }
 
@@ -68,6 +69,67 @@ int ancf_mesh_beam_arc(const double c[3], double R, const double u[3],
   }
   ancf_mesh_chain(mesh);
   mesh->length_scale = R * fabs(phi1 - phi0) / n;
+  mesh->nx = n;
+  return ANCF_OK;
+}
+
+static void ancf_mesh_grid(ancf_mesh *mesh, int nx, int ny) {
+  mesh->nx = nx;
+  mesh->ny = ny;
+  for (int j = 0; j < ny; j++)
+    for (int i = 0; i < nx; i++) {
+      int *c = mesh->connectivity + 4 * (j * nx + i);
+      c[0] = j * (nx + 1) + i;
+      c[1] = j * (nx + 1) + i + 1;
+      c[2] = (j + 1) * (nx + 1) + i + 1;
+      c[3] = (j + 1) * (nx + 1) + i;
+    }
+}
+
+int ancf_mesh_shell_parallelogram(const double o[3], const double u[3],
+                                  const double v[3], double Lx, double Ly,
+                                  double theta, int nx, int ny,
+                                  ancf_mesh *mesh) {
+  ANCF_CALL(ancf_mesh_alloc(mesh, (nx + 1) * (ny + 1), nx * ny, 9, 4));
+  double d2[3];
+  for (int k = 0; k < 3; k++)
+    d2[k] = cos(theta) * u[k] + sin(theta) * v[k];
+  for (int j = 0; j <= ny; j++)
+    for (int i = 0; i <= nx; i++) {
+      double *q = mesh->q + 9 * (j * (nx + 1) + i);
+      for (int k = 0; k < 3; k++) {
+        q[k] = o[k] + i * (Lx / nx) * u[k] + j * (Ly / ny) * d2[k];
+        q[3 + k] = u[k];
+        q[6 + k] = d2[k];
+      }
+    }
+  ancf_mesh_grid(mesh, nx, ny);
+  mesh->length_scale = fmin(Lx / nx, Ly / ny);
+  return ANCF_OK;
+}
+
+int ancf_mesh_shell_cylinder(const double c[3], const double u[3],
+                             const double v[3], const double w[3], double R,
+                             double phi0, double phi1, double L, double skew,
+                             int nx, int ny, ancf_mesh *mesh) {
+  ANCF_CALL(ancf_mesh_alloc(mesh, (nx + 1) * (ny + 1), nx * ny, 9, 4));
+  double sgn = phi1 > phi0 ? 1.0 : -1.0;
+  for (int j = 0; j <= ny; j++)
+    for (int i = 0; i <= nx; i++) {
+      double s = j * L / ny;
+      double phi = phi0 + i * (phi1 - phi0) / nx + s * tan(skew) / R;
+      double cp = cos(phi), sp = sin(phi);
+      double *q = mesh->q + 9 * (j * (nx + 1) + i);
+      for (int k = 0; k < 3; k++) {
+        double t = -sp * u[k] + cp * v[k];
+        q[k] = c[k] + R * (cp * u[k] + sp * v[k]) + s * w[k];
+        q[3 + k] = sgn * t;
+        q[6 + k] = cos(skew) * w[k] + sin(skew) * t;
+      }
+    }
+  ancf_mesh_grid(mesh, nx, ny);
+  mesh->length_scale =
+      fmin(R * fabs(phi1 - phi0) / nx, L / (ny * cos(skew)));
   return ANCF_OK;
 }
 

@@ -11,6 +11,8 @@ typedef struct ancf_mesh {
   double *q;             /* [nnodes * coords_per_node]                       */
   int *connectivity;     /* [nelements * nodes_per_element]                  */
   double length_scale;   /* element size                                    */
+  int nx, ny;            /* shells: grid of nx x ny elements, node (i, j) is
+                            j (nx + 1) + i; beams: nx = elements, ny = 0     */
 } ancf_mesh;
 
 /* Straight beam from a to b, n elements; r_x = unit tangent. */
@@ -22,6 +24,22 @@ int ancf_mesh_beam_line(const double a[3], const double b[3], int n,
 int ancf_mesh_beam_arc(const double c[3], double R, const double u[3],
                        const double v[3], double phi0, double phi1, int n,
                        ancf_mesh *mesh);
+/* Flat parallelogram: node (i, j) at o + i (Lx/nx) d1 + j (Ly/ny) d2 with
+ * d1 = u, d2 = cos(theta) u + sin(theta) v; r_x = d1, r_y = d2 (unit).
+ * Element (i, j) has nodes (i,j), (i+1,j), (i+1,j+1), (i,j+1). */
+int ancf_mesh_shell_parallelogram(const double o[3], const double u[3],
+                                  const double v[3], double Lx, double Ly,
+                                  double theta, int nx, int ny,
+                                  ancf_mesh *mesh);
+/* Cylindrical patch around the axis through c along w, with (u, v, w) right
+ * handed: node (i, j) at c + R (cos phi u + sin phi v) + s w, phi = phi0 +
+ * i (phi1 - phi0)/nx + s tan(skew)/R, s = j L/ny. r_x = unit tangent of the
+ * circle (direction of increasing i), r_y = unit tangent of the generatrix
+ * (a helix when skew != 0) = cos(skew) w + sin(skew) t_phi. */
+int ancf_mesh_shell_cylinder(const double c[3], const double u[3],
+                             const double v[3], const double w[3], double R,
+                             double phi0, double phi1, double L, double skew,
+                             int nx, int ny, ancf_mesh *mesh);
 void ancf_mesh_free(ancf_mesh *mesh);
 
 #endif

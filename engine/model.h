@@ -51,6 +51,8 @@ typedef struct ancf_body {
   int first_element, nelements;
   int first_node, nnodes;
   double length_scale;   /* typical element size, for scaling and tolerances */
+  int nx, ny;            /* shells: nx x ny grid, node (i,j) = j (nx+1) + i;
+                            beams: nx = elements, ny = 0                    */
 } ancf_body;
 
 typedef struct ancf_probe {

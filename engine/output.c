@@ -75,8 +75,32 @@ int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
   return ANCF_OK;
 }
 
-/* Beams as poly-lines of vtk_samples segments per element; point data: the
- * displacement from the reference configuration. */
+/* Sample points of element k: beams (dim 1) ns + 1 along the poly-line,
+ * shells (dim 2) (ns2 + 1)^2 on a grid, ns2 = max(1, ns / 2). */
+static int vtk_grid(const ancf_model *m, int k) {
+  int ns = m->output.vtk_samples;
+  return m->element_type[k]->dim == 1 ? ns : (ns / 2 > 1 ? ns / 2 : 1);
+}
+
+static void vtk_sample(const ancf_model *m, int k, int s, double xi[2]) {
+  int g = vtk_grid(m, k);
+  if (m->element_type[k]->dim == 1) {
+    xi[0] = (double)s / g;
+    xi[1] = 0.0;
+  } else {
+    xi[0] = (double)(s % (g + 1)) / g;
+    xi[1] = (double)(s / (g + 1)) / g;
+  }
+}
+
+static int vtk_npoints(const ancf_model *m, int k) {
+  int g = vtk_grid(m, k);
+  return m->element_type[k]->dim == 1 ? g + 1 : (g + 1) * (g + 1);
+}
+
+/* Beams as poly-lines (VTK_POLY_LINE), shells as quads (VTK_QUAD)
+ * subdivided to show curvature; point data: the displacement from the
+ * reference configuration. */
 static int write_vtu(ancf_output *out, long step, double t, const double *q,
                      ancf_error *err) {
   const ancf_model *m = out->model;
@@ -87,13 +111,12 @@ static int write_vtu(ancf_output *out, long step, double t, const double *q,
   if (!f)
     return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
                      strerror(errno));
-  int ns = m->output.vtk_samples;
   long npts = 0, ncells = 0;
-  for (int k = 0; k < m->nelements; k++)
-    if (m->element_type[k]->dim == 1) {
-      npts += ns + 1;
-      ncells++;
-    }
+  for (int k = 0; k < m->nelements; k++) {
+    int g = vtk_grid(m, k);
+    npts += vtk_npoints(m, k);
+    ncells += m->element_type[k]->dim == 1 ? 1 : (long)g * g;
+  }
   fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
              "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
              "<Piece NumberOfPoints=\"%ld\" NumberOfCells=\"%ld\">\n",
@@ -106,51 +129,76 @@ static int write_vtu(ancf_output *out, long step, double t, const double *q,
     fclose(f);
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   }
-  fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-             "format=\"ascii\">\n");
-  for (int k = 0; k < m->nelements; k++) {
-    if (m->element_type[k]->dim != 1)
-      continue;
-    ancf_model_gather(m, k, q, e);
-    for (int s = 0; s <= ns; s++) {
-      double xi = (double)s / ns, r[3];
-      m->element_type[k]->position(ancf_model_element_data(m, k), e, &xi, r);
-      fprintf(f, "%.10g %.10g %.10g\n", r[0], r[1], r[2]);
-    }
-  }
-  fprintf(f, "</DataArray>\n</Points>\n<PointData Vectors=\"displacement\">\n"
-             "<DataArray type=\"Float64\" Name=\"displacement\" "
-             "NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for (int k = 0; k < m->nelements; k++) {
-    if (m->element_type[k]->dim != 1)
-      continue;
-    ancf_model_gather(m, k, q, e);
-    ancf_model_gather(m, k, m->q_ref, e0);
-    for (int s = 0; s <= ns; s++) {
-      double xi = (double)s / ns, r[3], r0[3];
+  for (int pass = 0; pass < 2; pass++) {
+    if (pass == 0)
+      fprintf(f, "<Points>\n<DataArray type=\"Float64\" "
+                 "NumberOfComponents=\"3\" format=\"ascii\">\n");
+    else
+      fprintf(f, "</DataArray>\n</Points>\n<PointData "
+                 "Vectors=\"displacement\">\n<DataArray type=\"Float64\" "
+                 "Name=\"displacement\" NumberOfComponents=\"3\" "
+                 "format=\"ascii\">\n");
+    for (int k = 0; k < m->nelements; k++) {
       const void *d = ancf_model_element_data(m, k);
-      m->element_type[k]->position(d, e, &xi, r);
-      m->element_type[k]->position(d, e0, &xi, r0);
-      fprintf(f, "%.10g %.10g %.10g\n", r[0] - r0[0], r[1] - r0[1],
-              r[2] - r0[2]);
+      ancf_model_gather(m, k, q, e);
+      ancf_model_gather(m, k, m->q_ref, e0);
+      for (int s = 0; s < vtk_npoints(m, k); s++) {
+        double xi[2], r[3], r0[3];
+        vtk_sample(m, k, s, xi);
+        m->element_type[k]->position(d, e, xi, r);
+        if (pass == 0) {
+          fprintf(f, "%.10g %.10g %.10g\n", r[0], r[1], r[2]);
+        } else {
+          m->element_type[k]->position(d, e0, xi, r0);
+          fprintf(f, "%.10g %.10g %.10g\n", r[0] - r0[0], r[1] - r0[1],
+                  r[2] - r0[2]);
+        }
+      }
     }
   }
   fprintf(f, "</DataArray>\n</PointData>\n<Cells>\n<DataArray type=\"Int64\" "
              "Name=\"connectivity\" format=\"ascii\">\n");
-  long p = 0;
-  for (long c = 0; c < ncells; c++) {
-    for (int s = 0; s <= ns; s++)
-      fprintf(f, "%ld ", p++);
-    fprintf(f, "\n");
+  long base = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    int g = vtk_grid(m, k);
+    if (m->element_type[k]->dim == 1) {
+      for (int s = 0; s <= g; s++)
+        fprintf(f, "%ld ", base + s);
+      fprintf(f, "\n");
+    } else {
+      for (int j = 0; j < g; j++)
+        for (int i = 0; i < g; i++) {
+          long p0 = base + j * (g + 1) + i;
+          fprintf(f, "%ld %ld %ld %ld\n", p0, p0 + 1, p0 + g + 2, p0 + g + 1);
+        }
+    }
+    base += vtk_npoints(m, k);
   }
   fprintf(f, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
              "format=\"ascii\">\n");
-  for (long c = 1; c <= ncells; c++)
-    fprintf(f, "%ld\n", c * (ns + 1));
+  long off = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    int g = vtk_grid(m, k);
+    if (m->element_type[k]->dim == 1) {
+      off += g + 1;
+      fprintf(f, "%ld\n", off);
+    } else {
+      for (int c = 0; c < g * g; c++) {
+        off += 4;
+        fprintf(f, "%ld\n", off);
+      }
+    }
+  }
   fprintf(f, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
              "format=\"ascii\">\n");
-  for (long c = 0; c < ncells; c++)
-    fprintf(f, "4\n"); /* VTK_POLY_LINE */
+  for (int k = 0; k < m->nelements; k++) {
+    int g = vtk_grid(m, k);
+    if (m->element_type[k]->dim == 1)
+      fprintf(f, "4\n"); /* VTK_POLY_LINE */
+    else
+      for (int c = 0; c < g * g; c++)
+        fprintf(f, "9\n"); /* VTK_QUAD */
+  }
   fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
              "</VTKFile>\n");
   free(e);

@@ -79,3 +79,8 @@ add_test(NAME bad_input_files
          COMMAND ${PROJECT_SOURCE_DIR}/tests/bad_input/run.sh ${ANCF}
                  ${PROJECT_SOURCE_DIR}/tests/bad_input)
 set_tests_properties(bad_input_files PROPERTIES LABELS input)
+
+add_executable(test_shell_element test_shell_element.c)
+target_link_libraries(test_shell_element PRIVATE ancf)
+add_test(NAME shell_element COMMAND test_shell_element)
+set_tests_properties(shell_element PROPERTIES LABELS unit)

@@ -1,0 +1,771 @@
+/* shell.c - the thin shell element of gradient-deficient ANCF (flat plate,
+ * parallelogram or cylindrical patch).
+ *
+ * What it computes
+ *   Strain energy, elastic force f = dU/de, its Jacobian K = df/de, the
+ *   consistent mass matrix and the gravity force of the four-node, 36-dof
+ *   shell of Liu, Tian, Hu, "New spatial curved beam and cylindrical shell
+ *   elements of gradient-deficient ANCF", Nonlinear Dyn 70 (2012) 1903-1918,
+ *   Sect. 3 and 4.2, as corrected in shared/SEED-ERRATA.md (shell part):
+ *     node k: [r_k, r_x,k, r_y,k], gradients per unit reference arc length
+ *     along edge 1-2 (x) and edge 1-4 (y); nodes 1..4 at (xi, eta) = (0,0),
+ *     (1,0), (1,1), (0,1), counter-clockwise                        Eq. (23)
+ *     r = sum_k [N_k0 r_k + a N_k1 r_x,k + b N_k2 r_y,k]     Eq. (24) with the
+ *       12-term incomplete bicubic of Dmitrochenko and Pogorelov (below)
+ *     g_a = r_,a, n0 = unit(g1 x g2), e1 = g1/|g1|, e2 = n0 x e1     Eq. (25)
+ *     T = [[g1.e1, g1.e2], [g2.e1, g2.e2]]^-T at every point (reference);
+ *       a flat parallelogram gives Eq. (29), [[1/a, -cot/a], [0, csc/b]]
+ *     membrane eps = 1/2 T^T (G - G0) T, G_ab = g_a.g_b              Eq. (33)
+ *     kappa_ab = r_,ab . n, n = unit(r_xi x r_eta); kappa0_ab = r0_,ab . n0
+ *       (errata Eq. (43)); bending strain -z T^T (kappa - kappa0) T
+ *                                                       Eqs. (42)-(46), (56)
+ *     U = 1/2 Int [t eps^T D eps + t^3/12 k^T D k] dA0,           Eqs. (34), (44)
+ *       Voigt [11, 22, 2*12] in the cartesian frame (e1, e2), plane stress
+ *       D = E/(1-nu^2) [[1,nu,0],[nu,1,0],[0,0,(1-nu)/2]],
+ *       dA0 = |g1 x g2| dxi deta (errata), Gauss-Legendre in xi and eta.
+ *
+ * Shape functions (derived by inverting the 12x12 interpolation system of
+ * value, d/dxi and d/deta at the four corners; checked by the test):
+ *   N10 = (1-x)(1-y)(1 + x + y - 2x^2 - 2y^2)   N11 = x(1-x)^2(1-y)
+ *   N12 = y(1-x)(1-y)^2                          N20 = x(1-y)(3x - 2x^2 + y - 2y^2)
+ *   N21 = x^2(x-1)(1-y)                          N22 = x y (1-y)^2
+ *   N30 = x y (3x + 3y - 2x^2 - 2y^2 - 1)        N31 = x^2 y (x-1)
+ *   N32 = x y^2 (y-1)                            N40 = y(1-x)(x - 2x^2 + 3y - 2y^2)
+ *   N41 = x y (1-x)^2                            N42 = y^2(1-x)(y-1)
+ *   (x = xi, y = eta); S_c = N_c, a N_c or b N_c for c = 3(k-1) + (0,1,2).
+ *
+ * How the force and Jacobian are formed (equivalent to Eqs. (57)-(62), but
+ * with 3-vectors instead of 36x36 products)
+ *   At a point, with Sxi_c, Seta_c, Sab_c the shape-function derivatives,
+ *   t = g1 x g2, n = t/|t|, P = I - n n^T, Voigt membrane Ev = [E11, E22,
+ *   2 E12] with E = (G - G0)/2 and Dm = t w |t0| P_T^T D P_T (P_T: the 3x3
+ *   Voigt form of T^T (.) T), membrane stress Nv = Dm Ev; bending Kv =
+ *   [k11-k011, k22-k022, 2(k12-k012)], Db = t^2/12 Dm, Mv = Db Kv:
+ *     d kappa(h)/de_c = H_c n + Sxi_c (g2 x q) + Seta_c (q x g1),
+ *       kappa(h) = h.n, h = sum H_c e_c, q = P h / |t|
+ *   The force is sum Nv_i dEv_i + sum Mv_i dKv_i; the bending part is one
+ *   evaluation with h = Mv1 r11 + Mv2 r22 + 2 Mv3 r12 (kappa is linear in h).
+ *   The Jacobian per point is
+ *     K = U C U^T + iso (x) I3 + [z_cd]x (skew 3x3 blocks)
+ *   with U = [B1 B2 B3 V1 V2 V3 b p1 p2] (36 x 9): B_i = dEv_i/de,
+ *   V_i = dKv_i/de, b_c = Seta_c (n x g1) + Sxi_c (g2 x n) (= A_c^T n with
+ *   dt = A_c de_c), p_k,c = Seta_c (t_k x g1) + Sxi_c (g2 x t_k) for an
+ *   orthonormal tangent pair t_1, t_2; C = blockdiag(Dm, Db) plus
+ *   C(V_i, b) = -Mv_i/|t| and C(p_k, p_k) = -(h.n)/|t|^2 (second derivative
+ *   of kappa: -(v b^T + b v^T)/|t| - kappa/|t|^2 A^T P A, A^T P A = sum p p^T);
+ *   iso_cd = Nv1 Sxi_c Sxi_d + Nv2 Seta_c Seta_d + Nv3 (Sxi_c Seta_d +
+ *   Seta_c Sxi_d) (the geometric membrane term) and
+ *   z_cd = [H_c y_d - H_d y_c]/|t| - (Sxi_c Seta_d - Seta_c Sxi_d) q,
+ *   y_d = Seta_d g1 - Sxi_d g2 (the terms dh.dn and q.d2t of d2 kappa).
+ *   The rows U_r and W_r = C U of all points are stacked and K = sum_r
+ *   U_r W_r^T is formed once, in 4x4 register tiles of its upper block
+ *   triangle, then mirrored (about 70% of the Jacobian's time at 3x3).
+ *
+ * Choices (documented because the paper leaves them open)
+ *   - Edge lengths a, b. They scale the gradient shape functions and the
+ *     edge curves depend on them: a is the fixed point of a = Int_0^1
+ *     |d/dxi r(xi, 0)| dxi, the arc length of the cubic Hermite edge 1-2
+ *     (nodes 1, 2 and their r_x only), b likewise along edge 1-4 with r_y;
+ *     iterated from the chord to 1e-14 relative (20-point rule). With unit
+ *     tangent gradients a straight edge gets its chord after one step.
+ *   - T, G0 and kappa0 are computed at every stiffness point from the
+ *     reference interpolation, so the reference is exactly stress free and
+ *     curved (cylindrical, skewed) references are covered.
+ *   - Gauss points of the stiffness kernels: default 3x3 (gauss_points = 0),
+ *     from the study printed by tests/test_shell_element.c (max relative
+ *     error against a 10x10 energy / 6x6 force, flat, parallelogram,
+ *     cylindrical and skewed cylindrical references, t = 0.01 and 0.3):
+ *       n x n             2x2      3x3      4x4      5x5
+ *       smooth map U    1.6e-2   9.2e-5   4.8e-6   1.8e-7  (strains ~0.2)
+ *       smooth map f    9.0e-2   2.6e-3   7.1e-5   3.7e-6
+ *       rough random U  4.0e-1   5.8e-2   2.3e-2   3.8e-3  (nodal noise 25%)
+ *     For resolved (smooth) fields 3x3 is already far below the
+ *     discretisation error of the element (pure bending onto a cylinder:
+ *     2e-3 at a/rho = 0.2 on a parallelogram, the same for every n >= 2),
+ *     constant-strain and rigid-motion patch tests are exact for any n, and
+ *     3x3 keeps the Jacobian at ~16 us. Choose 4x4 for very coarse meshes
+ *     (rough nodal fields). Override with gauss_points in 1..6.
+ *   - Mass rho t Int S^T S dA0 and gravity rho t Int S^T g dA0 are constant
+ *     and integrated once with a 6x6 rule (exact for a flat element).
+ *   - The reference is rejected if |g1 x g2| <= 1e-10 a b at a Gauss point
+ *     of the stiffness or mass rule.
+ *
+ * Known limits
+ *   - Thin Kirchhoff-Love shell: no transverse shear, bending strain linear
+ *     in z, thickness t constant, isotropic linear (St. Venant-Kirchhoff)
+ *     material in Green-Lagrange strain.
+ *   - Gradient-deficient ANCF plate: the 12-term incomplete bicubic is the
+ *     complete cubic plus x^3 y and x y^3 (no x^2 y^2, no r_xy nodal
+ *     coordinate), so curvatures are interpolated to O(h^2) only and
+ *     coarse meshes are stiff: the membrane locking of thin curved elements
+ *     and the in-plane shear locking of this element family are expected. Pure bending of a flat
+ *     plate onto a cylinder (test 6) converges as O(h^4) for a rectangle
+ *     (3.5e-5 relative bending-energy error at a/rho = 0.4) but only as
+ *     O(h^2) for a parallelogram with sin(theta) = 0.8 (8.3e-3 at 0.4,
+ *     2.1e-3 at 0.2): prefer rectangular elements where the mesh allows.
+ *   - No drilling rotation: the nodal coordinates carry no rotation about
+ *     the normal; such a rotation has no stiffness of its own.
+ *   - The energy is not defined where r_xi x r_eta = 0 at a quadrature point:
+ *     energy, force and Jacobian return non-zero there and on non-finite
+ *     output.
+ *   - a and b are the lengths of edges 1-2 and 1-4; the gradients of nodes
+ *     2-3 and 3-4 are scaled by the same a and b, so a quadrilateral that is
+ *     not a parallelogram is interpolated with the wrong edge scale on its
+ *     far edges (exact for parallelograms and the cylindrical patches).
+ *   - data_size holds room for 6x6 points (~30 kB per element).
+ */
+#include "element.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "dense.h"
+
+#define SHELL_NODES 4
+#define SHELL_NSHAPE 12               /* shape functions = 3-blocks of e   */
+#define SHELL_NDOF 36
+#define SHELL_MAX_GAUSS_POINTS 6      /* per direction                     */
+#define SHELL_DEFAULT_GAUSS_POINTS 3
+#define SHELL_MASS_GAUSS_POINTS 6     /* rule for mass and gravity         */
+#define SHELL_EDGE_GAUSS_POINTS 20    /* rule for the edge lengths a, b    */
+#define SHELL_LENGTH_TOLERANCE 1e-14
+#define SHELL_LENGTH_MAX_ITERATIONS 100
+#define SHELL_MIN_AREA 1e-10          /* |g1 x g2| / (a b) below: degenerate */
+#define SHELL_NU 9                    /* columns of U in the Jacobian      */
+
+/* Coefficients of the 12 shape functions N_c (rows) in the monomials
+ * 1, x, y, x^2, xy, y^2, x^3, x^2y, xy^2, y^3, x^3y, xy^3 (x = xi, y = eta);
+ * row c = 3 (node) + (0: value, 1: d/dxi, 2: d/deta), before scaling by a, b. */
+static const signed char shell_coef[SHELL_NSHAPE][12] = {
+    {1, 0, 0, -3, -1, -3, 2, 3, 3, 2, -2, -2},
+    {0, 1, 0, -2, -1, 0, 1, 2, 0, 0, -1, 0},
+    {0, 0, 1, 0, -1, -2, 0, 0, 2, 1, 0, -1},
+    {0, 0, 0, 3, 1, 0, -2, -3, -3, 0, 2, 2},
+    {0, 0, 0, -1, 0, 0, 1, 1, 0, 0, -1, 0},
+    {0, 0, 0, 0, 1, 0, 0, 0, -2, 0, 0, 1},
+    {0, 0, 0, 0, -1, 0, 0, 3, 3, 0, -2, -2},
+    {0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0},
+    {0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 1},
+    {0, 0, 0, 0, 1, 3, 0, -3, -3, -2, 2, 2},
+    {0, 0, 0, 0, 1, 0, 0, -2, 0, 0, 1, 0},
+    {0, 0, 0, 0, 0, -1, 0, 0, 1, 1, 0, -1},
+};
+
+/* Shape functions and derivatives at one point, scaled by a and b. */
+typedef struct shell_shape {
+  double S[SHELL_NSHAPE], Sx[SHELL_NSHAPE], Sy[SHELL_NSHAPE];
+  double Sxx[SHELL_NSHAPE], Sxy[SHELL_NSHAPE], Syy[SHELL_NSHAPE];
+} shell_shape;
+
+/* Reference data at one quadrature point of the stiffness rule. */
+typedef struct shell_point {
+  shell_shape sh;
+  double Dm[9];       /* t w |t0| P_T^T D P_T, 3x3 symmetric (row-major)   */
+  double Db[9];       /* t^3/12 w |t0| P_T^T D P_T                         */
+  double G0[3];       /* [G0_11, G0_22, G0_12]                             */
+  double kappa0[3];   /* [k0_11, k0_22, k0_12], Eq. (43) with n0           */
+  double T[4];        /* T row-major, [T11, T12, T21, T22], T_ai = dxi_a/dx_i */
+} shell_point;
+
+/* Per-element reference data (ancf_shell_element.data_size bytes). */
+typedef struct shell_data {
+  int npoints;                                    /* points per direction */
+  double a, b;                                    /* edge lengths          */
+  double mass_coef[SHELL_NSHAPE * SHELL_NSHAPE];  /* rho t Int S_c S_d dA0 */
+  double gravity_coef[SHELL_NSHAPE];              /* rho t Int S_c dA0     */
+  shell_point point[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS];
+} shell_data;
+
+/* Kinematics at one point of the current configuration. */
+typedef struct shell_state {
+  double g1[3], g2[3];       /* r_xi, r_eta                         */
+  double r11[3], r22[3], r12[3];
+  double n[3];               /* unit(g1 x g2)                       */
+  double inv_t;              /* 1 / |g1 x g2|                       */
+  double Ev[3];              /* [E11, E22, 2 E12], E = (G - G0)/2   */
+  double Kv[3];              /* [k11-k011, k22-k022, 2 (k12-k012)]  */
+} shell_state;
+
+/* Gauss-Legendre rule on [0,1]: nodes x[n], weights w[n] (Newton on P_n). */
+static void shell_gauss_legendre(int n, double *x, double *w) {
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < (n + 1) / 2; ++i) {
+    double t = cos(pi * (i + 0.75) / (n + 0.5));
+    double p_n = 1.0, dp_n = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p_prev = 1.0;
+      p_n = t;
+      for (int k = 2; k <= n; ++k) {
+        double p_next = ((2 * k - 1) * t * p_n - (k - 1) * p_prev) / k;
+        p_prev = p_n;
+        p_n = p_next;
+      }
+      dp_n = n * (t * p_n - p_prev) / (t * t - 1.0);
+      double step = p_n / dp_n;
+      t -= step;
+      if (fabs(step) <= 1e-16) break;
+    }
+    double weight = 2.0 / ((1.0 - t * t) * dp_n * dp_n);
+    x[i] = 0.5 * (1.0 - t);
+    x[n - 1 - i] = 0.5 * (1.0 + t);
+    w[i] = w[n - 1 - i] = 0.5 * weight;
+  }
+  if (n == 1) { x[0] = 0.5; w[0] = 1.0; }
+}
+
+/* Shape functions and all derivatives up to order 2 at (x, y), with the
+ * gradient functions scaled by the edge lengths a (c%3 == 1), b (c%3 == 2). */
+static void shell_shape_eval(double x, double y, double a, double b,
+                             shell_shape *s) {
+  const double x2 = x * x, y2 = y * y, x3 = x2 * x, y3 = y2 * y;
+  /* monomials m and their derivatives, order as in shell_coef */
+  const double m[12] = {1, x, y, x2, x * y, y2, x3, x2 * y, x * y2, y3,
+                        x3 * y, x * y3};
+  const double mx[12] = {0, 1, 0, 2 * x, y, 0, 3 * x2, 2 * x * y, y2, 0,
+                         3 * x2 * y, y3};
+  const double my[12] = {0, 0, 1, 0, x, 2 * y, 0, x2, 2 * x * y, 3 * y2,
+                         x3, 3 * x * y2};
+  const double mxx[12] = {0, 0, 0, 2, 0, 0, 6 * x, 2 * y, 0, 0, 6 * x * y, 0};
+  const double mxy[12] = {0, 0, 0, 0, 1, 0, 0, 2 * x, 2 * y, 0, 3 * x2,
+                          3 * y2};
+  const double myy[12] = {0, 0, 0, 0, 0, 2, 0, 0, 2 * x, 6 * y, 0, 6 * x * y};
+  for (int c = 0; c < SHELL_NSHAPE; ++c) {
+    double v = 0, vx = 0, vy = 0, vxx = 0, vxy = 0, vyy = 0;
+    for (int j = 0; j < 12; ++j) {
+      const double k = shell_coef[c][j];
+      v += k * m[j];
+      vx += k * mx[j];
+      vy += k * my[j];
+      vxx += k * mxx[j];
+      vxy += k * mxy[j];
+      vyy += k * myy[j];
+    }
+    const double scale = c % 3 == 1 ? a : c % 3 == 2 ? b : 1.0;
+    s->S[c] = scale * v;
+    s->Sx[c] = scale * vx;
+    s->Sy[c] = scale * vy;
+    s->Sxx[c] = scale * vxx;
+    s->Sxy[c] = scale * vxy;
+    s->Syy[c] = scale * vyy;
+  }
+}
+
+/* v = sum_c coef_c e_c over the twelve 3-blocks of e. */
+static inline void shell_interpolate(const double coef[SHELL_NSHAPE],
+                                     const double *e, double v[3]) {
+  double v0 = 0.0, v1 = 0.0, v2 = 0.0;
+  for (int c = 0; c < SHELL_NSHAPE; ++c) {
+    v0 += coef[c] * e[3 * c];
+    v1 += coef[c] * e[3 * c + 1];
+    v2 += coef[c] * e[3 * c + 2];
+  }
+  v[0] = v0;
+  v[1] = v1;
+  v[2] = v2;
+}
+
+static inline void shell_sym3_apply(const double A[9], const double x[3],
+                                    double y[3]) {
+  for (int i = 0; i < 3; ++i)
+    y[i] = A[3 * i] * x[0] + A[3 * i + 1] * x[1] + A[3 * i + 2] * x[2];
+}
+
+/* Kinematics at one point; returns non-zero if r_xi x r_eta = 0. */
+static inline int shell_point_evaluate(const shell_point *pt, const double *e,
+                                       shell_state *s) {
+  const shell_shape *sh = &pt->sh;
+  double t[3];
+  shell_interpolate(sh->Sx, e, s->g1);
+  shell_interpolate(sh->Sy, e, s->g2);
+  shell_interpolate(sh->Sxx, e, s->r11);
+  shell_interpolate(sh->Syy, e, s->r22);
+  shell_interpolate(sh->Sxy, e, s->r12);
+  ancf_cross3(s->g1, s->g2, t);
+  const double len = sqrt(ancf_dot3(t, t));
+  if (!(len > 0.0) || !isfinite(len)) return ANCF_ERR_SOLVE;
+  s->inv_t = 1.0 / len;
+  for (int k = 0; k < 3; ++k) s->n[k] = t[k] * s->inv_t;
+  /* Eq. (33) before the transformation T (folded into Dm) */
+  s->Ev[0] = 0.5 * (ancf_dot3(s->g1, s->g1) - pt->G0[0]);
+  s->Ev[1] = 0.5 * (ancf_dot3(s->g2, s->g2) - pt->G0[1]);
+  s->Ev[2] = ancf_dot3(s->g1, s->g2) - pt->G0[2];
+  /* Eqs. (42), (43), (56): curvature change in [11, 22, 2*12] order */
+  s->Kv[0] = ancf_dot3(s->r11, s->n) - pt->kappa0[0];
+  s->Kv[1] = ancf_dot3(s->r22, s->n) - pt->kappa0[1];
+  s->Kv[2] = 2.0 * (ancf_dot3(s->r12, s->n) - pt->kappa0[2]);
+  return ANCF_OK;
+}
+
+static int shell_check_finite(const double *v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!isfinite(v[i])) return ANCF_ERR_SOLVE;
+  return ANCF_OK;
+}
+
+static int shell_energy(const void *data, const double *e, double *U) {
+  const shell_data *d = data;
+  const int np = d->npoints * d->npoints;
+  double energy = 0.0;
+  for (int p = 0; p < np; ++p) {
+    const shell_point *pt = &d->point[p];
+    shell_state s;
+    double Nv[3], Mv[3];
+    ANCF_CALL(shell_point_evaluate(pt, e, &s));
+    shell_sym3_apply(pt->Dm, s.Ev, Nv);
+    shell_sym3_apply(pt->Db, s.Kv, Mv);
+    energy += 0.5 * (ancf_dot3(Nv, s.Ev) + ancf_dot3(Mv, s.Kv));
+  }
+  *U = energy;
+  return isfinite(energy) ? ANCF_OK : ANCF_ERR_SOLVE;
+}
+
+/* Gradient of kappa(h) = h.n for h = sum H_c e_c (see header):
+ * grad_c = H_c n + Sxi_c u1 + Seta_c u2, u1 = g2 x q, u2 = q x g1,
+ * q = P h / |t|. Fills q, u1, u2 and returns h.n. */
+static inline double shell_curvature_vectors(const shell_state *s,
+                                             const double h[3], double q[3],
+                                             double u1[3], double u2[3]) {
+  const double kappa = ancf_dot3(h, s->n);
+  for (int k = 0; k < 3; ++k) q[k] = (h[k] - kappa * s->n[k]) * s->inv_t;
+  ancf_cross3(s->g2, q, u1);
+  ancf_cross3(q, s->g1, u2);
+  return kappa;
+}
+
+/* Adds the force of one point to f; fills Nv, Mv and the bending vectors of
+ * the combined h = Mv1 r11 + Mv2 r22 + 2 Mv3 r12 (H_c in Hc). */
+static inline double shell_point_force(const shell_point *pt,
+                                       const shell_state *s, double Nv[3],
+                                       double Mv[3], double Hc[SHELL_NSHAPE],
+                                       double q[3], double *f) {
+  const shell_shape *sh = &pt->sh;
+  double h[3], u1[3], u2[3], ax[3], ay[3];
+  shell_sym3_apply(pt->Dm, s->Ev, Nv);
+  shell_sym3_apply(pt->Db, s->Kv, Mv);
+  const double m3 = 2.0 * Mv[2];
+  for (int k = 0; k < 3; ++k)
+    h[k] = Mv[0] * s->r11[k] + Mv[1] * s->r22[k] + m3 * s->r12[k];
+  const double kappa = shell_curvature_vectors(s, h, q, u1, u2);
+  for (int k = 0; k < 3; ++k) {
+    ax[k] = Nv[0] * s->g1[k] + Nv[2] * s->g2[k] + u1[k];
+    ay[k] = Nv[1] * s->g2[k] + Nv[2] * s->g1[k] + u2[k];
+  }
+  for (int c = 0; c < SHELL_NSHAPE; ++c) {
+    Hc[c] = Mv[0] * sh->Sxx[c] + Mv[1] * sh->Syy[c] + m3 * sh->Sxy[c];
+    const double hc = Hc[c], sx = sh->Sx[c], sy = sh->Sy[c];
+    for (int k = 0; k < 3; ++k)
+      f[3 * c + k] += hc * s->n[k] + sx * ax[k] + sy * ay[k];
+  }
+  return kappa;
+}
+
+static int shell_elastic_force(const void *data, const double *e, double *f) {
+  const shell_data *d = data;
+  const int np = d->npoints * d->npoints;
+  memset(f, 0, SHELL_NDOF * sizeof *f);
+  for (int p = 0; p < np; ++p) {
+    const shell_point *pt = &d->point[p];
+    shell_state s;
+    double Nv[3], Mv[3], Hc[SHELL_NSHAPE], q[3];
+    ANCF_CALL(shell_point_evaluate(pt, e, &s));
+    shell_point_force(pt, &s, Nv, Mv, Hc, q, f);
+  }
+  return shell_check_finite(f, SHELL_NDOF);
+}
+
+/* Fills column col of U (36 rows): U_c = A_c x + B_c y + C_c z per block. */
+static inline void shell_column(double *col, const double *A, const double x[3],
+                                const double *B, const double y[3],
+                                const double *C, const double z[3]) {
+  for (int c = 0; c < SHELL_NSHAPE; ++c)
+    for (int k = 0; k < 3; ++k)
+      col[3 * c + k] = A[c] * x[k] + B[c] * y[k] + (C ? C[c] * z[k] : 0.0);
+}
+
+/* K (upper block triangle; the final mirror overwrites what falls below the
+ * diagonal) += sum_r U_r W_r^T over R rank-one pairs; U, W are R rows of 36.
+ * Register tiles of 4 x 4 entries of K (SSE2 pairs at -O2). */
+static void shell_low_rank_product(int R, const double (*U)[SHELL_NDOF],
+                                   const double (*W)[SHELL_NDOF], double *K) {
+  for (int j0 = 0; j0 < SHELL_NDOF; j0 += 4)
+    for (int i0 = 0; i0 <= j0; i0 += 4) {
+      double a0 = 0, a1 = 0, a2 = 0, a3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0;
+      double c0 = 0, c1 = 0, c2 = 0, c3 = 0, d0 = 0, d1 = 0, d2 = 0, d3 = 0;
+      for (int r = 0; r < R; ++r) {
+        const double *u = U[r] + i0, *w = W[r] + j0;
+        const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
+        const double w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
+        a0 += u0 * w0; a1 += u1 * w0; a2 += u2 * w0; a3 += u3 * w0;
+        b0 += u0 * w1; b1 += u1 * w1; b2 += u2 * w1; b3 += u3 * w1;
+        c0 += u0 * w2; c1 += u1 * w2; c2 += u2 * w2; c3 += u3 * w2;
+        d0 += u0 * w3; d1 += u1 * w3; d2 += u2 * w3; d3 += u3 * w3;
+      }
+      double *k0 = K + i0 + SHELL_NDOF * j0, *k1 = k0 + SHELL_NDOF,
+             *k2 = k1 + SHELL_NDOF, *k3 = k2 + SHELL_NDOF;
+      k0[0] += a0; k0[1] += a1; k0[2] += a2; k0[3] += a3;
+      k1[0] += b0; k1[1] += b1; k1[2] += b2; k1[3] += b3;
+      k2[0] += c0; k2[1] += c1; k2[2] += c2; k2[3] += c3;
+      k3[0] += d0; k3[1] += d1; k3[2] += d2; k3[3] += d3;
+    }
+}
+
+/* Rows of U for one point (see header): B1 B2 B3 V1 V2 V3 b p1 p2. */
+static void shell_point_rank_vectors(const shell_shape *sh,
+                                     const shell_state *s,
+                                     double (*U)[SHELL_NDOF]) {
+  double qq[3], u1[3], u2[3], w1[3], w2[3], t1[3], t2[3], v1[3], v2[3];
+  static const double zero[3] = {0.0, 0.0, 0.0};
+  shell_column(U[0], sh->Sx, s->g1, sh->Sy, zero, NULL, NULL);
+  shell_column(U[1], sh->Sx, zero, sh->Sy, s->g2, NULL, NULL);
+  shell_column(U[2], sh->Sx, s->g2, sh->Sy, s->g1, NULL, NULL);
+  const double *Sab[3] = {sh->Sxx, sh->Syy, sh->Sxy};
+  const double *rab[3] = {s->r11, s->r22, s->r12};
+  for (int i = 0; i < 3; ++i) { /* V_i = dKv_i/de */
+    shell_curvature_vectors(s, rab[i], qq, u1, u2);
+    if (i == 2)
+      for (int k = 0; k < 3; ++k) {
+        u1[k] *= 2.0;
+        u2[k] *= 2.0;
+      }
+    double nn[3] = {s->n[0], s->n[1], s->n[2]};
+    if (i == 2)
+      for (int k = 0; k < 3; ++k) nn[k] *= 2.0;
+    shell_column(U[3 + i], sh->Sx, u1, sh->Sy, u2, Sab[i], nn);
+  }
+  ancf_cross3(s->g2, s->n, w1);
+  ancf_cross3(s->n, s->g1, w2);
+  shell_column(U[6], sh->Sx, w1, sh->Sy, w2, NULL, NULL);
+  const double len1 = sqrt(ancf_dot3(s->g1, s->g1));
+  for (int k = 0; k < 3; ++k) t1[k] = s->g1[k] / len1;
+  ancf_cross3(s->n, t1, t2);
+  ancf_cross3(s->g2, t1, v1);
+  ancf_cross3(t1, s->g1, v2);
+  shell_column(U[7], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
+  ancf_cross3(s->g2, t2, v1);
+  ancf_cross3(t2, s->g1, v2);
+  shell_column(U[8], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
+}
+
+static int shell_elastic_jacobian(const void *data, const double *e, double *f,
+                                  double *K) {
+  const shell_data *d = data;
+  const int np = d->npoints * d->npoints;
+  double force[SHELL_NDOF] = {0.0};
+  double iso[SHELL_NSHAPE * SHELL_NSHAPE] = {0.0}; /* [c + 12 d], d >= c */
+  double skew[SHELL_NSHAPE * SHELL_NSHAPE][3];     /* z_cd, d > c        */
+  /* rank-one rows of all points: K_lowrank = sum_r U_r W_r^T (~2 x 23 kB
+   * of stack at 3x3 points; sized for one batch of SHELL_BATCH points) */
+  enum { SHELL_BATCH = 9 };
+  double U[SHELL_BATCH * SHELL_NU][SHELL_NDOF], W[SHELL_BATCH * SHELL_NU][SHELL_NDOF];
+  int rows = 0;
+  memset(skew, 0, sizeof skew);
+  memset(K, 0, SHELL_NDOF * SHELL_NDOF * sizeof *K);
+  for (int p = 0; p < np; ++p) {
+    const shell_point *pt = &d->point[p];
+    const shell_shape *sh = &pt->sh;
+    shell_state s;
+    double Nv[3], Mv[3], Hc[SHELL_NSHAPE], q[3];
+    ANCF_CALL(shell_point_evaluate(pt, e, &s));
+    const double kappa = shell_point_force(pt, &s, Nv, Mv, Hc, q, force);
+
+    double (*Up)[SHELL_NDOF] = U + rows, (*Wp)[SHELL_NDOF] = W + rows;
+    shell_point_rank_vectors(sh, &s, Up);
+    /* W = C U with C = blockdiag(Dm, Db) + C(V_i, b) + C(p_k, p_k) */
+    for (int i = 0; i < 3; ++i) {
+      const double *m = pt->Dm + 3 * i, *bb = pt->Db + 3 * i;
+      const double cvb = -Mv[i] * s.inv_t;
+      for (int r = 0; r < SHELL_NDOF; ++r) {
+        Wp[i][r] = m[0] * Up[0][r] + m[1] * Up[1][r] + m[2] * Up[2][r];
+        Wp[3 + i][r] = bb[0] * Up[3][r] + bb[1] * Up[4][r] + bb[2] * Up[5][r] +
+                       cvb * Up[6][r];
+      }
+    }
+    const double c0 = -Mv[0] * s.inv_t, c1 = -Mv[1] * s.inv_t,
+                 c2 = -Mv[2] * s.inv_t, cp = -kappa * s.inv_t * s.inv_t;
+    for (int r = 0; r < SHELL_NDOF; ++r) {
+      Wp[6][r] = c0 * Up[3][r] + c1 * Up[4][r] + c2 * Up[5][r];
+      Wp[7][r] = cp * Up[7][r];
+      Wp[8][r] = cp * Up[8][r];
+    }
+    rows += SHELL_NU;
+    if (rows == SHELL_BATCH * SHELL_NU || p == np - 1) {
+      shell_low_rank_product(rows, (const double (*)[SHELL_NDOF])U,
+                             (const double (*)[SHELL_NDOF])W, K);
+      rows = 0;
+    }
+
+    /* Identity and skew parts on the 12 x 12 blocks. */
+    for (int c = 0; c < SHELL_NSHAPE; ++c) {
+      const double xc = sh->Sx[c], yc = sh->Sy[c], hc = Hc[c];
+      const double ix = Nv[0] * xc + Nv[2] * yc, iy = Nv[1] * yc + Nv[2] * xc;
+      double *isoc = iso + c;
+      isoc[SHELL_NSHAPE * c] += ix * xc + iy * yc;
+      for (int dd = c + 1; dd < SHELL_NSHAPE; ++dd) {
+        const double xd = sh->Sx[dd], yd = sh->Sy[dd], hd = Hc[dd];
+        isoc[SHELL_NSHAPE * dd] += ix * xd + iy * yd;
+        /* z_cd = [(H_c Seta_d - H_d Seta_c) g1 - (H_c Sxi_d - H_d Sxi_c) g2]/|t|
+         *        - (Sxi_c Seta_d - Seta_c Sxi_d) q */
+        const double alpha = (hc * yd - hd * yc) * s.inv_t;
+        const double beta = -(hc * xd - hd * xc) * s.inv_t;
+        const double gamma = -(xc * yd - yc * xd);
+        double *z = skew[c + SHELL_NSHAPE * dd];
+        z[0] += alpha * s.g1[0] + beta * s.g2[0] + gamma * q[0];
+        z[1] += alpha * s.g1[1] + beta * s.g2[1] + gamma * q[1];
+        z[2] += alpha * s.g1[2] + beta * s.g2[2] + gamma * q[2];
+      }
+    }
+  }
+  for (int c = 0; c < SHELL_NSHAPE; ++c)
+    for (int dd = c; dd < SHELL_NSHAPE; ++dd) {
+      double *blk = K + 3 * c + SHELL_NDOF * 3 * dd; /* block (c, dd) */
+      const double v = iso[c + SHELL_NSHAPE * dd];
+      for (int k = 0; k < 3; ++k) blk[k + SHELL_NDOF * k] += v;
+      if (dd == c) continue;
+      const double *z = skew[c + SHELL_NSHAPE * dd];
+      /* [z]x: (0,1) = -z2, (0,2) = z1, (1,0) = z2, (1,2) = -z0, ... */
+      blk[0 + SHELL_NDOF * 1] -= z[2];
+      blk[0 + SHELL_NDOF * 2] += z[1];
+      blk[1 + SHELL_NDOF * 0] += z[2];
+      blk[1 + SHELL_NDOF * 2] -= z[0];
+      blk[2 + SHELL_NDOF * 0] -= z[1];
+      blk[2 + SHELL_NDOF * 1] += z[0];
+    }
+  for (int j = 0; j < SHELL_NDOF; ++j)
+    for (int i = j + 1; i < SHELL_NDOF; ++i)
+      K[i + SHELL_NDOF * j] = K[j + SHELL_NDOF * i];
+  if (f) memcpy(f, force, sizeof force);
+  ANCF_CALL(shell_check_finite(force, SHELL_NDOF));
+  return shell_check_finite(K, SHELL_NDOF * SHELL_NDOF);
+}
+
+static void shell_mass(const void *data, double *M) {
+  const shell_data *d = data;
+  memset(M, 0, SHELL_NDOF * SHELL_NDOF * sizeof *M);
+  for (int c = 0; c < SHELL_NSHAPE; ++c)
+    for (int dd = 0; dd < SHELL_NSHAPE; ++dd)
+      for (int k = 0; k < 3; ++k)
+        M[(3 * c + k) + SHELL_NDOF * (3 * dd + k)] =
+            d->mass_coef[c + SHELL_NSHAPE * dd];
+}
+
+static void shell_gravity(const void *data, const double g[3], double *f) {
+  const shell_data *d = data;
+  for (int c = 0; c < SHELL_NSHAPE; ++c)
+    for (int k = 0; k < 3; ++k) f[3 * c + k] = d->gravity_coef[c] * g[k];
+}
+
+static void shell_position(const void *data, const double *e, const double *xi,
+                           double r[3]) {
+  const shell_data *d = data;
+  shell_shape sh;
+  shell_shape_eval(xi[0], xi[1], d->a, d->b, &sh);
+  shell_interpolate(sh.S, e, r); /* Eq. (24) */
+}
+
+static int shell_check_params(const ancf_element_params *p, ancf_error *err) {
+  if (!(isfinite(p->E) && p->E > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: Young's modulus E = %g must be finite and > 0",
+                     p->E);
+  if (!(isfinite(p->nu) && p->nu > -1.0 && p->nu < 0.5))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: Poisson's ratio nu = %g must be in (-1, 0.5)",
+                     p->nu);
+  if (!(isfinite(p->thickness) && p->thickness > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: thickness t = %g must be finite and > 0",
+                     p->thickness);
+  if (!(isfinite(p->rho) && p->rho >= 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: density rho = %g must be finite and >= 0", p->rho);
+  if (p->gauss_points < 0 || p->gauss_points > SHELL_MAX_GAUSS_POINTS)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: gauss_points = %d out of range: use 1..%d, or 0 "
+                     "for the default %d (per direction)",
+                     p->gauss_points, SHELL_MAX_GAUSS_POINTS,
+                     SHELL_DEFAULT_GAUSS_POINTS);
+  return ANCF_OK;
+}
+
+/* Arc length of the cubic Hermite edge from node i to node j with gradient
+ * block offset go (1: r_x, 2: r_y): Int_0^1 |dr/ds| ds with edge length l. */
+static double shell_edge_arc(const double *e0, int i, int j, int go, double l,
+                             const double *x, const double *w, int n) {
+  const double *ri = e0 + 9 * i, *rj = e0 + 9 * j;
+  const double *gi = ri + 3 * go, *gj = rj + 3 * go;
+  double sum = 0.0;
+  for (int m = 0; m < n; ++m) {
+    const double s = x[m];
+    const double d1 = 6.0 * s * (s - 1.0), d2 = l * (1.0 - s) * (1.0 - 3.0 * s);
+    const double d3 = -d1, d4 = l * s * (3.0 * s - 2.0);
+    double t[3];
+    for (int k = 0; k < 3; ++k)
+      t[k] = d1 * ri[k] + d2 * gi[k] + d3 * rj[k] + d4 * gj[k];
+    sum += w[m] * sqrt(ancf_dot3(t, t));
+  }
+  return sum;
+}
+
+/* Fixed point l = arc length of the Hermite edge (i, j), from the chord. */
+static int shell_edge_length(const double *e0, int i, int j, int go,
+                             const char *which, double *length,
+                             ancf_error *err) {
+  double x[SHELL_EDGE_GAUSS_POINTS], w[SHELL_EDGE_GAUSS_POINTS], chord[3];
+  shell_gauss_legendre(SHELL_EDGE_GAUSS_POINTS, x, w);
+  for (int k = 0; k < 3; ++k) chord[k] = e0[9 * j + k] - e0[9 * i + k];
+  double l = sqrt(ancf_dot3(chord, chord));
+  if (!(l > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: degenerate reference element: edge %s has "
+                     "coincident nodes (chord %g)",
+                     which, l);
+  for (int it = 0; it < SHELL_LENGTH_MAX_ITERATIONS; ++it) {
+    double next = shell_edge_arc(e0, i, j, go, l, x, w, SHELL_EDGE_GAUSS_POINTS);
+    if (!(isfinite(next) && next > 0.0)) break;
+    double change = fabs(next - l);
+    l = next;
+    if (change <= SHELL_LENGTH_TOLERANCE * l) {
+      *length = l;
+      return ANCF_OK;
+    }
+  }
+  return ancf_fail(err, ANCF_ERR_INPUT,
+                   "shell: the reference length of edge %s did not converge "
+                   "in %d fixed-point steps (last %g, chord %g); the nodal "
+                   "gradients should be unit tangents of the edges",
+                   which, SHELL_LENGTH_MAX_ITERATIONS, l,
+                   sqrt(ancf_dot3(chord, chord)));
+}
+
+/* Reference frame at (x, y): |t0|, T (Eq. (25), (29)), G0, kappa0. */
+static int shell_reference_point(const shell_shape *sh, const double *e0,
+                                 double min_area, double xi, double eta,
+                                 double *jac, double T[4], double G0[3],
+                                 double kappa0[3], ancf_error *err) {
+  double g1[3], g2[3], r11[3], r22[3], r12[3], t[3], n0[3], e1[3], e2[3];
+  shell_interpolate(sh->Sx, e0, g1);
+  shell_interpolate(sh->Sy, e0, g2);
+  ancf_cross3(g1, g2, t);
+  const double area = sqrt(ancf_dot3(t, t));
+  if (!(area > min_area))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "shell: degenerate reference element: |r0_xi x r0_eta| = "
+                     "%g at (xi, eta) = (%g, %g); check the node order "
+                     "(counter-clockwise) and the nodal gradients",
+                     area, xi, eta);
+  *jac = area;
+  if (!T) return ANCF_OK;
+  shell_interpolate(sh->Sxx, e0, r11);
+  shell_interpolate(sh->Syy, e0, r22);
+  shell_interpolate(sh->Sxy, e0, r12);
+  const double len1 = sqrt(ancf_dot3(g1, g1));
+  for (int k = 0; k < 3; ++k) {
+    n0[k] = t[k] / area;
+    e1[k] = g1[k] / len1;
+  }
+  ancf_cross3(n0, e1, e2);
+  /* M = [[g1.e1, g1.e2], [g2.e1, g2.e2]], T = M^-T */
+  const double m11 = ancf_dot3(g1, e1), m12 = ancf_dot3(g1, e2);
+  const double m21 = ancf_dot3(g2, e1), m22 = ancf_dot3(g2, e2);
+  const double det = m11 * m22 - m12 * m21;
+  T[0] = m22 / det;  /* T11 */
+  T[1] = -m21 / det; /* T12 */
+  T[2] = -m12 / det; /* T21 */
+  T[3] = m11 / det;  /* T22 */
+  G0[0] = ancf_dot3(g1, g1);
+  G0[1] = ancf_dot3(g2, g2);
+  G0[2] = ancf_dot3(g1, g2);
+  kappa0[0] = ancf_dot3(r11, n0); /* errata Eq. (43): n0 */
+  kappa0[1] = ancf_dot3(r22, n0);
+  kappa0[2] = ancf_dot3(r12, n0);
+  return ANCF_OK;
+}
+
+static int shell_init_reference(void *data, const double *e0,
+                                const ancf_element_params *p, ancf_error *err) {
+  if (!data || !e0 || !p)
+    return ancf_fail(err, ANCF_ERR_INTERNAL,
+                     "shell: init_reference called with a NULL argument");
+  ANCF_CALL(shell_check_params(p, err));
+  for (int i = 0; i < SHELL_NDOF; ++i)
+    if (!isfinite(e0[i]))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "shell: reference nodal coordinate %d is not finite", i);
+  shell_data *d = data;
+  memset(d, 0, sizeof *d);
+  d->npoints = p->gauss_points ? p->gauss_points : SHELL_DEFAULT_GAUSS_POINTS;
+  ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
+  ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
+  const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
+
+  /* Mass and gravity, 6x6 rule. */
+  double x[SHELL_MAX_GAUSS_POINTS], w[SHELL_MAX_GAUSS_POINTS];
+  shell_gauss_legendre(SHELL_MASS_GAUSS_POINTS, x, w);
+  const double rho_t = p->rho * p->thickness;
+  for (int i = 0; i < SHELL_MASS_GAUSS_POINTS; ++i)
+    for (int j = 0; j < SHELL_MASS_GAUSS_POINTS; ++j) {
+      shell_shape sh;
+      double jac;
+      shell_shape_eval(x[i], x[j], a, b, &sh);
+      ANCF_CALL(shell_reference_point(&sh, e0, min_area, x[i], x[j], &jac,
+                                      NULL, NULL, NULL, err));
+      const double weight = rho_t * w[i] * w[j] * jac;
+      for (int c = 0; c < SHELL_NSHAPE; ++c) {
+        d->gravity_coef[c] += weight * sh.S[c];
+        for (int dd = c; dd < SHELL_NSHAPE; ++dd)
+          d->mass_coef[c + SHELL_NSHAPE * dd] += weight * sh.S[c] * sh.S[dd];
+      }
+    }
+  for (int c = 0; c < SHELL_NSHAPE; ++c)
+    for (int dd = 0; dd < c; ++dd)
+      d->mass_coef[c + SHELL_NSHAPE * dd] = d->mass_coef[dd + SHELL_NSHAPE * c];
+
+  /* Stiffness points. */
+  const double Dp = p->E / (1.0 - p->nu * p->nu);
+  const double D[9] = {Dp, Dp * p->nu, 0.0, Dp * p->nu, Dp, 0.0,
+                       0.0, 0.0, 0.5 * Dp * (1.0 - p->nu)};
+  const int n = d->npoints;
+  shell_gauss_legendre(n, x, w);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      shell_point *pt = &d->point[i * n + j];
+      double jac;
+      shell_shape_eval(x[i], x[j], a, b, &pt->sh);
+      ANCF_CALL(shell_reference_point(&pt->sh, e0, min_area, x[i], x[j], &jac,
+                                      pt->T, pt->G0, pt->kappa0, err));
+      /* Voigt form of eps = T^T E T: eps_v = P_T [E11, E22, 2 E12] */
+      const double T11 = pt->T[0], T12 = pt->T[1], T21 = pt->T[2],
+                   T22 = pt->T[3];
+      const double PT[9] = {T11 * T11, T21 * T21, T11 * T21,
+                            T12 * T12, T22 * T22, T12 * T22,
+                            2 * T11 * T12, 2 * T21 * T22, T11 * T22 + T21 * T12};
+      const double wj = w[i] * w[j] * jac;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          double sum = 0.0;
+          for (int k = 0; k < 3; ++k)
+            for (int l = 0; l < 3; ++l)
+              sum += PT[3 * k + r] * D[3 * k + l] * PT[3 * l + c];
+          pt->Dm[3 * r + c] = p->thickness * wj * sum;
+          pt->Db[3 * r + c] =
+              p->thickness * p->thickness * p->thickness / 12.0 * wj * sum;
+        }
+    }
+  return ANCF_OK;
+}
+
+const ancf_element_type ancf_shell_element = {
+    .name = "shell",
+    .dim = 2,
+    .nodes = SHELL_NODES,
+    .coords_per_node = SHELL_NDOF / SHELL_NODES,
+    .ndof = SHELL_NDOF,
+    .data_size = sizeof(shell_data),
+    .init_reference = shell_init_reference,
+    .energy = shell_energy,
+    .elastic_force = shell_elastic_force,
+    .elastic_jacobian = shell_elastic_jacobian,
+    .mass = shell_mass,
+    .gravity = shell_gravity,
+    .position = shell_position,
+};
