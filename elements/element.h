@@ -62,6 +62,18 @@ typedef struct ancf_element_type {
   /* Generalized gravity force f[ndof] = Int rho S^T g dV0. */
   void (*gravity)(const void *data, const double g[3], double *f);
 
+  /* Uniform load per unit reference length along local edge `edge`
+   * (shell: 0 = nodes 1-2 (eta = 0), 1 = 2-3 (xi = 1), 2 = 3-4 (eta = 1),
+   * 3 = 4-1 (xi = 0)): a dead force f_l[3] and a moment m_l[3]. The moment
+   * turns the direction across the edge, r_n = dr/d(cross parameter): its
+   * virtual work is m_l . (r_n x dr_n)/|r_n|^2 (exact for an edge normal to
+   * r_n; the loader allows edge moments only there). Writes the generalized
+   * force Q[ndof] and, if dQ != NULL, dQ/de [ndof*ndof] (column-major).
+   * NULL for element types without edges (beams). */
+  int (*edge_load)(const void *data, const double *e, int edge,
+                   const double f_l[3], const double m_l[3], double *Q,
+                   double *dQ);
+
   /* Position r(xi) on the element (xi[dim] in [0,1]^dim), for output. */
   void (*position)(const void *data, const double *e, const double *xi,
                    double r[3]);

@@ -132,6 +132,8 @@
 #define SHELL_LENGTH_MAX_ITERATIONS 100
 #define SHELL_MIN_AREA 1e-10          /* |g1 x g2| / (a b) below: degenerate */
 #define SHELL_NU 9                    /* columns of U in the Jacobian      */
+#define SHELL_EDGE_LOAD_POINTS 4      /* Gauss points per edge for edge loads:
+                                         exact for the force (cubic S) */
 
 /* Coefficients of the 12 shape functions N_c (rows) in the monomials
  * 1, x, y, x^2, xy, y^2, x^3, x^2y, xy^2, y^3, x^3y, xy^3 (x = xi, y = eta);
@@ -167,8 +169,16 @@ typedef struct shell_point {
   double T[4];        /* T row-major, [T11, T12, T21, T22], T_ai = dxi_a/dx_i */
 } shell_point;
 
+/* Reference data at one Gauss point of an edge, for edge loads. */
+typedef struct shell_edge_point {
+  double S[SHELL_NSHAPE];   /* shape functions                             */
+  double Sn[SHELL_NSHAPE];  /* derivative across the edge                  */
+  double w;                 /* weight x reference arc length |dr0/ds| ds   */
+} shell_edge_point;
+
 /* Per-element reference data (ancf_shell_element.data_size bytes). */
 typedef struct shell_data {
+  shell_edge_point edge[4][SHELL_EDGE_LOAD_POINTS];
   int npoints;                                    /* points per direction */
   double a, b;                                    /* edge lengths          */
   double mass_coef[SHELL_NSHAPE * SHELL_NSHAPE];  /* rho t Int S_c S_d dA0 */
@@ -720,6 +730,31 @@ static int shell_init_reference(void *data, const double *e0,
     for (int dd = 0; dd < c; ++dd)
       d->mass_coef[c + SHELL_NSHAPE * dd] = d->mass_coef[dd + SHELL_NSHAPE * c];
 
+  /* Edge points for edge loads: edge 0 (eta = 0) and 2 (eta = 1) run along
+   * xi, edges 1 (xi = 1) and 3 (xi = 0) along eta. */
+  {
+    double xe[SHELL_MAX_GAUSS_POINTS], we[SHELL_MAX_GAUSS_POINTS];
+    shell_gauss_legendre(SHELL_EDGE_LOAD_POINTS, xe, we);
+    for (int edge = 0; edge < 4; ++edge)
+      for (int k = 0; k < SHELL_EDGE_LOAD_POINTS; ++k) {
+        const int along_xi = edge % 2 == 0;
+        const double xi = along_xi ? xe[k] : (edge == 1 ? 1.0 : 0.0);
+        const double eta = along_xi ? (edge == 2 ? 1.0 : 0.0) : xe[k];
+        shell_shape sh;
+        shell_shape_eval(xi, eta, a, b, &sh);
+        shell_edge_point *ep = &d->edge[edge][k];
+        const double *St = along_xi ? sh.Sx : sh.Sy;
+        double rt[3] = {0, 0, 0};
+        for (int c = 0; c < SHELL_NSHAPE; ++c) {
+          ep->S[c] = sh.S[c];
+          ep->Sn[c] = along_xi ? sh.Sy[c] : sh.Sx[c];
+          for (int q = 0; q < 3; ++q)
+            rt[q] += St[c] * e0[3 * c + q];
+        }
+        ep->w = we[k] * sqrt(ancf_dot3(rt, rt));
+      }
+  }
+
   /* Stiffness points. */
   const double Dp = p->E / (1.0 - p->nu * p->nu);
   const double D[9] = {Dp, Dp * p->nu, 0.0, Dp * p->nu, Dp, 0.0,
@@ -754,6 +789,55 @@ static int shell_init_reference(void *data, const double *e0,
   return ANCF_OK;
 }
 
+/* Uniform edge force f_l and moment m_l per unit reference length on one
+ * edge (see element.h): Q_c = Int [S_c f_l + Sn_c (m_l x r_n)/|r_n|^2] ds,
+ * dQ_cd = Int Sn_c Sn_d ([m_l]x - 2 (m_l x r_n) r_n^T/|r_n|^2)/|r_n|^2 ds. */
+static int shell_edge_load(const void *data, const double *e, int edge,
+                           const double f_l[3], const double m_l[3], double *Q,
+                           double *dQ) {
+  const shell_data *d = data;
+  if (edge < 0 || edge > 3)
+    return 1;
+  memset(Q, 0, SHELL_NDOF * sizeof *Q);
+  if (dQ)
+    memset(dQ, 0, SHELL_NDOF * SHELL_NDOF * sizeof *dQ);
+  const double X[9] = {0, m_l[2], -m_l[1], -m_l[2], 0, m_l[0],
+                       m_l[1], -m_l[0], 0}; /* [m]x column-major */
+  for (int k = 0; k < SHELL_EDGE_LOAD_POINTS; ++k) {
+    const shell_edge_point *ep = &d->edge[edge][k];
+    double rn[3] = {0, 0, 0};
+    for (int c = 0; c < SHELL_NSHAPE; ++c)
+      for (int q = 0; q < 3; ++q)
+        rn[q] += ep->Sn[c] * e[3 * c + q];
+    const double rr = ancf_dot3(rn, rn);
+    if (!(rr > 0.0))
+      return 1;
+    double mq[3];
+    ancf_cross3(m_l, rn, mq);
+    for (int q = 0; q < 3; ++q)
+      mq[q] /= rr;
+    for (int c = 0; c < SHELL_NSHAPE; ++c)
+      for (int q = 0; q < 3; ++q)
+        Q[3 * c + q] += ep->w * (ep->S[c] * f_l[q] + ep->Sn[c] * mq[q]);
+    if (!dQ)
+      continue;
+    double B[9]; /* d(m x r_n / |r_n|^2)/dr_n, column-major */
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        B[i + 3 * j] = X[i + 3 * j] / rr - 2.0 * mq[i] * rn[j] / rr;
+    for (int c = 0; c < SHELL_NSHAPE; ++c)
+      for (int dd = 0; dd < SHELL_NSHAPE; ++dd) {
+        const double s = ep->w * ep->Sn[c] * ep->Sn[dd];
+        if (s == 0.0)
+          continue;
+        for (int j = 0; j < 3; ++j)
+          for (int i = 0; i < 3; ++i)
+            dQ[(3 * c + i) + SHELL_NDOF * (3 * dd + j)] += s * B[i + 3 * j];
+      }
+  }
+  return shell_check_finite(Q, SHELL_NDOF);
+}
+
 const ancf_element_type ancf_shell_element = {
     .name = "shell",
     .dim = 2,
@@ -768,4 +852,5 @@ const ancf_element_type ancf_shell_element = {
     .mass = shell_mass,
     .gravity = shell_gravity,
     .position = shell_position,
+    .edge_load = shell_edge_load,
 };

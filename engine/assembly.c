@@ -262,6 +262,31 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
               vals[p] -= X[j * 3 + i] / rr - 2.0 * Q[i] * r[j] / rr;
           }
       }
+    } else if (ld->kind == ANCF_LOAD_EDGE) {
+      int k = ld->element;
+      const ancf_element_type *T = m->element_type[k];
+      double f[3] = {s * ld->value[0], s * ld->value[1], s * ld->value[2]};
+      double mo[3] = {s * ld->moment[0], s * ld->moment[1], s * ld->moment[2]};
+      int has_moment = mo[0] != 0.0 || mo[1] != 0.0 || mo[2] != 0.0;
+      ancf_model_gather(m, k, q, a->e);
+      if (T->edge_load(ancf_model_element_data(m, k), a->e, ld->edge, f, mo,
+                       a->f, vals && has_moment ? a->K : NULL) != 0)
+        return ancf_fail(err, ANCF_ERR_SOLVE,
+                         "at t = %.6g: an edge load on element %d met a "
+                         "degenerate state (zero cross-edge gradient or a "
+                         "value that is not finite)",
+                         t, k);
+      if (R) {
+        for (int i = 0; i < T->ndof; i++)
+          a->f[i] = -a->f[i];
+        scatter_vector(m, k, a->f, R);
+      }
+      if (vals && has_moment) {
+        const int64_t *map = a->element_map + a->element_map_start[k];
+        for (int i = 0; i < T->ndof * T->ndof; i++)
+          if (map[i] >= 0)
+            vals[map[i]] -= a->K[i];
+      }
     } else { /* gravity: precomputed at factor 1 in ancf_assembly_create */
       if (!R)
         continue;

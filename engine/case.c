@@ -967,6 +967,73 @@ static int push_load(loader *L, int *cap, const ancf_load *ld) {
   return ANCF_OK;
 }
 
+/* edge_force / edge_moment: `at: {body: B, edge: i0|i1|j0|j1}`, one load per
+ * element edge along the grid edge; value per unit reference length. */
+static int load_edge_loads(loader *L, cnode *at, cnode *ramp,
+                           const ancf_load *base, int is_moment, int *cap) {
+  ancf_model *m = L->m;
+  cnode *bn, *en;
+  if (at->kind != CN_MAP || !(bn = cn_get(at, "body")) ||
+      !(en = cn_get(at, "edge")) || at->n != 2)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: an edge load's at: must be {body: B, edge: "
+                     "i0|i1|j0|j1}",
+                     where(L, at));
+  int body;
+  ANCF_CALL(find_body(L, bn, &body));
+  const ancf_body *bd = &m->bodies[body];
+  if (bd->ny == 0 || !bd->type->edge_load)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: body '%s' has no edges (edge loads act on shells)",
+                     where(L, bn), bd->name);
+  ANCF_CALL(expect_kind(L, en, CN_SCALAR, "edge"));
+  int nx = bd->nx, ny = bd->ny, local, count;
+  const char *e = en->scalar;
+  if (strcmp(e, "i0") == 0)
+    local = 3, count = ny;
+  else if (strcmp(e, "i1") == 0)
+    local = 1, count = ny;
+  else if (strcmp(e, "j0") == 0)
+    local = 0, count = nx;
+  else if (strcmp(e, "j1") == 0)
+    local = 2, count = nx;
+  else
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: edge must be i0, i1, j0 or j1", where(L, en));
+  for (int k = 0; k < count; k++) {
+    int i = local == 1 ? nx - 1 : local == 3 ? 0 : k;
+    int j = local == 2 ? ny - 1 : local == 0 ? 0 : k;
+    ancf_load one = *base;
+    one.kind = ANCF_LOAD_EDGE;
+    one.node = -1;
+    one.body = body;
+    one.element = bd->first_element + j * nx + i;
+    one.edge = local;
+    if (is_moment) {
+      memcpy(one.moment, base->value, sizeof one.moment);
+      memset(one.value, 0, sizeof one.value);
+      /* the moment's work is exact only where the cross gradient is normal
+       * to the edge: check the edge's nodes (both gradients orthogonal) */
+      for (int a = m->element_node_start[one.element];
+           a < m->element_node_start[one.element + 1]; a++) {
+        const double *g = m->q_ref + m->node_offset[m->element_nodes[a]];
+        double c = g[3] * g[6] + g[4] * g[7] + g[5] * g[8];
+        double n1 = sqrt(g[3] * g[3] + g[4] * g[4] + g[5] * g[5]);
+        double n2 = sqrt(g[6] * g[6] + g[7] * g[7] + g[8] * g[8]);
+        if (fabs(c) > 1e-8 * n1 * n2)
+          return ancf_fail(L->err, ANCF_ERR_INPUT,
+                           "%s: edge_moment needs elements whose edges meet "
+                           "at right angles along the loaded edge (body '%s' "
+                           "is skewed there): not supported yet",
+                           where(L, at), bd->name);
+      }
+    }
+    ANCF_CALL(load_ramp(L, ramp, &one.ramp));
+    ANCF_CALL(push_load(L, cap, &one));
+  }
+  return ANCF_OK;
+}
+
 static int load_loads(loader *L, cnode *loads, cnode *ns) {
   ancf_model *m = L->m;
   if (!loads)
@@ -1004,6 +1071,16 @@ static int load_loads(loader *L, cnode *loads, cnode *ns) {
       ANCF_CALL(push_load(L, &cap, &base));
       continue;
     }
+    if (strcmp(type->scalar, "edge_force") == 0 ||
+        strcmp(type->scalar, "edge_moment") == 0) {
+      int is_moment = type->scalar[5] == 'm';
+      cnode *at, *ramp = cn_get(ld, "ramp");
+      ANCF_CALL(need(L, ld, "at", "an edge load", &at));
+      ANCF_CALL(cn_check_unused(ld, "an edge load", "type, at, value, ramp",
+                                L->err));
+      ANCF_CALL(load_edge_loads(L, at, ramp, &base, is_moment, &cap));
+      continue;
+    }
     if (strcmp(type->scalar, "point_force") == 0)
       base.kind = ANCF_LOAD_POINT_FORCE;
     else if (strcmp(type->scalar, "end_moment") == 0)
@@ -1011,7 +1088,7 @@ static int load_loads(loader *L, cnode *loads, cnode *ns) {
     else
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: unknown load type '%s' (point_force, end_moment, "
-                       "gravity)",
+                       "gravity, edge_force, edge_moment)",
                        where(L, type), type->scalar);
     cnode *at, *ramp = cn_get(ld, "ramp");
     ANCF_CALL(need(L, ld, "at", "a point load", &at));

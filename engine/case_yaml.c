@@ -444,10 +444,18 @@ int cn_apply_set(cnode *root, const char *assignment, ancf_error *err) {
         }
         return ANCF_OK;
       }
-      if (found < 0)
-        return ancf_fail(err, ANCF_ERR_INPUT,
-                         "--set %s: the case has no '%s' here", assignment,
-                         tok);
+      if (found < 0) {
+        /* a missing block (e.g. output:) is created as an empty mapping */
+        cnode *k = cn_new(CN_SCALAR, 0, 0, assignment);
+        cnode *v = cn_new(CN_MAP, 0, 0, assignment);
+        if (!k || !v || !(k->scalar = cn_strdup(tok)) ||
+            cn_push(cur, tok, k, v) != ANCF_OK) {
+          cn_free(k);
+          cn_free(v);
+          return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+        }
+        found = cur->n - 1;
+      }
       cur = cur->items[found];
     } else {
       return ancf_fail(err, ANCF_ERR_INPUT,

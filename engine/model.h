@@ -35,13 +35,17 @@ double ancf_ramp_value(const ancf_ramp *r, double t);
 enum ancf_load_kind {
   ANCF_LOAD_POINT_FORCE, /* dead force on a node's position coordinates      */
   ANCF_LOAD_END_MOMENT,  /* moment on a beam node's gradient: Q = (M x r_x)/|r_x|^2 */
-  ANCF_LOAD_GRAVITY      /* body force rho g on every element (or one body)  */
+  ANCF_LOAD_GRAVITY,     /* body force rho g on every element (or one body)  */
+  ANCF_LOAD_EDGE         /* per unit length on one element edge: force and/or
+                            moment (shells), through the element's edge_load */
 };
 typedef struct ancf_load {
   int kind;
   int node;          /* point force / moment: node index; gravity: -1       */
   int body;          /* gravity: body index or -1 for all                   */
   double value[3];   /* force, moment or acceleration vector (at factor 1)  */
+  double moment[3];  /* edge load: moment per unit length (value = force)   */
+  int element, edge; /* edge load: element and its local edge               */
   ancf_ramp ramp;
 } ancf_load;
 

@@ -153,6 +153,12 @@ static double load_scale(const ancf_model *m, ancf_assembly *a, double L_ref) {
       F = fmax(F, v);
     } else if (ld->kind == ANCF_LOAD_END_MOMENT) {
       F = fmax(F, v / L_ref);
+    } else if (ld->kind == ANCF_LOAD_EDGE) {
+      /* per unit length on one element edge (length ~ L_ref) */
+      double mo = s * sqrt(ld->moment[0] * ld->moment[0] +
+                           ld->moment[1] * ld->moment[1] +
+                           ld->moment[2] * ld->moment[2]);
+      F = fmax(F, v * L_ref + mo);
     } else {
       /* weight: the precomputed generalized gravity force on free position
        * coordinates (the first three of each node) */

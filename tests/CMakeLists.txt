@@ -84,3 +84,21 @@ add_executable(test_shell_element test_shell_element.c)
 target_link_libraries(test_shell_element PRIVATE ancf)
 add_test(NAME shell_element COMMAND test_shell_element)
 set_tests_properties(shell_element PROPERTIES LABELS unit)
+add_test(NAME assembly_jacobian_shell_edge_moment
+         COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_shell.yaml
+                 bodies.0.elements.0=6 bodies.0.elements.1=2)
+set_tests_properties(assembly_jacobian_shell_edge_moment PROPERTIES LABELS unit)
+
+# Shell reference comparisons
+ancf_reference_test(strip_roll_up
+  ${CASES}/benchmarks/strip_roll_up.yaml ${REF}/strip_roll_up_closed_form.csv)
+ancf_reference_test(semicircle_shell_closed_form
+  ${CASES}/paper/semicircle_shell.yaml ${REF}/semicircle_shell_closed_form.csv)
+ancf_reference_test(liu2012_table1_plate_10x3
+  ${CASES}/paper/parallelogram_plate_10x3.yaml ${REF}/liu2012_table1_plate_10x3.csv)
+ancf_reference_test(liu2012_table1_plate_20x6
+  ${CASES}/paper/parallelogram_plate_20x6.yaml ${REF}/liu2012_table1_plate_20x6.csv)
+ancf_reference_test(liu2012_table1_plate_50x15
+  ${CASES}/paper/parallelogram_plate_50x15.yaml ${REF}/liu2012_table1_plate_50x15.csv
+  --set output.vtk=false)
+set_tests_properties(reference_liu2012_table1_plate_50x15 PROPERTIES LABELS "reference;slow")

@@ -2,7 +2,8 @@
  * through the precomputed map, plus the load stiffness of end moments) equals
  * the central-difference derivative of the assembled residual, at a
  * perturbed large-deformation state of a case file. The pattern is checked
- * to hold every nonzero of the difference Jacobian. */
+ * to hold every nonzero of the difference Jacobian. Extra arguments are
+ * --set style overrides (KEY=VALUE). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,7 +18,9 @@ int main(int argc, char **argv) {
   }
   ancf_error err;
   ancf_model *m;
-  if (ancf_case_load(argv[1], NULL, 0, &m, &err) != ANCF_OK) {
+  /* optional overrides: test_assembly CASE [KEY=VALUE]... */
+  if (ancf_case_load(argv[1], (const char *const *)argv + 2, argc - 2, &m,
+                     &err) != ANCF_OK) {
     fprintf(stderr, "%s\n", err.message);
     return 2;
   }
@@ -37,7 +40,9 @@ int main(int argc, char **argv) {
   for (int i = 0; i < n; i++) {
     s = s * 6364136223846793005UL + 1442695040888963407UL;
     double r = (double)(s >> 11) / 9007199254740992.0 - 0.5;
-    u[i] += 0.1 * r * (i % 6 < 3 ? m->length_scale : 1.0);
+    int coord = m->coord_of_dof[i];
+    int comp = coord - m->node_offset[m->coord_node[coord]];
+    u[i] += 0.1 * r * (comp < 3 ? m->length_scale : 1.0);
   }
   double t = 0.7;
   if (ancf_assembly_static_jacobian(a, u, t, vals, NULL, &err) != ANCF_OK) {

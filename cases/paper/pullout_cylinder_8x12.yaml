@@ -1,0 +1,85 @@
+# Liu, Tian, Hu (2012), Nonlinear Dyn 70:1903-1918, Sect. 6.3: pull-out of an
+# open-ended cylinder, the benchmark of Sze, Liu, Lo (2004), "Popular
+# benchmark problems for geometric nonlinear analysis of shells", Finite Elem
+# Anal Des 40:1551-1569, test 3.5 (reference: ABAQUS S4R, 24x36 mesh on an
+# octant, as transcribed in MBDyn tests/plates/sze2004/sze35/sze35_ref.dat;
+# tests/reference/sze2004_pullout_cylinder.csv).
+#
+# Data: E = 10.5e6, nu = 0.3125, R = 4.953, L = 10.35, h = 0.094, two opposite
+# radial point forces P at mid-length, Pmax = 40000 (consistent units).
+# Radius: the MID-SURFACE is put at R = 4.953, as in the reference (Sze et al.
+# and MBDyn's sze35.awk place the shell nodes at R); the seed paper calls R
+# the inner radius, a difference of h/(2R) ~ 1% in radius.
+#
+# Frame: cylinder axis y. Octant model: angle theta in [0, 90 deg], measured
+# from +z towards +x (p = (R sin theta, y, R cos theta)); y in [0, L/2], y = 0
+# the free end, y = L/2 the mid-length symmetry plane. A = (0, L/2, R) under
+# the load, B = (R, L/2, 0), C = (R, 0, 0). W_A = A.uz (outward), U_B = B.ux,
+# U_C = C.ux (the reference tabulates -U_B, -U_C: inward).
+#
+# Mesh: Sze et al.'s "24x36" is read as 24 elements along the axis (L/2) by
+# 36 along the 90-degree arc: MBDyn's sze35.awk (the reference's transcriber)
+# parses "16x24" / "24x36" as N_Y x N_C (axial x circumferential), and that
+# reading gives square elements (pi R/2 / 36 = 0.216 = (L/2)/24). This file is
+# the "8x12" mesh: elements [n_circ, n_axial] = [12, 8]
+# (also pullout_cylinder_16x24.yaml [24, 16], the main case).
+#
+# Symmetry (node coordinates [r, r_x, r_y], r_x along increasing theta, r_y
+# along +y). A mirror plane with normal n maps the in-plane gradient onto
+# itself and the cross-plane gradient onto minus itself, so on the plane: the
+# normal position component is zero, the in-plane gradient has no
+# n-component, the cross-plane gradient is parallel to n:
+#   x = 0   (edge i0, r_x = +x across): fix [x, rx.y, rx.z, ry.x]
+#   z = 0   (edge i1, r_x = -z across): fix [z, rx.x, rx.y, ry.z]
+#   y = L/2 (edge j1, r_y = +y across): fix [y, rx.y, ry.x, ry.z]
+# Every fixed value is zero (or L/2) in the reference state, which the
+# elimination keeps. The three planes remove all rigid-body motions; the free
+# end y = 0 (edge j0) is free.
+#
+# Load: the tabulated P is the load on the whole cylinder (two forces P); the
+# octant carries P/4 at A along +z (outward), a dead force with a linear ramp,
+# so t = P/Pmax, in 100 equal increments.
+#
+# Snap: between P/Pmax = 0.50 and 0.525 the reference path jumps (the free
+# edge snaps through). SNAP_NOTE
+case: pullout_cylinder_8x12
+description: Pull-out of an open-ended cylinder, octant, 8x12 mesh (Liu 2012 Sect. 6.3; Sze 2004 test 3.5)
+units: consistent
+parameters:
+  E: 10.5e6
+  nu: 0.3125
+  R: 4.953            # mid-surface radius
+  L: 10.35            # full length of the cylinder
+  h: 0.094
+  Pmax: 40000         # load on the whole cylinder at t = 1
+  P_octant: Pmax/4    # one quarter of one of the two forces
+  n_axial: 8         # elements along y in [0, L/2]
+  n_circ: 12          # elements along the 90-degree arc
+materials:
+  mat: {E: E, nu: nu}
+bodies:
+  - name: shell
+    type: shell_cylinder
+    material: mat
+    thickness: h
+    center: [0, 0, 0]
+    axis: y
+    radius: R
+    angles_deg: [0, 90]
+    length: L/2
+    elements: [n_circ, n_axial]
+boundary_conditions:
+  - {type: fix, at: {body: shell, edge: i0}, components: [x, rx.y, rx.z, ry.x]}
+  - {type: fix, at: {body: shell, edge: i1}, components: [z, rx.x, rx.y, ry.z]}
+  - {type: fix, at: {body: shell, edge: j1}, components: [y, rx.y, ry.x, ry.z]}
+loads:
+  - {type: point_force, at: {body: shell, corner: i0j1}, value: [0, 0, P_octant], ramp: linear}
+solver:
+  type: static
+  steps: 100
+output:
+  vtk: false
+probes:
+  A: [0, L/2, R]
+  B: [R, L/2, 0]
+  C: [R, 0, 0]
