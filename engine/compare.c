@@ -204,12 +204,26 @@ static int quantity(const csv_table *p, int ax, const char *q, double x,
 int ancf_compare(const char *probes_csv, const char *reference_csv,
                  FILE *report, ancf_error *err) {
   csv_table ref, pr;
-  char meta[64][512];
+  static const int max_meta = 256;
+  char (*meta)[512] = malloc((size_t)max_meta * sizeof *meta);
   int nmeta = 0;
-  ANCF_CALL(csv_read(reference_csv, &ref, meta, &nmeta, 64, err));
+  if (!meta)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  int mrc = csv_read(reference_csv, &ref, meta, &nmeta, max_meta + 1, err);
+  if (mrc == ANCF_OK && nmeta > max_meta) {
+    csv_free(&ref);
+    mrc = ancf_fail(err, ANCF_ERR_INPUT,
+                    "%s: more than %d comment lines: shorten the header",
+                    reference_csv, max_meta);
+  }
+  if (mrc != ANCF_OK) {
+    free(meta);
+    return mrc;
+  }
   int rc = csv_read(probes_csv, &pr, NULL, NULL, 0, err);
   if (rc != ANCF_OK) {
     csv_free(&ref);
+    free(meta);
     return rc;
   }
   char abscissa[128] = "t";
@@ -234,6 +248,7 @@ int ancf_compare(const char *probes_csv, const char *reference_csv,
       }
     }
   }
+  free(meta);
   int ax_ref = col_index(&ref, ref.names[0]);
   int ax_pr = col_index(&pr, abscissa);
   int tcol = col_index(&ref, "tolerance");

@@ -102,3 +102,17 @@ ancf_reference_test(liu2012_table1_plate_50x15
   ${CASES}/paper/parallelogram_plate_50x15.yaml ${REF}/liu2012_table1_plate_50x15.csv
   --set output.vtk=false)
 set_tests_properties(reference_liu2012_table1_plate_50x15 PROPERTIES LABELS "reference;slow")
+
+# Pull-out of an open-ended cylinder (Sze et al. 2004 test 3.5; seed Sect. 6.3)
+ancf_reference_test(sze2004_pullout_8x12
+  ${CASES}/paper/pullout_cylinder_8x12.yaml ${REF}/sze2004_pullout_cylinder.csv
+  --set output.vtk=false)
+ancf_reference_test(sze2004_pullout_16x24
+  ${CASES}/paper/pullout_cylinder_16x24.yaml ${REF}/sze2004_pullout_cylinder.csv
+  --set output.vtk=false)
+set_tests_properties(reference_sze2004_pullout_16x24 PROPERTIES LABELS "reference;slow")
+ancf_reference_test(sze2004_pullout_24x36
+  ${CASES}/paper/pullout_cylinder_24x36.yaml ${REF}/sze2004_pullout_cylinder.csv
+  --set output.vtk=false)
+set_tests_properties(reference_sze2004_pullout_24x36 PROPERTIES LABELS "reference;slow"
+                     TIMEOUT 1200)

@@ -25,10 +25,11 @@
 # (also pullout_cylinder_16x24.yaml [24, 16], the main case).
 #
 # Symmetry (node coordinates [r, r_x, r_y], r_x along increasing theta, r_y
-# along +y). A mirror plane with normal n maps the in-plane gradient onto
-# itself and the cross-plane gradient onto minus itself, so on the plane: the
-# normal position component is zero, the in-plane gradient has no
-# n-component, the cross-plane gradient is parallel to n:
+# along +y). Mirror symmetry about a plane with unit normal n (the image
+# point's position is the mirror image of the position) makes, on the plane:
+# the n-component of the position zero, the in-plane gradient equal to its
+# own mirror image (no n-component), the cross-plane gradient equal to minus
+# its mirror image (parallel to n, its two other components zero):
 #   x = 0   (edge i0, r_x = +x across): fix [x, rx.y, rx.z, ry.x]
 #   z = 0   (edge i1, r_x = -z across): fix [z, rx.x, rx.y, ry.z]
 #   y = L/2 (edge j1, r_y = +y across): fix [y, rx.y, ry.x, ry.z]
@@ -40,8 +41,19 @@
 # octant carries P/4 at A along +z (outward), a dead force with a linear ramp,
 # so t = P/Pmax, in 100 equal increments.
 #
-# Snap: between P/Pmax = 0.50 and 0.525 the reference path jumps (the free
-# edge snaps through). SNAP_NOTE
+# Snap: between P/Pmax = 0.50 and 0.525 the reference path jumps: the load
+# passes a limit point and the free edge snaps through. The solve is load
+# controlled (no arc length), so the engine passes it as a jump too: the
+# default static solver (Newton + KLU, line search only on a failed
+# increment, no predictor) converges, within the one increment that crosses
+# the limit load, onto the far stable branch, with no cut-back and no
+# rejected increment. Measured: the jump lies between t = 0.51 and 0.52
+# (8x12, 16x24 and 24x36 meshes, 100 steps); on 8x12 with 1000 steps it is
+# between t = 0.516 and 0.517 (-U_B 3.762 -> 4.003), a true discontinuity of
+# the load-controlled path, not a steep stretch. 100 steps, ~4 Newton
+# iterations per step, t = 1 reached (24x36: 398 iterations, ~255 s).
+# The states inside the jump are not on the computed path; the reference row
+# 0.525 is not compared (tests/reference/sze2004_pullout_cylinder.csv).
 case: pullout_cylinder_24x36
 description: Pull-out of an open-ended cylinder, octant, 24x36 mesh (Liu 2012 Sect. 6.3; Sze 2004 test 3.5)
 units: consistent
