@@ -116,3 +116,8 @@ ancf_reference_test(sze2004_pullout_24x36
   --set output.vtk=false)
 set_tests_properties(reference_sze2004_pullout_24x36 PROPERTIES LABELS "reference;slow"
                      TIMEOUT 1200)
+add_test(NAME outputs_complete_and_readable_shell
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_outputs.py ${ANCF}
+                 ${CASES}/benchmarks/strip_roll_up.yaml ${OUT}/outputs_check_shell
+                 --set output.vtk=true)
+set_tests_properties(outputs_complete_and_readable_shell PROPERTIES LABELS unit)

@@ -3,12 +3,12 @@
 says ok, probes.csv has one row per converged step (steps + the initial
 state) with finite numbers, the .pvd lists VTU files that exist and parse as
 XML with the declared number of points and cells (beams as poly-lines).
-Usage: check_outputs.py ANCF CASE OUT_DIR"""
+Usage: check_outputs.py ANCF CASE OUT_DIR [--set KEY=VALUE ...]"""
 import json, math, os, subprocess, sys
 import xml.etree.ElementTree as ET
 
 ancf, case, out = sys.argv[1:4]
-r = subprocess.run([ancf, "run", case, "-o", out, "--quiet"])
+r = subprocess.run([ancf, "run", case, "-o", out, "--quiet"] + sys.argv[4:])
 fail = []
 if r.returncode != 0:
     fail.append(f"run exit code {r.returncode}")
