@@ -27,12 +27,20 @@ add_library(ancf
   engine/assembly.c
   engine/solver.c
   engine/statics.c
+  engine/sparse.c
+  engine/dynamics.c
+  engine/generalized_alpha.c
   engine/output.c
   engine/run.c
   engine/compare.c
   elements/element_registry.c
   elements/beam.c
   elements/shell.c
+  constraints/linear_coupling.c
+  constraints/spherical.c
+  constraints/hinge.c
+  constraints/prescribed.c
+  constraints/constraint_registry.c
 )
 target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                        ${CMAKE_CURRENT_SOURCE_DIR})

@@ -339,6 +339,20 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
   return add_external_loads(a, t, R, values, err);
 }
 
+void ancf_assembly_mass(ancf_assembly *a, double *values) {
+  const ancf_model *m = a->model;
+  memset(values, 0, (size_t)a->nnz * sizeof *values);
+  for (int k = 0; k < m->nelements; k++) {
+    const ancf_element_type *T = m->element_type[k];
+    T->mass(ancf_model_element_data(m, k), a->K);
+    const int64_t *map = a->element_map + a->element_map_start[k];
+    for (int i = 0; i < T->ndof * T->ndof; i++)
+      if (map[i] >= 0)
+        values[map[i]] += a->K[i];
+  }
+  a->mass_assembled = 1;
+}
+
 int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,
                                 ancf_error *err) {
   const ancf_model *m = a->model;

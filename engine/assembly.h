@@ -51,6 +51,10 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
 int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
                                   double *values, double *R, ancf_error *err);
 
+/* values[nnz] = the constant consistent mass matrix over free coordinates
+ * (on the stiffness pattern). Sets mass_assembled. */
+void ancf_assembly_mass(ancf_assembly *a, double *values);
+
 /* Total strain energy at u. */
 int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,
                                 ancf_error *err);

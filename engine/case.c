@@ -1119,6 +1119,333 @@ static int load_loads(loader *L, cnode *loads, cnode *ns) {
   return ANCF_OK;
 }
 
+/* ---- joints, initial conditions, damping -------------------------------- */
+
+static int select_one(loader *L, cnode *sel, cnode *ns, const char *what,
+                      int *node) {
+  node_list nl;
+  int rc = select_nodes(L, sel, ns, 0, &nl);
+  if (rc == ANCF_OK && nl.n != 1)
+    rc = ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: %s must select exactly one node, this selects %d (add "
+                   "body: to tell bodies apart)",
+                   where(L, sel), what, nl.n);
+  if (rc == ANCF_OK)
+    *node = nl.nodes[0];
+  free(nl.nodes);
+  return rc;
+}
+
+/* The nodes of a shell's grid edge in grid order, and the coordinate offset
+ * (3 or 6) of the gradient along that edge. */
+static int edge_nodes(loader *L, cnode *sel, int **nodes, int *n, int *grad) {
+  cnode *bn = sel->kind == CN_MAP ? cn_get(sel, "body") : NULL;
+  cnode *en = sel->kind == CN_MAP ? cn_get(sel, "edge") : NULL;
+  if (!bn || !en || sel->n != 2)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: a hinge side must be {body: B, edge: i0|i1|j0|j1}",
+                     where(L, sel));
+  int body;
+  ANCF_CALL(find_body(L, bn, &body));
+  const ancf_body *bd = &L->m->bodies[body];
+  ANCF_CALL(expect_kind(L, en, CN_SCALAR, "edge"));
+  if (bd->ny == 0)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: body '%s' is not a shell (hinges join shell edges; "
+                     "join beams with spherical joints)",
+                     where(L, bn), bd->name);
+  const char *e = en->scalar;
+  int along_i = strcmp(e, "j0") == 0 || strcmp(e, "j1") == 0;
+  if (!along_i && strcmp(e, "i0") != 0 && strcmp(e, "i1") != 0)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: edge must be i0, i1, j0 or j1", where(L, en));
+  int nx = bd->nx, ny = bd->ny;
+  *n = along_i ? nx + 1 : ny + 1;
+  *nodes = malloc((size_t)*n * sizeof(int));
+  if (!*nodes)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  for (int k = 0; k < *n; k++) {
+    int i = along_i ? k : (e[1] == '1' ? nx : 0);
+    int j = along_i ? (e[1] == '1' ? ny : 0) : k;
+    (*nodes)[k] = bd->first_node + j * (nx + 1) + i;
+  }
+  *grad = along_i ? 3 : 6;
+  return ANCF_OK;
+}
+
+static int push_constraint(loader *L, int *cap, const ancf_constraint *c,
+                           const cnode *where_node, const char *name) {
+  ancf_model *m = L->m;
+  /* every row must hold a free coordinate, or the saddle matrix is singular */
+  for (int r = 0; r < c->nrows; r++) {
+    int a = c->coord_a[r], b = c->coord_b[r];
+    if (m->dof_of_coord[a] < 0 && (b < 0 || m->dof_of_coord[b] < 0)) {
+      ancf_constraint tmp = *c;
+      ancf_constraint_free(&tmp);
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: joint '%s' (row %d) acts only on coordinates that "
+                       "a boundary condition already fixes: remove one of "
+                       "the two",
+                       where(L, where_node), name, r);
+    }
+  }
+  if (grow((void **)&m->constraints, sizeof *c, cap, m->nconstraints + 1))
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  m->constraints[m->nconstraints] = *c;
+  snprintf(m->constraints[m->nconstraints].name, sizeof c->name, "%s", name);
+  m->nconstraints++;
+  m->nmultipliers += c->nrows;
+  return ANCF_OK;
+}
+
+static int load_joints(loader *L, cnode *joints, cnode *ns) {
+  ancf_model *m = L->m;
+  if (!joints)
+    return ANCF_OK;
+  ANCF_CALL(expect_kind(L, joints, CN_SEQ, "joints"));
+  int cap = 0;
+  for (int i = 0; i < joints->n; i++) {
+    cnode *j = joints->items[i], *type, *v;
+    ANCF_CALL(expect_kind(L, j, CN_MAP, "a joint"));
+    ANCF_CALL(need(L, j, "type", "a joint", &type));
+    ANCF_CALL(expect_kind(L, type, CN_SCALAR, "joint type"));
+    char name[ANCF_NAME_SIZE];
+    snprintf(name, sizeof name, "joint %d", i);
+    if ((v = cn_get(j, "name")))
+      ANCF_CALL(read_name(L, v, "joint name", name));
+    ancf_constraint c;
+    if (strcmp(type->scalar, "spherical") == 0) {
+      cnode *at, *to;
+      ANCF_CALL(need(L, j, "at", "a spherical joint", &at));
+      ANCF_CALL(need(L, j, "to", "a spherical joint (to: ground, or a node)",
+                     &to));
+      ANCF_CALL(cn_check_unused(j, "a spherical joint", "type, name, at, to",
+                                L->err));
+      int na, nb = -1;
+      ANCF_CALL(select_one(L, at, ns, "at:", &na));
+      if (!(to->kind == CN_SCALAR && strcmp(to->scalar, "ground") == 0))
+        ANCF_CALL(select_one(L, to, ns, "to:", &nb));
+      int ca[3], cb[3];
+      for (int k = 0; k < 3; k++) {
+        ca[k] = m->node_offset[na] + k;
+        cb[k] = nb >= 0 ? m->node_offset[nb] + k : 0;
+      }
+      if (ancf_spherical_build(&c, ca, nb >= 0 ? cb : NULL,
+                               m->q_ref + m->node_offset[na]) != ANCF_OK)
+        return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+    } else if (strcmp(type->scalar, "hinge") == 0) {
+      cnode *sa, *sb;
+      ANCF_CALL(need(L, j, "a", "a hinge (a: {body: B, edge: ...})", &sa));
+      ANCF_CALL(need(L, j, "b", "a hinge (b: {body: B, edge: ...})", &sb));
+      ANCF_CALL(cn_check_unused(j, "a hinge", "type, name, a, b", L->err));
+      int *na = NULL, *nb = NULL, n1, n2, ga, gb;
+      int rc = edge_nodes(L, sa, &na, &n1, &ga);
+      if (rc == ANCF_OK)
+        rc = edge_nodes(L, sb, &nb, &n2, &gb);
+      if (rc == ANCF_OK && n1 != n2)
+        rc = ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: the two hinge edges have %d and %d nodes: mesh "
+                       "them alike",
+                       where(L, j), n1, n2);
+      int *pa = NULL, *pb = NULL, *gra = NULL, *grb = NULL;
+      if (rc == ANCF_OK) {
+        pa = malloc((size_t)n1 * 3 * sizeof(int));
+        pb = malloc((size_t)n1 * 3 * sizeof(int));
+        gra = malloc((size_t)n1 * 3 * sizeof(int));
+        grb = malloc((size_t)n1 * 3 * sizeof(int));
+        if (!pa || !pb || !gra || !grb)
+          rc = ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+      }
+      double tol = 1e-8 * fmax(L->bbox_diag, 1e-300);
+      for (int k = 0; rc == ANCF_OK && k < n1; k++) {
+        /* pair node k of side a with the coincident node of side b */
+        const double *xa = m->q_ref + m->node_offset[na[k]];
+        int match = -1;
+        for (int l = 0; l < n2; l++) {
+          const double *xb = m->q_ref + m->node_offset[nb[l]];
+          double d = sqrt((xa[0] - xb[0]) * (xa[0] - xb[0]) +
+                          (xa[1] - xb[1]) * (xa[1] - xb[1]) +
+                          (xa[2] - xb[2]) * (xa[2] - xb[2]));
+          if (d <= tol)
+            match = l;
+        }
+        if (match < 0) {
+          rc = ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: node %d of edge a, at (%g, %g, %g), has no "
+                         "coincident node on edge b: the edges must coincide",
+                         where(L, j), k, xa[0], xa[1], xa[2]);
+          break;
+        }
+        const double *ta = xa + ga, *tb = m->q_ref + m->node_offset[nb[match]] + gb;
+        double dot = ta[0] * tb[0] + ta[1] * tb[1] + ta[2] * tb[2];
+        if (dot < 0.999999)
+          rc = ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: the along-edge gradients of the two sides are "
+                         "not the same direction at (%g, %g, %g) (cos = %g): "
+                         "orient both edges alike",
+                         where(L, j), xa[0], xa[1], xa[2], dot);
+        for (int q = 0; q < 3; q++) {
+          pa[3 * k + q] = m->node_offset[na[k]] + q;
+          pb[3 * k + q] = m->node_offset[nb[match]] + q;
+          gra[3 * k + q] = m->node_offset[na[k]] + ga + q;
+          grb[3 * k + q] = m->node_offset[nb[match]] + gb + q;
+        }
+      }
+      if (rc == ANCF_OK && ancf_hinge_build(&c, n1, pa, pb, gra, grb) != ANCF_OK)
+        rc = ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+      free(na);
+      free(nb);
+      free(pa);
+      free(pb);
+      free(gra);
+      free(grb);
+      ANCF_CALL(rc);
+    } else if (strcmp(type->scalar, "prescribed") == 0) {
+      cnode *at, *comps, *val, *ramp = cn_get(j, "ramp");
+      ANCF_CALL(need(L, j, "at", "a prescribed motion", &at));
+      ANCF_CALL(need(L, j, "components", "a prescribed motion", &comps));
+      ANCF_CALL(need(L, j, "value", "a prescribed motion (the displacement "
+                                    "of each component at ramp factor 1)",
+                     &val));
+      ANCF_CALL(cn_check_unused(j, "a prescribed motion",
+                                "type, name, at, components, value, ramp",
+                                L->err));
+      ANCF_CALL(expect_kind(L, comps, CN_SEQ, "components"));
+      if (val->kind == CN_SEQ && val->n != comps->n)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: value needs one number per component (%d), or "
+                         "one number for all",
+                         where(L, val), comps->n);
+      node_list nl;
+      ANCF_CALL(select_nodes(L, at, ns, 0, &nl));
+      int nrows = nl.n * comps->n;
+      int *coords = malloc((size_t)nrows * sizeof(int));
+      double *ref = malloc((size_t)nrows * sizeof(double));
+      double *amp = malloc((size_t)nrows * sizeof(double));
+      ancf_ramp *motion = calloc(1, sizeof *motion);
+      int rc = coords && ref && amp && motion
+                   ? ANCF_OK
+                   : ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+      for (int k = 0; rc == ANCF_OK && k < nl.n; k++)
+        for (int q = 0; rc == ANCF_OK && q < comps->n; q++) {
+          int node = nl.nodes[k];
+          cnode *cn = comps->items[q];
+          int idx = cn->kind == CN_SCALAR
+                        ? component_index(cn->scalar, m->node_ncoord[node])
+                        : -1;
+          if (idx < 0) {
+            rc = ancf_fail(L->err, ANCF_ERR_INPUT, "%s: unknown component",
+                           where(L, cn));
+            break;
+          }
+          int r = k * comps->n + q;
+          coords[r] = m->node_offset[node] + idx;
+          ref[r] = m->q_ref[coords[r]];
+          rc = read_number(L, val->kind == CN_SEQ ? val->items[q] : val,
+                           &amp[r]);
+        }
+      if (rc == ANCF_OK)
+        rc = load_ramp(L, ramp, motion);
+      if (rc == ANCF_OK &&
+          ancf_prescribed_build(&c, nrows, coords, ref, amp, motion) != ANCF_OK)
+        rc = ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+      free(nl.nodes);
+      free(coords);
+      free(ref);
+      free(amp);
+      if (rc != ANCF_OK) {
+        if (motion) {
+          free(motion->t);
+          free(motion->f);
+        }
+        free(motion);
+        return rc;
+      }
+    } else {
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: unknown joint type '%s' (spherical, hinge, "
+                       "prescribed)",
+                       where(L, type), type->scalar);
+    }
+    ANCF_CALL(push_constraint(L, &cap, &c, j, name));
+  }
+  return ANCF_OK;
+}
+
+/* initial_conditions: rigid-body velocity fields v + w x (r - c) on
+ * positions and w x r_x, w x r_y on gradients. */
+static int load_initial_conditions(loader *L, cnode *ics) {
+  ancf_model *m = L->m;
+  m->v_init = calloc((size_t)m->ncoord, sizeof(double));
+  if (!m->v_init)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  if (!ics)
+    return ANCF_OK;
+  ANCF_CALL(expect_kind(L, ics, CN_SEQ, "initial_conditions"));
+  for (int i = 0; i < ics->n; i++) {
+    cnode *ic = ics->items[i], *v;
+    ANCF_CALL(expect_kind(L, ic, CN_MAP, "an initial condition"));
+    int body = -1;
+    double vel[3] = {0, 0, 0}, w[3] = {0, 0, 0}, c[3] = {0, 0, 0};
+    if ((v = cn_get(ic, "body")))
+      ANCF_CALL(find_body(L, v, &body));
+    if ((v = cn_get(ic, "velocity")))
+      ANCF_CALL(read_vec3(L, v, "velocity", vel));
+    if ((v = cn_get(ic, "angular_velocity")))
+      ANCF_CALL(read_vec3(L, v, "angular_velocity", w));
+    if ((v = cn_get(ic, "center")))
+      ANCF_CALL(read_vec3(L, v, "center", c));
+    ANCF_CALL(cn_check_unused(ic, "an initial condition",
+                              "body, velocity, angular_velocity, center",
+                              L->err));
+    for (int k = 0; k < m->nnodes; k++) {
+      if (body >= 0 && m->node_body[k] != body)
+        continue;
+      double *vk = m->v_init + m->node_offset[k];
+      const double *qk = m->q_ref + m->node_offset[k];
+      double r[3] = {qk[0] - c[0], qk[1] - c[1], qk[2] - c[2]};
+      vk[0] += vel[0] + w[1] * r[2] - w[2] * r[1];
+      vk[1] += vel[1] + w[2] * r[0] - w[0] * r[2];
+      vk[2] += vel[2] + w[0] * r[1] - w[1] * r[0];
+      for (int g = 3; g + 2 < m->node_ncoord[k]; g += 3) {
+        const double *x = qk + g;
+        vk[g] += w[1] * x[2] - w[2] * x[1];
+        vk[g + 1] += w[2] * x[0] - w[0] * x[2];
+        vk[g + 2] += w[0] * x[1] - w[1] * x[0];
+      }
+    }
+  }
+  /* fixed coordinates do not move */
+  for (int i = 0; i < m->ncoord; i++)
+    if (m->dof_of_coord[i] < 0 && m->v_init[i] != 0.0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: an initial velocity moves a coordinate that a "
+                       "boundary condition fixes",
+                       where(L, ics));
+  return ANCF_OK;
+}
+
+static int load_damping(loader *L, cnode *d) {
+  if (!d)
+    return ANCF_OK;
+  ANCF_CALL(expect_kind(L, d, CN_MAP, "damping"));
+  cnode *v;
+  if ((v = cn_get(d, "alpha"))) {
+    ANCF_CALL(read_number(L, v, &L->m->damping_alpha));
+    if (L->m->damping_alpha < 0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: alpha must be >= 0",
+                       where(L, v));
+  }
+  if ((v = cn_get(d, "beta"))) {
+    ANCF_CALL(read_number(L, v, &L->m->damping_beta));
+    if (L->m->damping_beta < 0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: beta must be >= 0",
+                       where(L, v));
+  }
+  return cn_check_unused(d, "damping (Rayleigh: C = alpha M + beta K)",
+                         "alpha, beta", L->err);
+}
+
 /* ---- probes, output, solver --------------------------------------------- */
 
 static int load_probes(loader *L, cnode *probes) {
@@ -1348,13 +1675,17 @@ static int load_all(loader *L, const char *const *sets, int nsets) {
   ANCF_CALL(check_node_sets(L, ns));
   ANCF_CALL(load_boundary_conditions(L, cn_get(root, "boundary_conditions"), ns));
   ANCF_CALL(load_loads(L, cn_get(root, "loads"), ns));
+  ANCF_CALL(load_joints(L, cn_get(root, "joints"), ns));
+  ANCF_CALL(load_initial_conditions(L, cn_get(root, "initial_conditions")));
+  ANCF_CALL(load_damping(L, cn_get(root, "damping")));
   ANCF_CALL(load_probes(L, cn_get(root, "probes")));
   ANCF_CALL(load_output(L, cn_get(root, "output")));
   ANCF_CALL(load_solver(L, cn_get(root, "solver")));
   ANCF_CALL(cn_check_unused(root, "the case",
                             "case, description, units, parameters, materials, "
                             "bodies, node_sets, boundary_conditions, loads, "
-                            "solver, output, probes",
+                            "joints, initial_conditions, damping, solver, "
+                            "output, probes",
                             L->err));
   return init_elements(L);
 }

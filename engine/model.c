@@ -91,6 +91,16 @@ void ancf_model_free(ancf_model *m) {
   }
   free(m->loads);
   free(m->probes);
+  for (int c = 0; c < m->nconstraints; c++) {
+    if (m->constraints[c].motion) {
+      free(m->constraints[c].motion->t);
+      free(m->constraints[c].motion->f);
+      free(m->constraints[c].motion);
+    }
+    ancf_constraint_free(&m->constraints[c]);
+  }
+  free(m->constraints);
+  free(m->v_init);
   if (m->solver && m->solver->free_config)
     m->solver->free_config(m->solver_config);
   ancf_options_free(&m->solver_options);

@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 
+#include "../constraints/constraint.h"
 #include "../elements/element.h"
 #include "options.h"
 #include "status.h"
@@ -104,6 +105,17 @@ typedef struct ancf_model {
   int nloads;
   ancf_probe *probes;
   int nprobes;
+
+  /* joints (constraints with multipliers) */
+  ancf_constraint *constraints;
+  int nconstraints;
+  int nmultipliers;      /* total rows                                      */
+
+  /* dynamics: initial velocity of every coordinate and Rayleigh damping
+   * C = damping_alpha M + damping_beta K_ref (K_ref the tangent stiffness at
+   * the reference state) */
+  double *v_init;        /* [ncoord], zero unless initial_conditions say    */
+  double damping_alpha, damping_beta;
 
   /* solver */
   const struct ancf_solver_type *solver;

@@ -34,12 +34,14 @@ static int make_dirs(const char *path, ancf_error *err) {
 }
 
 int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
-                     int progress, ancf_error *err) {
+                     int progress, int monitors, double t_end,
+                     ancf_error *err) {
   memset(out, 0, sizeof *out);
   out->model = m;
   out->progress = progress;
   out->start_wall = ancf_wall_seconds();
-  out->t_end = 1.0;
+  out->t_end = t_end;
+  out->monitors = monitors;
   snprintf(out->directory, sizeof out->directory, "%s",
            dir ? dir : m->output.directory);
   ANCF_CALL(make_dirs(out->directory, err));
@@ -54,6 +56,10 @@ int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
     const char *n = m->probes[p].name;
     fprintf(out->probes, ",%s.x,%s.y,%s.z,%s.ux,%s.uy,%s.uz", n, n, n, n, n, n);
   }
+  if (monitors)
+    fprintf(out->probes, ",energy.kinetic,energy.strain,energy.gravity,"
+                         "energy.total,constraint.position,"
+                         "constraint.velocity");
   fprintf(out->probes, "\n");
   fflush(out->probes);
   out->last_q = malloc((size_t)m->ncoord * sizeof(double));
@@ -213,7 +219,8 @@ static int write_vtu(ancf_output *out, long step, double t, const double *q,
 }
 
 int ancf_output_step(ancf_output *out, long step, double t, const double *q,
-                     int newton_iterations, ancf_error *err) {
+                     const ancf_monitors *mon, int newton_iterations,
+                     ancf_error *err) {
   const ancf_model *m = out->model;
   fprintf(out->probes, "%ld,%.12g", step, t);
   for (int p = 0; p < m->nprobes; p++) {
@@ -221,6 +228,19 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
     fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g", q[off],
             q[off + 1], q[off + 2], q[off] - m->q_ref[off],
             q[off + 1] - m->q_ref[off + 1], q[off + 2] - m->q_ref[off + 2]);
+  }
+  if (out->monitors && mon) {
+    fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.6g,%.6g", mon->kinetic,
+            mon->strain, mon->gravity, mon->total, mon->position,
+            mon->velocity);
+    const double *v = &mon->kinetic;
+    double *lo = &out->extreme_min.kinetic, *hi = &out->extreme_max.kinetic;
+    for (int i = 0; i < 6; i++) {
+      if (out->steps_written == 0 || v[i] < lo[i])
+        lo[i] = v[i];
+      if (out->steps_written == 0 || v[i] > hi[i])
+        hi[i] = v[i];
+    }
   }
   fprintf(out->probes, "\n");
   fflush(out->probes);
@@ -313,9 +333,13 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
   }
   fprintf(f, "},\n  \"steps\": %ld,\n  \"failed_steps\": %ld,\n"
              "  \"newton_iterations\": %ld,\n  \"jacobian_evaluations\": %ld,\n"
-             "  \"residual_evaluations\": %ld,\n  \"t_reached\": ",
+             "  \"residual_evaluations\": %ld,\n  \"error_test_failures\": %ld,\n"
+             "  \"convergence_failures\": %ld,\n  \"factorizations\": %ld,\n"
+             "  \"t_reached\": ",
           st->steps, st->failed_steps, st->newton_iterations,
-          st->jacobian_evaluations, st->residual_evaluations);
+          st->jacobian_evaluations, st->residual_evaluations,
+          st->error_test_failures, st->convergence_failures,
+          st->factorizations);
   json_number(f, st->t_reached);
   fprintf(f, ",\n  \"step_size\": {\"min\": ");
   json_number(f, st->steps ? st->min_step : NAN);
@@ -341,7 +365,27 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
     json_number(f, q[off + 2] - m->q_ref[off + 2]);
     fprintf(f, "}");
   }
-  fprintf(f, "%s},\n  \"t\": ", m->nprobes ? "\n  " : "");
+  fprintf(f, "%s}", m->nprobes ? "\n  " : "");
+  if (out->monitors) {
+    static const char *const names[6] = {"kinetic", "strain", "gravity",
+                                         "total"};
+    const double *lo = &out->extreme_min.kinetic,
+                 *hi = &out->extreme_max.kinetic;
+    fprintf(f, ",\n  \"energy\": {");
+    for (int i = 0; i < 4; i++) {
+      fprintf(f, "%s\"%s\": {\"min\": ", i ? ", " : "", names[i]);
+      json_number(f, lo[i]);
+      fprintf(f, ", \"max\": ");
+      json_number(f, hi[i]);
+      fprintf(f, "}");
+    }
+    fprintf(f, "},\n  \"constraint_violation\": {\"position_max\": ");
+    json_number(f, hi[4]);
+    fprintf(f, ", \"velocity_max\": ");
+    json_number(f, hi[5]);
+    fprintf(f, "}");
+  }
+  fprintf(f, ",\n  \"t\": ");
   json_number(f, out->last_t);
   fprintf(f, "\n}\n");
   free(out->last_q);

@@ -14,6 +14,14 @@
 #include "solver.h"
 #include "status.h"
 
+/* Energy and constraint monitors of a dynamic run (probes.csv columns
+ * energy.kinetic, energy.strain, energy.gravity, energy.total,
+ * constraint.position, constraint.velocity). */
+typedef struct ancf_monitors {
+  double kinetic, strain, gravity, total;
+  double position, velocity;   /* max |Phi|, max |Phi_u w + Phi_t|            */
+} ancf_monitors;
+
 typedef struct ancf_output {
   const ancf_model *model;
   char directory[1024];
@@ -26,13 +34,20 @@ typedef struct ancf_output {
   int progress;            /* print a progress line on stderr               */
   double start_wall;
   double t_end;            /* for the time-left estimate                     */
+  int monitors;            /* dynamic run: monitor columns in probes.csv     */
+  ancf_monitors extreme_min, extreme_max; /* over the written steps          */
 } ancf_output;
 
+/* monitors: 1 for dynamic runs (monitor columns); t_end for the progress
+ * estimate. */
 int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
-                     int progress, ancf_error *err);
-/* One converged step: q is the full coordinate vector. */
+                     int progress, int monitors, double t_end,
+                     ancf_error *err);
+/* One converged step: q is the full coordinate vector; mon the monitors
+ * (NULL in statics). */
 int ancf_output_step(ancf_output *out, long step, double t, const double *q,
-                     int newton_iterations, ancf_error *err);
+                     const ancf_monitors *mon, int newton_iterations,
+                     ancf_error *err);
 /* Writes summary.json and closes the files. status is the run's status,
  * message its message (or "" on success). */
 int ancf_output_close(ancf_output *out, const ancf_run_stats *stats,

@@ -11,7 +11,8 @@ int ancf_run(const ancf_model *m, const char *dir, int progress,
     stats = &local;
   memset(stats, 0, sizeof *stats);
   ancf_output out;
-  int rc = ancf_output_open(&out, m, dir, progress, err);
+  int rc = ancf_output_open(&out, m, dir, progress, m->solver->needs_mass, 1.0,
+                            err);
   if (rc != ANCF_OK) {
     free(out.last_q);
     if (out.probes)

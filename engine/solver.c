@@ -5,9 +5,10 @@
 #include <string.h>
 
 extern const ancf_solver_type ancf_static_solver;
+extern const ancf_solver_type ancf_generalized_alpha_solver;
 
-static const ancf_solver_type *const ancf_solvers[] = {&ancf_static_solver,
-                                                        NULL};
+static const ancf_solver_type *const ancf_solvers[] = {
+    &ancf_static_solver, &ancf_generalized_alpha_solver, NULL};
 
 const ancf_solver_type *ancf_solver_find(const char *name) {
   for (int i = 0; ancf_solvers[i]; i++)
@@ -16,4 +17,4 @@ const ancf_solver_type *ancf_solver_find(const char *name) {
   return NULL;
 }
 
-const char *ancf_solver_names(void) { return "static"; }
+const char *ancf_solver_names(void) { return "static, generalized_alpha"; }

@@ -24,6 +24,9 @@ typedef struct ancf_run_stats {
   double t_reached;           /* last converged load factor or time           */
   double wall_seconds;
   double min_step, max_step;  /* increment / step size history                */
+  long error_test_failures;   /* IDA                                          */
+  long convergence_failures;  /* Newton failures (step rejected)              */
+  long factorizations;        /* LU factorizations of the iteration matrix    */
   int mass_matrix;            /* 1 if a mass matrix was assembled             */
   long multipliers;           /* Lagrange multipliers (constraint rows)        */
 } ancf_run_stats;

@@ -306,7 +306,7 @@ static int static_run_model(const ancf_model *m, const void *config,
   st->min_step = INFINITY;
   st->max_step = 0.0;
   ancf_model_expand(m, N_VGetArrayPointer(u), q);
-  if ((rc = ancf_output_step(out, 0, 0.0, q, 0, err)) != ANCF_OK)
+  if ((rc = ancf_output_step(out, 0, 0.0, q, NULL, 0, err)) != ANCF_OK)
     goto done;
   while (lambda < 1.0 - 1e-14) {
     double target = lambda + dl;
@@ -351,7 +351,7 @@ static int static_run_model(const ancf_model *m, const void *config,
       st->steps = step;
       st->t_reached = lambda;
       ancf_model_expand(m, N_VGetArrayPointer(u), q);
-      if ((rc = ancf_output_step(out, step, lambda, q, (int)nni, err)) !=
+      if ((rc = ancf_output_step(out, step, lambda, q, NULL, (int)nni, err)) !=
           ANCF_OK)
         goto done;
       cutbacks = 0;

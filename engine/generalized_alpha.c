@@ -1,0 +1,329 @@
+/* generalized_alpha.c - the generalized-alpha method for the index-3
+ * constrained equations of motion, `solver.type: generalized_alpha`.
+ *
+ * Arnold & Bruls, "Convergence of the generalized-alpha scheme for
+ * constrained mechanical systems", Multibody Syst Dyn 18 (2007) 185-202,
+ * Algorithm 1 (index 3), with the parameters from the spectral radius at
+ * infinity rho_inf in [0, 1] (Chung & Hulbert):
+ *   alpha_m = (2 rho - 1)/(rho + 1), alpha_f = rho/(rho + 1),
+ *   gamma = 1/2 + alpha_f - alpha_m, beta = (gamma + 1/2)^2 / 4.
+ * Per step (u positions, w velocities, acc accelerations, abar the
+ * algorithmic accelerations, lambda the multipliers):
+ *   u+ = u + h w + h^2 (1/2 - beta) abar + h^2 beta abar+
+ *   w+ = w + h (1 - gamma) abar + h gamma abar+
+ *   (1 - alpha_m) abar+ + alpha_m abar = (1 - alpha_f) acc+ + alpha_f acc
+ * and Newton on the equations of motion and Phi(u+) = 0 at t + h with the
+ * iteration matrix [beta' M + gamma' C + K_t, Phi_u^T; Phi_u, 0],
+ * beta' = (1 - alpha_m)/(beta h^2 (1 - alpha_f)), gamma' = gamma/(beta h).
+ * Scaling (SOLVER-NOTES.md): the force rows are multiplied by beta h^2 and
+ * the multipliers divided by it, which takes the condition number from
+ * ~h^-4 to O(1); convergence is tested on the unscaled quantities (the
+ * position increment relative to the element size and |Phi|).
+ * The Jacobian (and its KLU factorization; symbolic analysis once) is kept
+ * across iterations and steps while Newton contracts well (ratio of
+ * successive increments < 0.5) and h is unchanged; a failed step is halved
+ * (at most max_halvings times in a row) and h grows back by doubling after 5
+ * good steps. Steps land exactly on the output times.
+ * Joints of ANCF coordinates are linear, so (Phi_u^T lambda)_u = 0.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dynamics.h"
+#include "solver.h"
+
+typedef struct ga_config {
+  ancf_dynamic_times times;
+  double h;              /* nominal step                                    */
+  double rho_inf;
+  double tolerance;      /* Newton: |du| / L_ref and |Phi| / L_ref          */
+  int max_iterations;
+  int max_halvings;
+  int jacobian_reuse;
+} ga_config;
+
+static const char *const ga_keys[] = {"t_end",          "output_interval",
+                                      "h",              "rho_inf",
+                                      "tolerance",      "max_iterations",
+                                      "max_halvings",   "jacobian_reuse",
+                                      NULL};
+
+static int ga_configure(ancf_options *o, void **config, ancf_error *err) {
+  ga_config *c = calloc(1, sizeof *c);
+  if (!c)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  *config = c;
+  ANCF_CALL(ancf_dynamic_times_read(o, &c->times, err));
+  ANCF_CALL(ancf_options_get_double(o, "h", c->times.output_interval / 10.0,
+                                    1e-12, c->times.output_interval, &c->h,
+                                    err));
+  double n = c->times.output_interval / c->h;
+  if (fabs(n - floor(n + 0.5)) > 1e-9 * n)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: solver.output_interval = %g is not a whole number of "
+                     "steps h = %g",
+                     o->where, c->times.output_interval, c->h);
+  ANCF_CALL(ancf_options_get_double(o, "rho_inf", 0.9, 0.0, 1.0, &c->rho_inf,
+                                    err));
+  ANCF_CALL(ancf_options_get_double(o, "tolerance", 1e-9, 1e-15, 1e-2,
+                                    &c->tolerance, err));
+  ANCF_CALL(ancf_options_get_int(o, "max_iterations", 12, 1, 1000,
+                                 &c->max_iterations, err));
+  ANCF_CALL(ancf_options_get_int(o, "max_halvings", 10, 0, 40,
+                                 &c->max_halvings, err));
+  ANCF_CALL(ancf_options_get_bool(o, "jacobian_reuse", 1, &c->jacobian_reuse,
+                                  err));
+  return ancf_options_check_unused(o, ga_keys, err);
+}
+
+static void ga_free_config(void *config) { free(config); }
+
+typedef struct ga_state {
+  double *u, *w, *acc, *abar, *lambda;
+} ga_state;
+
+static int ga_alloc_state(ga_state *s, int n, int m) {
+  s->u = malloc((size_t)(n + 1) * sizeof(double));
+  s->w = malloc((size_t)(n + 1) * sizeof(double));
+  s->acc = malloc((size_t)(n + 1) * sizeof(double));
+  s->abar = malloc((size_t)(n + 1) * sizeof(double));
+  s->lambda = calloc((size_t)(m + 1), sizeof(double));
+  return s->u && s->w && s->acc && s->abar && s->lambda ? ANCF_OK
+                                                        : ANCF_ERR_MEMORY;
+}
+
+static void ga_free_state(ga_state *s) {
+  free(s->u);
+  free(s->w);
+  free(s->acc);
+  free(s->abar);
+  free(s->lambda);
+}
+
+static void ga_copy_state(ga_state *dst, const ga_state *src, int n, int m) {
+  memcpy(dst->u, src->u, (size_t)n * sizeof(double));
+  memcpy(dst->w, src->w, (size_t)n * sizeof(double));
+  memcpy(dst->acc, src->acc, (size_t)n * sizeof(double));
+  memcpy(dst->abar, src->abar, (size_t)n * sizeof(double));
+  if (m)
+    memcpy(dst->lambda, src->lambda, (size_t)m * sizeof(double));
+}
+
+static int ga_output(const ancf_model *m, ancf_dynamics *d, ancf_output *out,
+                     long step, double t, const ga_state *s, int newton,
+                     ancf_error *err) {
+  ancf_monitors mon;
+  ANCF_CALL(ancf_dynamics_monitors(d, s->u, s->w, t, &mon, err));
+  ancf_model_expand(m, s->u, d->q);
+  return ancf_output_step(out, step, t, d->q, &mon, newton, err);
+}
+
+static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
+                  ancf_run_stats *st, ancf_error *err) {
+  const ga_config *c = config;
+  ancf_dynamics *d = NULL;
+  ancf_saddle *S = NULL;
+  ga_state cur = {0}, nxt = {0};
+  double *K = NULL, *B = NULL, *r = NULL, *phi = NULL, *tmp = NULL;
+  int rc = ancf_dynamics_create(m, &d, err);
+  if (rc != ANCF_OK)
+    return rc;
+  int n = d->n, nm = d->m;
+  st->mass_matrix = 1;
+  st->multipliers = nm;
+  out->t_end = c->times.t_end;
+  int64_t nnz = d->a->nnz;
+  K = malloc((size_t)nnz * sizeof *K);
+  B = malloc((size_t)nnz * sizeof *B);
+  r = malloc((size_t)(n + nm + 1) * sizeof *r);
+  phi = malloc((size_t)(nm + 1) * sizeof *phi);
+  tmp = malloc((size_t)(n + 1) * sizeof *tmp);
+  if (!K || !B || !r || !phi || !tmp || ga_alloc_state(&cur, n, nm) ||
+      ga_alloc_state(&nxt, n, nm)) {
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    goto done;
+  }
+  if ((rc = ancf_saddle_create(d, &S, err)) != ANCF_OK)
+    goto done;
+  if ((rc = ancf_dynamics_initial(d, 0.0, cur.u, cur.w, cur.acc, cur.lambda,
+                                  err)) != ANCF_OK)
+    goto done;
+  memcpy(cur.abar, cur.acc, (size_t)n * sizeof(double));
+  if ((rc = ga_output(m, d, out, 0, 0.0, &cur, 0, err)) != ANCF_OK)
+    goto done;
+
+  const double rho = c->rho_inf;
+  const double am = (2.0 * rho - 1.0) / (rho + 1.0), af = rho / (rho + 1.0);
+  const double gamma = 0.5 + af - am,
+               beta = 0.25 * (gamma + 0.5) * (gamma + 0.5);
+  const double L = d->length_scale;
+  double t = 0.0, h = c->h, h_factored = -1.0;
+  long step = 0, out_index = 1, good_steps = 0;
+  int halvings = 0, jac_valid = 0;
+  double next_out = c->times.output_interval;
+  st->min_step = INFINITY;
+  st->max_step = 0.0;
+  while (t < c->times.t_end * (1.0 - 1e-12)) {
+    double he = fmin(h, next_out - t);
+    if (next_out - (t + he) < 1e-9 * h)
+      he = next_out - t;
+    const double t1 = t + he;
+    const double bh2 = beta * he * he;
+    const double bp = (1.0 - am) / (bh2 * (1.0 - af)), gp = gamma / (beta * he);
+    /* predictor */
+    for (int i = 0; i < n; i++) {
+      nxt.abar[i] = (af * cur.acc[i] - am * cur.abar[i]) / (1.0 - am);
+      nxt.u[i] = cur.u[i] + he * cur.w[i] +
+                 he * he * (0.5 - beta) * cur.abar[i] + bh2 * nxt.abar[i];
+      nxt.w[i] = cur.w[i] + he * (1.0 - gamma) * cur.abar[i] +
+                 he * gamma * nxt.abar[i];
+      nxt.acc[i] = 0.0;
+    }
+    if (nm)
+      memcpy(nxt.lambda, cur.lambda, (size_t)nm * sizeof(double));
+    int converged = 0, it = 0;
+    double prev_norm = INFINITY;
+    ancf_error step_err;
+    step_err.message[0] = '\0';
+    int step_rc = ANCF_OK;
+    if (he != h_factored)
+      jac_valid = 0;
+    for (it = 1; it <= c->max_iterations; it++) {
+      /* residual r = M acc + C w + F - Q + Phi_u^T lambda; phi = Phi */
+      st->residual_evaluations++;
+      if (!jac_valid || !c->jacobian_reuse) {
+        st->jacobian_evaluations++;
+        step_rc = ancf_assembly_static_jacobian(d->a, nxt.u, t1, K, r,
+                                                &step_err);
+        if (step_rc != ANCF_OK)
+          break;
+        const double sm = (1.0 - am) / (1.0 - af), sc = gamma * he;
+        for (int64_t k = 0; k < nnz; k++)
+          B[k] = sm * d->mass[k] + bh2 * K[k] +
+                 (d->damping ? sc * d->damping[k] : 0.0);
+        step_rc = ancf_saddle_factor(S, d, B, 1.0, &step_err);
+        st->factorizations++;
+        if (step_rc != ANCF_OK)
+          break;
+        jac_valid = 1;
+        h_factored = he;
+      } else {
+        step_rc = ancf_assembly_static_residual(d->a, nxt.u, t1, r, &step_err);
+        if (step_rc != ANCF_OK)
+          break;
+      }
+      ancf_dynamics_pattern_times(d, d->mass, nxt.acc, tmp);
+      for (int i = 0; i < n; i++)
+        r[i] += tmp[i];
+      if (d->damping) {
+        ancf_dynamics_pattern_times(d, d->damping, nxt.w, tmp);
+        for (int i = 0; i < n; i++)
+          r[i] += tmp[i];
+      }
+      ancf_dynamics_add_phi_transpose(d, nxt.lambda, 1.0, r);
+      ancf_dynamics_constraints(d, nxt.u, t1, phi, NULL, NULL);
+      double phi_norm = 0.0;
+      for (int j = 0; j < nm; j++)
+        phi_norm = fmax(phi_norm, fabs(phi[j]));
+      /* scaled system: [B Phi^T; Phi 0][du; dlambda bh2] = -[bh2 r; phi] */
+      for (int i = 0; i < n; i++)
+        r[i] *= -bh2;
+      for (int j = 0; j < nm; j++)
+        r[n + j] = -phi[j];
+      if ((step_rc = ancf_klu_solve(S->klu, r, &step_err)) != ANCF_OK)
+        break;
+      double du = 0.0;
+      for (int i = 0; i < n; i++) {
+        if (!isfinite(r[i])) {
+          du = INFINITY;
+          break;
+        }
+        int coord = m->coord_of_dof[i];
+        int comp = coord - m->node_offset[m->coord_node[coord]];
+        du = fmax(du, fabs(r[i]) / (comp < 3 ? L : 1.0));
+        nxt.u[i] += r[i];
+        nxt.w[i] += gp * r[i];
+        nxt.acc[i] += bp * r[i];
+      }
+      for (int j = 0; j < nm; j++)
+        nxt.lambda[j] += r[n + j] / bh2;
+      st->newton_iterations++;
+      if (!isfinite(du)) {
+        step_rc = ancf_fail(&step_err, ANCF_ERR_SOLVE,
+                            "Newton produced a value that is not finite");
+        break;
+      }
+      if (du <= c->tolerance && phi_norm <= c->tolerance * L) {
+        converged = 1;
+        break;
+      }
+      /* keep the Jacobian while Newton contracts well */
+      if (du > 0.5 * prev_norm)
+        jac_valid = 0;
+      prev_norm = du;
+    }
+    if (converged) {
+      for (int i = 0; i < n; i++)
+        nxt.abar[i] += (1.0 - af) / (1.0 - am) * nxt.acc[i];
+      ga_copy_state(&cur, &nxt, n, nm);
+      t = t1;
+      step++;
+      st->steps = step;
+      st->t_reached = t;
+      st->min_step = fmin(st->min_step, he);
+      st->max_step = fmax(st->max_step, he);
+      halvings = 0;
+      if (it > 3)
+        jac_valid = 0;
+      if (fabs(t - next_out) <= 1e-9 * h) {
+        t = next_out;
+        if ((rc = ga_output(m, d, out, out_index, t, &cur, it, err)) != ANCF_OK)
+          goto done;
+        out_index++;
+        next_out = out_index * c->times.output_interval;
+      }
+      /* grow back towards the nominal step on its grid */
+      if (h < c->h && ++good_steps >= 5) {
+        double k = t / (2.0 * h);
+        if (fabs(k - floor(k + 0.5)) < 1e-6) {
+          h = fmin(2.0 * h, c->h);
+          good_steps = 0;
+        }
+      }
+    } else {
+      st->failed_steps++;
+      st->convergence_failures++;
+      jac_valid = 0;
+      good_steps = 0;
+      if (++halvings > c->max_halvings) {
+        rc = ancf_fail(err, ANCF_ERR_SOLVE,
+                       "generalized-alpha stopped at t = %.9g: Newton %s "
+                       "after %d halvings of the step (h = %.3g)%s%s. Try a "
+                       "smaller h, a looser tolerance, more max_iterations, "
+                       "or rho_inf < 1 for damping of high frequencies",
+                       t,
+                       step_rc == ANCF_OK ? "did not converge" : "failed",
+                       c->max_halvings, he, step_err.message[0] ? ": " : "",
+                       step_err.message);
+        goto done;
+      }
+      h = he / 2.0;
+    }
+  }
+done:
+  ga_free_state(&cur);
+  ga_free_state(&nxt);
+  free(K);
+  free(B);
+  free(r);
+  free(phi);
+  free(tmp);
+  ancf_saddle_free(S);
+  ancf_dynamics_free(d);
+  return rc;
+}
+
+const ancf_solver_type ancf_generalized_alpha_solver = {
+    "generalized_alpha", 1, ga_configure, ga_free_config, ga_run};
