@@ -30,6 +30,7 @@ add_library(ancf
   engine/sparse.c
   engine/dynamics.c
   engine/generalized_alpha.c
+  engine/ida.c
   engine/output.c
   engine/run.c
   engine/compare.c
@@ -46,6 +47,7 @@ target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                        ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ancf PUBLIC
   SUNDIALS::kinsol_shared
+  SUNDIALS::ida_shared
   SUNDIALS::sunlinsolklu_shared
   SUNDIALS::sunmatrixsparse_shared
   SUNDIALS::nvecserial_shared

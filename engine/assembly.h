@@ -55,6 +55,11 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
  * (on the stiffness pattern). Sets mass_assembled. */
 void ancf_assembly_mass(ancf_assembly *a, double *values);
 
+/* Size of the applied loads (largest over t = 0 and 1): point forces,
+ * moments / L_ref, edge loads, weights; 1 if there are none. For residual
+ * scales and tolerances. */
+double ancf_assembly_load_scale(const ancf_assembly *a, double L_ref);
+
 /* Total strain energy at u. */
 int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,
                                 ancf_error *err);

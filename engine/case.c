@@ -1547,10 +1547,73 @@ static int load_output(loader *L, cnode *o) {
                          L->err);
 }
 
+/* Appends the scalars of map (except `type` and the solver sub-blocks) to
+ * o, with their positions. */
+static int options_from_map(loader *L, cnode *map, const char *prefix,
+                            ancf_options *o) {
+  for (int i = 0; i < map->n; i++) {
+    cnode *v = map->items[i];
+    if (strcmp(map->keys[i], "type") == 0 || v->kind == CN_MAP)
+      continue;
+    map->used[i] = 1;
+    if (v->kind != CN_SCALAR)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: %s.%s must be a single value", where(L, v), prefix,
+                       map->keys[i]);
+    ancf_option *it = &o->items[o->n++];
+    snprintf(it->key, sizeof it->key, "%s", map->keys[i]);
+    snprintf(it->value, sizeof it->value, "%s", v->scalar);
+    snprintf(it->where, sizeof it->where, "%s", where(L, v));
+    snprintf(it->key_where, sizeof it->key_where, "%s",
+             where(L, map->keynodes[i]));
+    ancf_error ignore;
+    it->is_number = !v->quoted &&
+                    cn_number(v, &L->params, &it->number, &ignore) == ANCF_OK;
+  }
+  return ANCF_OK;
+}
+
+/* The options of solver `type`: the solver block's own scalars (shared by
+ * the solvers, e.g. t_end) plus those of its sub-block named after the
+ * solver (solver.generalized_alpha.h, solver.ida.rtol), so that
+ * `--set solver.type=ida` swaps the integrator with no other change. */
+static int solver_options(loader *L, cnode *s, const char *type,
+                          ancf_options *o) {
+  memset(o, 0, sizeof *o);
+  snprintf(o->block, sizeof o->block, "solver");
+  snprintf(o->where, sizeof o->where, "%s", s ? where(L, s) : L->path);
+  if (!s)
+    return ANCF_OK;
+  cnode *sub = cn_get(s, type);
+  o->items = calloc((size_t)s->n + (sub ? (size_t)sub->n : 0) + 1,
+                    sizeof(ancf_option));
+  if (!o->items)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  ANCF_CALL(options_from_map(L, s, "solver", o));
+  if (sub) {
+    char prefix[128];
+    snprintf(prefix, sizeof prefix, "solver.%s", type);
+    ANCF_CALL(expect_kind(L, sub, CN_MAP, prefix));
+    int first = o->n;
+    ANCF_CALL(options_from_map(L, sub, prefix, o));
+    for (int i = first; i < o->n; i++)
+      for (int k = 0; k < first; k++)
+        if (strcmp(o->items[i].key, o->items[k].key) == 0)
+          return ancf_fail(L->err, ANCF_ERR_INPUT,
+                           "%s: %s is set both in solver and in %s",
+                           o->items[i].key_where, o->items[i].key, prefix);
+    for (int i = 0; i < sub->n; i++)
+      if (sub->items[i]->kind == CN_MAP)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: %s.%s must be a single value",
+                         where(L, sub->items[i]), prefix, sub->keys[i]);
+  }
+  return ANCF_OK;
+}
+
 static int load_solver(loader *L, cnode *s) {
   ancf_model *m = L->m;
   const char *type = "static";
-  snprintf(m->solver_options.block, sizeof m->solver_options.block, "solver");
   if (s) {
     ANCF_CALL(expect_kind(L, s, CN_MAP, "solver"));
     cnode *t;
@@ -1562,37 +1625,35 @@ static int load_solver(loader *L, cnode *s) {
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: unknown solver type '%s' (known: %s)", where(L, t),
                        type, ancf_solver_names());
-    where(L, s);
-    snprintf(m->solver_options.where, sizeof m->solver_options.where, "%s", L->w);
-    m->solver_options.items = calloc((size_t)s->n + 1, sizeof(ancf_option));
-    if (!m->solver_options.items)
-      return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+    /* every sub-block must be a solver's: check the inactive ones too */
     for (int i = 0; i < s->n; i++) {
-      if (strcmp(s->keys[i], "type") == 0)
+      if (s->items[i]->kind != CN_MAP)
         continue;
-      s->used[i] = 1;
-      cnode *v = s->items[i];
-      ancf_option *o = &m->solver_options.items[m->solver_options.n++];
-      if (v->kind != CN_SCALAR)
+      const ancf_solver_type *other = ancf_solver_find(s->keys[i]);
+      if (!other)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: solver.%s must be a single value", where(L, v),
-                         s->keys[i]);
-      snprintf(o->key, sizeof o->key, "%s", s->keys[i]);
-      snprintf(o->value, sizeof o->value, "%s", v->scalar);
-      snprintf(o->where, sizeof o->where, "%s", where(L, v));
-      snprintf(o->key_where, sizeof o->key_where, "%s",
-               where(L, s->keynodes[i]));
-      ancf_error ignore;
-      o->is_number = !v->quoted &&
-                     cn_number(v, &L->params, &o->number, &ignore) == ANCF_OK;
+                         "%s: solver.%s is not a solver's block (known: %s)",
+                         where(L, s->keynodes[i]), s->keys[i],
+                         ancf_solver_names());
+      s->used[i] = 1;
+      if (other == m->solver)
+        continue;
+      ancf_options o;
+      void *cfg = NULL;
+      int rc = solver_options(L, s, other->name, &o);
+      if (rc == ANCF_OK)
+        rc = other->configure(&o, &cfg, L->err);
+      if (other->free_config)
+        other->free_config(cfg);
+      ancf_options_free(&o);
+      ANCF_CALL(rc);
     }
   } else {
     m->solver = ancf_solver_find(type);
-    snprintf(m->solver_options.where, sizeof m->solver_options.where, "%s",
-             L->path);
   }
   if (!m->solver)
     return ancf_fail(L->err, ANCF_ERR_INTERNAL, "no static solver compiled in");
+  ANCF_CALL(solver_options(L, s, m->solver->name, &m->solver_options));
   return m->solver->configure(&m->solver_options, &m->solver_config, L->err);
 }
 

@@ -6,9 +6,11 @@
 
 extern const ancf_solver_type ancf_static_solver;
 extern const ancf_solver_type ancf_generalized_alpha_solver;
+extern const ancf_solver_type ancf_ida_solver;
 
 static const ancf_solver_type *const ancf_solvers[] = {
-    &ancf_static_solver, &ancf_generalized_alpha_solver, NULL};
+    &ancf_static_solver, &ancf_generalized_alpha_solver, &ancf_ida_solver,
+    NULL};
 
 const ancf_solver_type *ancf_solver_find(const char *name) {
   for (int i = 0; ancf_solvers[i]; i++)
@@ -17,4 +19,4 @@ const ancf_solver_type *ancf_solver_find(const char *name) {
   return NULL;
 }
 
-const char *ancf_solver_names(void) { return "static, generalized_alpha"; }
+const char *ancf_solver_names(void) { return "static, generalized_alpha, ida"; }

@@ -136,46 +136,6 @@ static void static_kinsol_message(int code, const char *module,
   (void)user; /* KINSOL's own messages are replaced by the engine's */
 }
 
-/* Size of the applied loads (largest over lambda = 0 and 1), for the
- * residual scale: point forces, moments / L_ref, and the weight of the
- * bodies under gravity (sum of the elements' generalized gravity forces on
- * position coordinates). */
-static double load_scale(const ancf_model *m, ancf_assembly *a, double L_ref) {
-  double F = 0.0;
-  for (int l = 0; l < m->nloads; l++) {
-    const ancf_load *ld = &m->loads[l];
-    double s = fmax(fabs(ancf_ramp_value(&ld->ramp, 1.0)),
-                    fabs(ancf_ramp_value(&ld->ramp, 0.0)));
-    double v = s * sqrt(ld->value[0] * ld->value[0] +
-                        ld->value[1] * ld->value[1] +
-                        ld->value[2] * ld->value[2]);
-    if (ld->kind == ANCF_LOAD_POINT_FORCE) {
-      F = fmax(F, v);
-    } else if (ld->kind == ANCF_LOAD_END_MOMENT) {
-      F = fmax(F, v / L_ref);
-    } else if (ld->kind == ANCF_LOAD_EDGE) {
-      /* per unit length on one element edge (length ~ L_ref) */
-      double mo = s * sqrt(ld->moment[0] * ld->moment[0] +
-                           ld->moment[1] * ld->moment[1] +
-                           ld->moment[2] * ld->moment[2]);
-      F = fmax(F, v * L_ref + mo);
-    } else {
-      /* weight: the precomputed generalized gravity force on free position
-       * coordinates (the first three of each node) */
-      double W = 0.0;
-      const double *g = a->gravity_force[l];
-      for (int d = 0; d < m->ndof; d++) {
-        int coord = m->coord_of_dof[d];
-        int node = m->coord_node[coord];
-        if (coord - m->node_offset[node] < 3)
-          W += s * fabs(g[d]);
-      }
-      F = fmax(F, W);
-    }
-  }
-  return F > 0.0 ? F : 1.0;
-}
-
 static const char *kinsol_reason(int flag) {
   switch (flag) {
   case KIN_LINESEARCH_NONCONV:
@@ -259,7 +219,7 @@ static int static_run_model(const ancf_model *m, const void *config,
   KINSetMaxSetupCalls(kin, 1);
 
   double L_ref = m->length_scale;
-  double F_ref = load_scale(m, a, L_ref);
+  double F_ref = ancf_assembly_load_scale(a, L_ref);
   {
     double *us = N_VGetArrayPointer(uscale), *fs = N_VGetArrayPointer(fscale);
     for (int d = 0; d < m->ndof; d++) {

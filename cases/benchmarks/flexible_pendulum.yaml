@@ -28,11 +28,11 @@ joints:
 loads:
   - {type: gravity, value: [0, 0, -9.81], ramp: constant}
 solver:
-  type: generalized_alpha
+  type: generalized_alpha     # or: --set solver.type=ida
   t_end: 1.0
   output_interval: 0.01
-  h: 1e-3
-  rho_inf: 0.9
+  generalized_alpha: {h: 1e-3, rho_inf: 0.9}
+  ida: {formulation: ggl, rtol: 1e-6}
 output:
   vtk_every: 10
 probes:
