@@ -1548,13 +1548,24 @@ static int load_output(loader *L, cnode *o) {
 }
 
 /* Appends the scalars of map (except `type` and the solver sub-blocks) to
- * o, with their positions. */
+ * o, with their positions. With `solver` set (the top-level block), a key
+ * that only another solver reads is skipped. */
 static int options_from_map(loader *L, cnode *map, const char *prefix,
-                            ancf_options *o) {
+                            const ancf_solver_type *solver, ancf_options *o) {
   for (int i = 0; i < map->n; i++) {
     cnode *v = map->items[i];
     if (strcmp(map->keys[i], "type") == 0 || v->kind == CN_MAP)
       continue;
+    if (solver) {
+      int mine = 0;
+      for (int k = 0; solver->option_keys[k]; k++)
+        if (strcmp(solver->option_keys[k], map->keys[i]) == 0)
+          mine = 1;
+      if (!mine && ancf_solver_option_known_elsewhere(map->keys[i], solver)) {
+        map->used[i] = 1;
+        continue;
+      }
+    }
     map->used[i] = 1;
     if (v->kind != CN_SCALAR)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
@@ -1577,8 +1588,9 @@ static int options_from_map(loader *L, cnode *map, const char *prefix,
  * the solvers, e.g. t_end) plus those of its sub-block named after the
  * solver (solver.generalized_alpha.h, solver.ida.rtol), so that
  * `--set solver.type=ida` swaps the integrator with no other change. */
-static int solver_options(loader *L, cnode *s, const char *type,
-                          ancf_options *o) {
+static int solver_options(loader *L, cnode *s,
+                          const ancf_solver_type *solver, ancf_options *o) {
+  const char *type = solver->name;
   memset(o, 0, sizeof *o);
   snprintf(o->block, sizeof o->block, "solver");
   snprintf(o->where, sizeof o->where, "%s", s ? where(L, s) : L->path);
@@ -1589,13 +1601,13 @@ static int solver_options(loader *L, cnode *s, const char *type,
                     sizeof(ancf_option));
   if (!o->items)
     return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
-  ANCF_CALL(options_from_map(L, s, "solver", o));
+  ANCF_CALL(options_from_map(L, s, "solver", solver, o));
   if (sub) {
     char prefix[128];
     snprintf(prefix, sizeof prefix, "solver.%s", type);
     ANCF_CALL(expect_kind(L, sub, CN_MAP, prefix));
     int first = o->n;
-    ANCF_CALL(options_from_map(L, sub, prefix, o));
+    ANCF_CALL(options_from_map(L, sub, prefix, NULL, o));
     for (int i = first; i < o->n; i++)
       for (int k = 0; k < first; k++)
         if (strcmp(o->items[i].key, o->items[k].key) == 0)
@@ -1640,7 +1652,7 @@ static int load_solver(loader *L, cnode *s) {
         continue;
       ancf_options o;
       void *cfg = NULL;
-      int rc = solver_options(L, s, other->name, &o);
+      int rc = solver_options(L, s, other, &o);
       if (rc == ANCF_OK)
         rc = other->configure(&o, &cfg, L->err);
       if (other->free_config)
@@ -1653,7 +1665,7 @@ static int load_solver(loader *L, cnode *s) {
   }
   if (!m->solver)
     return ancf_fail(L->err, ANCF_ERR_INTERNAL, "no static solver compiled in");
-  ANCF_CALL(solver_options(L, s, m->solver->name, &m->solver_options));
+  ANCF_CALL(solver_options(L, s, m->solver, &m->solver_options));
   return m->solver->configure(&m->solver_options, &m->solver_config, L->err);
 }
 

@@ -326,4 +326,4 @@ done:
 }
 
 const ancf_solver_type ancf_generalized_alpha_solver = {
-    "generalized_alpha", 1, ga_configure, ga_free_config, ga_run};
+    "generalized_alpha", 1, ga_keys, ga_configure, ga_free_config, ga_run};

@@ -431,5 +431,5 @@ done:
   return rc;
 }
 
-const ancf_solver_type ancf_ida_solver = {"ida", 1, ida_configure,
-                                          ida_free_config, ida_run_model};
+const ancf_solver_type ancf_ida_solver = {
+    "ida", 1, ida_keys, ida_configure, ida_free_config, ida_run_model};

@@ -20,3 +20,15 @@ const ancf_solver_type *ancf_solver_find(const char *name) {
 }
 
 const char *ancf_solver_names(void) { return "static, generalized_alpha, ida"; }
+
+int ancf_solver_option_known_elsewhere(const char *key,
+                                       const ancf_solver_type *except) {
+  for (int i = 0; ancf_solvers[i]; i++) {
+    if (ancf_solvers[i] == except)
+      continue;
+    for (int k = 0; ancf_solvers[i]->option_keys[k]; k++)
+      if (strcmp(ancf_solvers[i]->option_keys[k], key) == 0)
+        return 1;
+  }
+  return 0;
+}

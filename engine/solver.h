@@ -34,6 +34,10 @@ typedef struct ancf_run_stats {
 typedef struct ancf_solver_type {
   const char *name;   /* `solver.type` in the case file                        */
   int needs_mass;     /* does it assemble a mass matrix?                       */
+  /* the option keys it reads (NULL-terminated): a key of the solver block
+   * that only another solver knows is skipped, so that
+   * `--set solver.type=...` swaps solvers without editing the case */
+  const char *const *option_keys;
   /* Reads the solver's own options (checked, with file:line:column). */
   int (*configure)(ancf_options *opts, void **config, ancf_error *err);
   void (*free_config)(void *config);
@@ -44,6 +48,9 @@ typedef struct ancf_solver_type {
 } ancf_solver_type;
 
 const ancf_solver_type *ancf_solver_find(const char *name);
+/* 1 if some solver other than `except` reads option `key`. */
+int ancf_solver_option_known_elsewhere(const char *key,
+                                       const ancf_solver_type *except);
 /* "static, ida, ..." for messages. */
 const char *ancf_solver_names(void);
 

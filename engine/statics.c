@@ -364,4 +364,5 @@ done:
 }
 
 const ancf_solver_type ancf_static_solver = {
-    "static", 0, static_configure, static_free_config, static_run_model};
+    "static", 0, static_keys, static_configure, static_free_config,
+    static_run_model};

@@ -121,3 +121,10 @@ add_test(NAME outputs_complete_and_readable_shell
                  ${CASES}/benchmarks/strip_roll_up.yaml ${OUT}/outputs_check_shell
                  --set output.vtk=true)
 set_tests_properties(outputs_complete_and_readable_shell PROPERTIES LABELS unit)
+
+# Dynamics: generalized-alpha order, GA vs IDA agreement, energy drift,
+# constraint violation, joint-free scenes (tests/check_dynamics.py)
+add_test(NAME dynamics_pendulum_checks
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_dynamics.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/dynamics)
+set_tests_properties(dynamics_pendulum_checks PROPERTIES LABELS "unit;dynamics")

@@ -1,5 +1,5 @@
 # expect-where: 37:3
-# expect: unknown key 'max_steps'
+# expect: unknown key 'max_stepz'
 case: bad_input_base
 description: Straight cantilever, the base of the malformed-input tests
 units: SI
@@ -34,7 +34,7 @@ solver:
   max_iterations: 30
   tolerance: 1e-10
   line_search: auto
-  max_steps: 100
+  max_stepz: 100
 output:
   directory: out/bad_input_base
   vtk: false
