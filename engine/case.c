@@ -436,14 +436,36 @@ static int load_shell_body(loader *L, cnode *b, const cnode *type,
                          "%s: skew_deg must be in (-80, 80), got %g",
                          where(L, v), skew);
     }
+    double cut[2] = {0, 0};
+    cnode *cutn = cn_get(b, "cut_slopes");
+    if (cutn) {
+      if (cutn->kind != CN_SEQ || cutn->n != 2)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: cut_slopes must be [slope along u, slope along "
+                         "v] of the end planes",
+                         where(L, cutn));
+      ANCF_CALL(read_number(L, cutn->items[0], &cut[0]));
+      ANCF_CALL(read_number(L, cutn->items[1], &cut[1]));
+      if (skew != 0.0)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: give skew_deg (helical generatrices) or "
+                         "cut_slopes (oblique end planes), not both",
+                         where(L, cutn));
+    }
     ANCF_CALL(cn_check_unused(b, "a shell_cylinder body",
                               "name, type, material, thickness, elements, "
                               "center, axis, radius, angles_deg, length, "
-                              "skew_deg, gauss_points",
+                              "skew_deg, cut_slopes, gauss_points",
                               L->err));
-    rc = ancf_mesh_shell_cylinder(c, pu, pv, pw, R, ang[0] * M_PI / 180.0,
-                                  ang[1] * M_PI / 180.0, len,
-                                  skew * M_PI / 180.0, nx, ny, mesh);
+    if (cutn)
+      rc = ancf_mesh_shell_cylinder_cut(c, pu, pv, pw, R,
+                                        ang[0] * M_PI / 180.0,
+                                        ang[1] * M_PI / 180.0, len, cut, nx, ny,
+                                        mesh);
+    else
+      rc = ancf_mesh_shell_cylinder(c, pu, pv, pw, R, ang[0] * M_PI / 180.0,
+                                    ang[1] * M_PI / 180.0, len,
+                                    skew * M_PI / 180.0, nx, ny, mesh);
   } else {
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: unknown body type '%s' (known: beam_line, beam_arc, "

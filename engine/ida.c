@@ -37,13 +37,15 @@ typedef struct ida_config {
   int ggl;
   double rtol;
   double atol_position, atol_gradient; /* < 0: derived from rtol          */
+  double atol_velocity;                /* < 0: atol_position/output_interval */
   int max_steps;
 } ida_config;
 
 static const char *const ida_keys[] = {"t_end",         "output_interval",
                                        "formulation",   "rtol",
                                        "atol_position", "atol_gradient",
-                                       "max_steps",     NULL};
+                                       "atol_velocity", "max_steps",
+                                       NULL};
 
 static int ida_configure(ancf_options *o, void **config, ancf_error *err) {
   ida_config *c = calloc(1, sizeof *c);
@@ -59,6 +61,8 @@ static int ida_configure(ancf_options *o, void **config, ancf_error *err) {
                                     &c->atol_position, err));
   ANCF_CALL(ancf_options_get_double(o, "atol_gradient", -1.0, -1.0, 1e6,
                                     &c->atol_gradient, err));
+  ANCF_CALL(ancf_options_get_double(o, "atol_velocity", -1.0, -1.0, 1e9,
+                                    &c->atol_velocity, err));
   ANCF_CALL(ancf_options_get_int(o, "max_steps", 1000000, 1, 2000000000,
                                  &c->max_steps, err));
   return ancf_options_check_unused(o, ida_keys, err);
@@ -334,13 +338,16 @@ static int ida_run_model(const ancf_model *m, const void *config,
     double L = d->length_scale, dt = c->times.output_interval;
     double ap = c->atol_position > 0 ? c->atol_position : c->rtol * L;
     double ag = c->atol_gradient > 0 ? c->atol_gradient : c->rtol;
+    /* velocities: atol_velocity for positions' rates, the same ratio for the
+     * gradients' rates */
+    double av = c->atol_velocity > 0 ? c->atol_velocity : ap / dt;
     double F = ancf_assembly_load_scale(d->a, L);
     double *at = N_VGetArrayPointer(atol), *idv = N_VGetArrayPointer(id);
     for (int i = 0; i < n; i++) {
       int coord = m->coord_of_dof[i];
       int comp = coord - m->node_offset[m->coord_node[coord]];
       at[i] = comp < 3 ? ap : ag;
-      at[n + i] = at[i] / dt;
+      at[n + i] = at[i] * av / ap;
       idv[i] = 1.0;
       idv[n + i] = c->ggl ? 1.0 : 0.0;
     }

@@ -133,6 +133,32 @@ int ancf_mesh_shell_cylinder(const double c[3], const double u[3],
   return ANCF_OK;
 }
 
+int ancf_mesh_shell_cylinder_cut(const double c[3], const double u[3],
+                                 const double v[3], const double w[3],
+                                 double R, double phi0, double phi1, double L,
+                                 const double cut[2], int nx, int ny,
+                                 ancf_mesh *mesh) {
+  ANCF_CALL(ancf_mesh_alloc(mesh, (nx + 1) * (ny + 1), nx * ny, 9, 4));
+  double sgn = phi1 > phi0 ? 1.0 : -1.0;
+  for (int j = 0; j <= ny; j++)
+    for (int i = 0; i <= nx; i++) {
+      double phi = phi0 + i * (phi1 - phi0) / nx;
+      double cp = cos(phi), sp = sin(phi);
+      double s0 = R * (cut[0] * cp + cut[1] * sp);
+      double ds0 = R * (-cut[0] * sp + cut[1] * cp);
+      double tan_len = sqrt(R * R + ds0 * ds0);
+      double *q = mesh->q + 9 * (j * (nx + 1) + i);
+      for (int k = 0; k < 3; k++) {
+        q[k] = c[k] + R * (cp * u[k] + sp * v[k]) + (s0 + j * L / ny) * w[k];
+        q[3 + k] = sgn * (R * (-sp * u[k] + cp * v[k]) + ds0 * w[k]) / tan_len;
+        q[6 + k] = w[k];
+      }
+    }
+  ancf_mesh_grid(mesh, nx, ny);
+  mesh->length_scale = fmin(R * fabs(phi1 - phi0) / nx, L / ny);
+  return ANCF_OK;
+}
+
 void ancf_mesh_free(ancf_mesh *mesh) {
   free(mesh->q);
   free(mesh->connectivity);

@@ -40,6 +40,15 @@ int ancf_mesh_shell_cylinder(const double c[3], const double u[3],
                              const double v[3], const double w[3], double R,
                              double phi0, double phi1, double L, double skew,
                              int nx, int ny, ancf_mesh *mesh);
+/* Cylindrical patch cut by two parallel planes: generatrices straight along
+ * w, the ends on the planes s = cut[0] (p - c).u + cut[1] (p - c).v (+ L):
+ * node (i, j) at c + R (cos phi u + sin phi v) + (s0(phi) + j L/ny) w;
+ * r_x = unit tangent of the cut curve, r_y = w. */
+int ancf_mesh_shell_cylinder_cut(const double c[3], const double u[3],
+                                 const double v[3], const double w[3],
+                                 double R, double phi0, double phi1, double L,
+                                 const double cut[2], int nx, int ny,
+                                 ancf_mesh *mesh);
 void ancf_mesh_free(ancf_mesh *mesh);
 
 #endif

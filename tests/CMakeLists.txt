@@ -128,3 +128,16 @@ add_test(NAME dynamics_pendulum_checks
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_dynamics.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/dynamics)
 set_tests_properties(dynamics_pendulum_checks PROPERTIES LABELS "unit;dynamics")
+
+add_executable(test_constraints test_constraints.c)
+target_link_libraries(test_constraints PRIVATE ancf)
+add_test(NAME constraints_fd COMMAND test_constraints)
+set_tests_properties(constraints_fd PROPERTIES LABELS unit)
+
+# Double shell pendulum (seed Sect. 6.4): mesh sequence with generalized-
+# alpha, 12x8 with IDA too (tests/check_double_pendulum.py)
+add_test(NAME double_shell_pendulum_mesh_sequence
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_double_pendulum.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/double_pendulum)
+set_tests_properties(double_shell_pendulum_mesh_sequence PROPERTIES
+                     LABELS "dynamics;slow" TIMEOUT 1800)
