@@ -15,6 +15,7 @@
    over the run / max kinetic energy, the energy exchanged) below 1e-3 for
    generalized-alpha with rho_inf = 1 and for IDA index-3 at rtol 1e-6; the
    position-level constraint violation below 1e-8 at every output (index 3).
+   With Rayleigh damping (alpha = 2/s) the total energy falls.
 4. a joint-free dynamic scene reports multipliers 0 and a mass matrix.
 Usage: check_dynamics.py ANCF SOURCE_DIR OUT_DIR"""
 import csv, json, math, os, subprocess, sys
@@ -104,6 +105,18 @@ for name, sets in checks:
         fail.append(f"{name}: energy drift {dr:.3e}")
     if not cp < 1e-8:
         fail.append(f"{name}: constraint violation {cp:.3e}")
+
+# 3b. Rayleigh damping: with C = alpha M the total energy must fall (never
+# rise by more than the undamped run's drift) and end clearly lower
+rows = run("damped", GA, "damping.alpha=2.0", "solver.generalized_alpha.rho_inf=1")
+if rows:
+    E = [float(r["energy.total"]) for r in rows]
+    K = max(float(r["energy.kinetic"]) for r in rows)
+    rise = max(max(b - a for a, b in zip(E, E[1:])), 0.0) / K
+    loss = (E[0] - E[-1]) / K
+    print(f"   damped (alpha 2/s): energy lost {loss:.3f} of max kinetic, largest rise {rise:.1e}")
+    if not (loss > 0.1 and rise < 1e-4):
+        fail.append(f"damping: loss {loss:.3e}, rise {rise:.3e}")
 
 # 4. joint-free dynamic scene
 d = os.path.join(out, "joint_free")
