@@ -34,6 +34,7 @@ add_library(ancf
   engine/output.c
   engine/run.c
   engine/compare.c
+  engine/bench.c
   elements/element_registry.c
   elements/beam.c
   elements/shell.c

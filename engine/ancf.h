@@ -34,5 +34,16 @@ int ancf_run(const ancf_model *m, const char *dir, int progress,
 #define ANCF_ERR_COMPARE 3
 int ancf_compare(const char *probes_csv, const char *reference_csv,
                  FILE *report, ancf_error *err);
+/* The same, also giving the largest error over the table (as the table
+ * measures it: relative to its scale or to |reference|). report may be a
+ * null stream. */
+int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
+                       FILE *report, double *worst_error, ancf_error *err);
+
+/* Error against run time (docs/benchmarks.md): sweeps the case's solver
+ * settings (dynamics) or its mesh sequence and load increments (statics),
+ * writes out_dir/bench.csv, bench.md, bench.svg, bench.png. */
+int ancf_bench(const char *case_path, const char *const *sets, int nsets,
+               const char *out_dir, ancf_error *err);
 
 #endif

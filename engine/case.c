@@ -1691,6 +1691,60 @@ static int load_solver(loader *L, cnode *s) {
   return m->solver->configure(&m->solver_options, &m->solver_config, L->err);
 }
 
+/* bench: {length, meshes: [{case, reference}], reference, steps: [...]};
+ * paths relative to the case file's folder. */
+static int resolve_path(loader *L, const cnode *n, char *out, size_t size) {
+  char rel[1024];
+  ANCF_CALL(read_string(L, n, "a path", rel, sizeof rel));
+  const char *slash = strrchr(L->path, '/');
+  if (rel[0] == '/' || !slash)
+    snprintf(out, size, "%s", rel);
+  else
+    snprintf(out, size, "%.*s/%s", (int)(slash - L->path), L->path, rel);
+  return ANCF_OK;
+}
+
+static int load_bench(loader *L, cnode *b) {
+  ancf_bench_config *c = &L->m->bench;
+  if (!b)
+    return ANCF_OK;
+  ANCF_CALL(expect_kind(L, b, CN_MAP, "bench"));
+  cnode *v;
+  if ((v = cn_get(b, "length")))
+    ANCF_CALL(read_positive(L, v, "bench length", &c->length));
+  if ((v = cn_get(b, "reference")))
+    ANCF_CALL(resolve_path(L, v, c->reference, sizeof c->reference));
+  if ((v = cn_get(b, "steps"))) {
+    ANCF_CALL(expect_kind(L, v, CN_SEQ, "bench steps"));
+    if (v->n > ANCF_BENCH_MAX)
+      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: at most %d entries",
+                       where(L, v), ANCF_BENCH_MAX);
+    for (int i = 0; i < v->n; i++)
+      ANCF_CALL(read_int(L, v->items[i], "steps", 1, 100000000,
+                         &c->steps[c->nsteps++]));
+  }
+  if ((v = cn_get(b, "meshes"))) {
+    ANCF_CALL(expect_kind(L, v, CN_SEQ, "bench meshes"));
+    if (v->n > ANCF_BENCH_MAX)
+      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: at most %d entries",
+                       where(L, v), ANCF_BENCH_MAX);
+    for (int i = 0; i < v->n; i++) {
+      cnode *e = v->items[i], *cs, *rf;
+      ANCF_CALL(expect_kind(L, e, CN_MAP, "a bench mesh"));
+      ANCF_CALL(need(L, e, "case", "a bench mesh", &cs));
+      ANCF_CALL(need(L, e, "reference", "a bench mesh", &rf));
+      ANCF_CALL(cn_check_unused(e, "a bench mesh", "case, reference", L->err));
+      ANCF_CALL(resolve_path(L, cs, c->mesh_case[c->nmeshes],
+                             sizeof c->mesh_case[0]));
+      ANCF_CALL(resolve_path(L, rf, c->mesh_reference[c->nmeshes],
+                             sizeof c->mesh_reference[0]));
+      c->nmeshes++;
+    }
+  }
+  return cn_check_unused(b, "bench", "length, reference, steps, meshes",
+                         L->err);
+}
+
 /* ---- element reference data --------------------------------------------- */
 
 static int init_elements(loader *L) {
@@ -1776,11 +1830,12 @@ static int load_all(loader *L, const char *const *sets, int nsets) {
   ANCF_CALL(load_probes(L, cn_get(root, "probes")));
   ANCF_CALL(load_output(L, cn_get(root, "output")));
   ANCF_CALL(load_solver(L, cn_get(root, "solver")));
+  ANCF_CALL(load_bench(L, cn_get(root, "bench")));
   ANCF_CALL(cn_check_unused(root, "the case",
                             "case, description, units, parameters, materials, "
                             "bodies, node_sets, boundary_conditions, loads, "
                             "joints, initial_conditions, damping, solver, "
-                            "output, probes",
+                            "output, probes, bench",
                             L->err));
   return init_elements(L);
 }

@@ -20,17 +20,10 @@
 #include <string.h>
 
 #include "ancf.h"
-
-#define CMP_MAX_COLS 256
+#include "csv.h"
 #define CMP_LINE 65536
 
-typedef struct csv_table {
-  int ncols, nrows, caprows;
-  char *names[CMP_MAX_COLS];
-  double *data; /* nrows * ncols */
-} csv_table;
-
-static void csv_free(csv_table *t) {
+void csv_free(csv_table *t) {
   for (int i = 0; i < t->ncols; i++)
     free(t->names[i]);
   free(t->data);
@@ -46,7 +39,7 @@ static char *trim(char *s) {
 }
 
 /* Reads a CSV with one header line; '#' lines go to meta (if not NULL). */
-static int csv_read(const char *path, csv_table *t, char meta[][512],
+int csv_read(const char *path, csv_table *t, char meta[][512],
                     int *nmeta, int maxmeta, ancf_error *err) {
   memset(t, 0, sizeof *t);
   FILE *f = fopen(path, "r");
@@ -123,7 +116,7 @@ static int csv_read(const char *path, csv_table *t, char meta[][512],
   return rc;
 }
 
-static int col_index(const csv_table *t, const char *name) {
+int csv_column(const csv_table *t, const char *name) {
   for (int i = 0; i < t->ncols; i++)
     if (strcmp(t->names[i], name) == 0)
       return i;
@@ -174,7 +167,7 @@ static int quantity(const csv_table *p, int ax, const char *q, double x,
       char na[160], nb[160];
       snprintf(na, sizeof na, "%s.%s", a, xyz[c]);
       snprintf(nb, sizeof nb, "%s.%s", b, xyz[c]);
-      int ia = col_index(p, na), ib = col_index(p, nb);
+      int ia = csv_column(p, na), ib = csv_column(p, nb);
       if (ia < 0 || ib < 0)
         return ancf_fail(err, ANCF_ERR_INPUT,
                          "quantity '%s': probes.csv has no probe %s or %s", q,
@@ -188,7 +181,7 @@ static int quantity(const csv_table *p, int ax, const char *q, double x,
     *out = sign * sqrt(d2);
     return ANCF_OK;
   }
-  int i = col_index(p, q);
+  int i = csv_column(p, q);
   if (i < 0)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "quantity '%s' is not a column of probes.csv "
@@ -203,6 +196,13 @@ static int quantity(const csv_table *p, int ax, const char *q, double x,
 
 int ancf_compare(const char *probes_csv, const char *reference_csv,
                  FILE *report, ancf_error *err) {
+  double worst;
+  return ancf_compare_worst(probes_csv, reference_csv, report, &worst, err);
+}
+
+int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
+                       FILE *report, double *worst_error, ancf_error *err) {
+  *worst_error = 0.0;
   csv_table ref, pr;
   static const int max_meta = 256;
   char (*meta)[512] = malloc((size_t)max_meta * sizeof *meta);
@@ -249,9 +249,9 @@ int ancf_compare(const char *probes_csv, const char *reference_csv,
     }
   }
   free(meta);
-  int ax_ref = col_index(&ref, ref.names[0]);
-  int ax_pr = col_index(&pr, abscissa);
-  int tcol = col_index(&ref, "tolerance");
+  int ax_ref = csv_column(&ref, ref.names[0]);
+  int ax_pr = csv_column(&pr, abscissa);
+  int tcol = csv_column(&ref, "tolerance");
   if (ax_pr < 0 || (tol < 0 && tcol < 0 && ntol == 0)) {
     csv_free(&ref);
     csv_free(&pr);
@@ -281,6 +281,7 @@ int ancf_compare(const char *probes_csv, const char *reference_csv,
       if (tcol >= 0)
         allowed = ref.data[(size_t)r * ref.ncols + tcol];
       int pass = e <= allowed;
+      *worst_error = fmax(*worst_error, e);
       failures += !pass;
       worst = fmax(worst, e / allowed);
       fprintf(report, "%-10.6g %-22s %14.6e %14.6e %11.3e %9.3g  %s\n", x,

@@ -165,11 +165,14 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
   double next_out = c->times.output_interval;
   st->min_step = INFINITY;
   st->max_step = 0.0;
-  while (t < c->times.t_end * (1.0 - 1e-12)) {
-    double he = fmin(h, next_out - t);
-    if (next_out - (t + he) < 1e-9 * h)
+  const long nout = (long)floor(c->times.t_end / c->times.output_interval + 0.5);
+  while (out_index <= nout) {
+    /* land exactly on the next output time */
+    double he = h, t1 = t + h;
+    if (t1 >= next_out - 1e-9 * h) {
+      t1 = next_out;
       he = next_out - t;
-    const double t1 = t + he;
+    }
     const double bh2 = beta * he * he;
     const double bp = (1.0 - am) / (bh2 * (1.0 - af)), gp = gamma / (beta * he);
     /* predictor */
@@ -277,8 +280,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       halvings = 0;
       if (it > 3)
         jac_valid = 0;
-      if (fabs(t - next_out) <= 1e-9 * h) {
-        t = next_out;
+      if (t == next_out) {
         if ((rc = ga_output(m, d, out, out_index, t, &cur, it, err)) != ANCF_OK)
           goto done;
         out_index++;

@@ -3,6 +3,7 @@
  *   ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet]
  *   ancf check CASE [--set KEY=VALUE]...
  *   ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] [--set ...]
+ *   ancf bench CASE [-o DIR] [--set ...]
  *
  * Exit codes: 0 ok; 1 the solve stopped (outputs hold every converged step);
  * 2 bad input (nothing computed); 3 compare: a point out of tolerance;
@@ -23,7 +24,9 @@ static void usage(FILE *f) {
           "  ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
           "  ancf check CASE [--set KEY=VALUE]...\n"
           "  ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] "
-          "[--set KEY=VALUE]...\n\n"
+          "[--set KEY=VALUE]...\n"
+          "  ancf bench CASE [-o DIR] [--set KEY=VALUE]...   error against "
+          "run time\n\n"
           "  --set solver.steps=50   overrides any scalar of the case file\n"
           "  -o DIR                  output directory (default: the case's "
           "output.directory, else out/CASE)\n"
@@ -61,8 +64,9 @@ int main(int argc, char **argv) {
     return 0;
   }
   int is_run = strcmp(cmd, "run") == 0, is_check = strcmp(cmd, "check") == 0,
-      is_compare = strcmp(cmd, "compare") == 0;
-  if (!is_run && !is_check && !is_compare) {
+      is_compare = strcmp(cmd, "compare") == 0,
+      is_bench = strcmp(cmd, "bench") == 0;
+  if (!is_run && !is_check && !is_compare && !is_bench) {
     fprintf(stderr, "ancf: unknown command '%s'\n\n", cmd);
     usage(stderr);
     return 2;
@@ -105,6 +109,27 @@ int main(int argc, char **argv) {
   }
   ancf_error err;
   err.message[0] = '\0';
+  if (is_bench) {
+    char bdir[1100];
+    if (dir)
+      snprintf(bdir, sizeof bdir, "%s", dir);
+    else {
+      const char *base = strrchr(case_path, '/');
+      snprintf(bdir, sizeof bdir, "out/bench_%s", base ? base + 1 : case_path);
+      char *dot = strrchr(bdir, '.');
+      if (dot)
+        *dot = '\0';
+    }
+    int brc = ancf_bench(case_path, sets, nsets, bdir, &err);
+    free(sets);
+    if (brc != ANCF_OK)
+      fprintf(stderr, "%s\n", err.message);
+    else
+      fprintf(stderr, "bench written to %s/ (bench.csv, bench.md, bench.svg, "
+                      "bench.png)\n",
+              bdir);
+    return exit_code(brc);
+  }
   ancf_model *m = NULL;
   int rc = ancf_case_load(case_path, sets, nsets, &m, &err);
   free(sets);

@@ -72,6 +72,18 @@ typedef struct ancf_output_config {
   int vtk_samples;    /* sample points per element edge                       */
 } ancf_output_config;
 
+/* `ancf bench` settings of a case (the case's bench: block). */
+#define ANCF_BENCH_MAX 16
+typedef struct ancf_bench_config {
+  double length;                 /* dynamics: error scale (0: model size)    */
+  int nmeshes;                   /* statics: the mesh sequence               */
+  char mesh_case[ANCF_BENCH_MAX][1024];
+  char mesh_reference[ANCF_BENCH_MAX][1024];
+  char reference[1024];          /* statics: this case's table (steps sweep) */
+  int nsteps;
+  int steps[ANCF_BENCH_MAX];     /* statics: load-increment sweep            */
+} ancf_bench_config;
+
 typedef struct ancf_model {
   char case_name[ANCF_NAME_SIZE * 2];
   char case_path[1024];
@@ -123,6 +135,7 @@ typedef struct ancf_model {
   ancf_options solver_options;
 
   ancf_output_config output;
+  ancf_bench_config bench;
   double length_scale;   /* smallest body length scale                      */
 } ancf_model;
 
