@@ -20,8 +20,11 @@
  * ~h^-4 to O(1); convergence is tested on the unscaled quantities (the
  * position increment relative to the element size and |Phi|).
  * The Jacobian (and its KLU factorization; symbolic analysis once) is kept
- * across iterations and steps while Newton contracts well (ratio of
- * successive increments < 0.5) and h is unchanged; a failed step is halved
+ * across iterations and steps while Newton contracts (ratio of successive
+ * increments < 0.7), a step needs at most 6 iterations, and h is unchanged
+ * (measured on the 12x8 double shell pendulum: 310 instead of 931
+ * factorizations, 15.9 instead of 27.8 s, F unchanged to 1e-9 m, at 9052
+ * instead of 6222 Newton iterations); a failed step is halved
  * (at most max_halvings times in a row) and h grows back by doubling after 5
  * good steps. Steps land exactly on the output times.
  * Joints of ANCF coordinates are linear, so (Phi_u^T lambda)_u = 0.
@@ -263,7 +266,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         break;
       }
       /* keep the Jacobian while Newton contracts well */
-      if (du > 0.5 * prev_norm)
+      if (du > 0.7 * prev_norm)
         jac_valid = 0;
       prev_norm = du;
     }
@@ -278,7 +281,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       st->min_step = fmin(st->min_step, he);
       st->max_step = fmax(st->max_step, he);
       halvings = 0;
-      if (it > 3)
+      if (it > 6)
         jac_valid = 0;
       if (t == next_out) {
         if ((rc = ga_output(m, d, out, out_index, t, &cur, it, err)) != ANCF_OK)

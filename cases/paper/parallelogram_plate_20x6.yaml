@@ -54,3 +54,12 @@ solver:
 probes:
   B: {body: plate, corner: i1j0}
   C: {body: plate, corner: i1j1}
+# `ancf bench` on this case: the mesh sequence against Table 1, and the
+# number of load increments on this mesh (docs/benchmarks.md).
+bench:
+  meshes:
+    - {case: parallelogram_plate_10x3.yaml, reference: ../../tests/reference/liu2012_table1_plate_10x3.csv}
+    - {case: parallelogram_plate_20x6.yaml, reference: ../../tests/reference/liu2012_table1_plate_20x6.csv}
+    - {case: parallelogram_plate_50x15.yaml, reference: ../../tests/reference/liu2012_table1_plate_50x15.csv}
+  reference: ../../tests/reference/liu2012_table1_plate_20x6.csv
+  steps: [2, 5, 10, 20]

@@ -95,3 +95,12 @@ probes:
   A: [0, L/2, R]
   B: [R, L/2, 0]
   C: [R, 0, 0]
+# `ancf bench` on this case: the mesh sequence against Sze et al. (2004), and
+# the number of load increments on this mesh (docs/benchmarks.md).
+bench:
+  meshes:
+    - {case: pullout_cylinder_8x12.yaml, reference: ../../tests/reference/sze2004_pullout_cylinder.csv}
+    - {case: pullout_cylinder_16x24.yaml, reference: ../../tests/reference/sze2004_pullout_cylinder.csv}
+    - {case: pullout_cylinder_24x36.yaml, reference: ../../tests/reference/sze2004_pullout_cylinder.csv}
+  reference: ../../tests/reference/sze2004_pullout_cylinder.csv
+  steps: [40, 100, 200]
