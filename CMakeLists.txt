@@ -38,6 +38,7 @@ add_library(ancf
   elements/element_registry.c
   elements/beam.c
   elements/shell.c
+  elements/quadrature.c
   constraints/linear_coupling.c
   constraints/spherical.c
   constraints/hinge.c

@@ -93,6 +93,7 @@
 #include <string.h>
 
 #include "dense.h"
+#include "quadrature.h"
 
 #define BEAM_NODES 2
 #define BEAM_NDOF 12
@@ -141,31 +142,6 @@ typedef struct beam_point_state {
   double d2phi;        /* d^2 phi / d(kbar^2)^2                      */
 } beam_point_state;
 
-/* Gauss-Legendre rule on [0,1]: nodes x[n], weights w[n] (Newton on P_n). */
-static void beam_gauss_legendre(int n, double *x, double *w) {
-  const double pi = 3.14159265358979323846;
-  for (int i = 0; i < (n + 1) / 2; ++i) {
-    double t = cos(pi * (i + 0.75) / (n + 0.5));
-    double p_n = 1.0, dp_n = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p_prev = 1.0;
-      p_n = t;
-      for (int k = 2; k <= n; ++k) {
-        double p_next = ((2 * k - 1) * t * p_n - (k - 1) * p_prev) / k;
-        p_prev = p_n;
-        p_n = p_next;
-      }
-      dp_n = n * (t * p_n - p_prev) / (t * t - 1.0);
-      double step = p_n / dp_n;
-      t -= step;
-      if (fabs(step) <= 1e-16) break;
-    }
-    double weight = 2.0 / ((1.0 - t * t) * dp_n * dp_n);
-    x[i] = 0.5 * (1.0 - t);
-    x[n - 1 - i] = 0.5 * (1.0 + t);
-    w[i] = w[n - 1 - i] = 0.5 * weight;
-  }
-}
 
 /* Eq. (2) (errata): S_c(xi), dS_c/dxi, d^2S_c/dxi^2 for element length l. */
 static void beam_shape(double xi, double l, double S[4], double dS[4],
@@ -443,7 +419,7 @@ static int beam_init_reference(void *data, const double *e0,
 
   /* Element length, mass and gravity with the high-order arc rule. */
   double x[BEAM_MAX_GAUSS_POINTS], w[BEAM_MAX_GAUSS_POINTS];
-  beam_gauss_legendre(BEAM_ARC_GAUSS_POINTS, x, w);
+  ancf_gauss_legendre(BEAM_ARC_GAUSS_POINTS, x, w);
   ANCF_CALL(beam_reference_length(e0, x, w, BEAM_ARC_GAUSS_POINTS, &d->length,
                                   err));
   const double l = d->length, rho_area = p->rho * p->area;
@@ -486,7 +462,7 @@ static int beam_init_reference(void *data, const double *e0,
 
   /* Reference data of the stiffness rule. */
   const double EA = p->E * p->area, EI = p->E * p->inertia;
-  beam_gauss_legendre(d->npoints, x, w);
+  ancf_gauss_legendre(d->npoints, x, w);
   for (int i = 0; i < d->npoints; ++i) {
     beam_point *pt = &d->point[i];
     double S[4], a[3], b[3], q[3], ratio;

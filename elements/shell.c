@@ -120,6 +120,7 @@
 #include <string.h>
 
 #include "dense.h"
+#include "quadrature.h"
 
 #define SHELL_NODES 4
 #define SHELL_NSHAPE 12               /* shape functions = 3-blocks of e   */
@@ -196,32 +197,6 @@ typedef struct shell_state {
   double Kv[3];              /* [k11-k011, k22-k022, 2 (k12-k012)]  */
 } shell_state;
 
-/* Gauss-Legendre rule on [0,1]: nodes x[n], weights w[n] (Newton on P_n). */
-static void shell_gauss_legendre(int n, double *x, double *w) {
-  const double pi = 3.14159265358979323846;
-  for (int i = 0; i < (n + 1) / 2; ++i) {
-    double t = cos(pi * (i + 0.75) / (n + 0.5));
-    double p_n = 1.0, dp_n = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p_prev = 1.0;
-      p_n = t;
-      for (int k = 2; k <= n; ++k) {
-        double p_next = ((2 * k - 1) * t * p_n - (k - 1) * p_prev) / k;
-        p_prev = p_n;
-        p_n = p_next;
-      }
-      dp_n = n * (t * p_n - p_prev) / (t * t - 1.0);
-      double step = p_n / dp_n;
-      t -= step;
-      if (fabs(step) <= 1e-16) break;
-    }
-    double weight = 2.0 / ((1.0 - t * t) * dp_n * dp_n);
-    x[i] = 0.5 * (1.0 - t);
-    x[n - 1 - i] = 0.5 * (1.0 + t);
-    w[i] = w[n - 1 - i] = 0.5 * weight;
-  }
-  if (n == 1) { x[0] = 0.5; w[0] = 1.0; }
-}
 
 /* Shape functions and all derivatives up to order 2 at (x, y), with the
  * gradient functions scaled by the edge lengths a (c%3 == 1), b (c%3 == 2). */
@@ -621,7 +596,7 @@ static int shell_edge_length(const double *e0, int i, int j, int go,
                              const char *which, double *length,
                              ancf_error *err) {
   double x[SHELL_EDGE_GAUSS_POINTS], w[SHELL_EDGE_GAUSS_POINTS], chord[3];
-  shell_gauss_legendre(SHELL_EDGE_GAUSS_POINTS, x, w);
+  ancf_gauss_legendre(SHELL_EDGE_GAUSS_POINTS, x, w);
   for (int k = 0; k < 3; ++k) chord[k] = e0[9 * j + k] - e0[9 * i + k];
   double l = sqrt(ancf_dot3(chord, chord));
   if (!(l > 0.0))
@@ -710,7 +685,7 @@ static int shell_init_reference(void *data, const double *e0,
 
   /* Mass and gravity, 6x6 rule. */
   double x[SHELL_MAX_GAUSS_POINTS], w[SHELL_MAX_GAUSS_POINTS];
-  shell_gauss_legendre(SHELL_MASS_GAUSS_POINTS, x, w);
+  ancf_gauss_legendre(SHELL_MASS_GAUSS_POINTS, x, w);
   const double rho_t = p->rho * p->thickness;
   for (int i = 0; i < SHELL_MASS_GAUSS_POINTS; ++i)
     for (int j = 0; j < SHELL_MASS_GAUSS_POINTS; ++j) {
@@ -734,7 +709,7 @@ static int shell_init_reference(void *data, const double *e0,
    * xi, edges 1 (xi = 1) and 3 (xi = 0) along eta. */
   {
     double xe[SHELL_MAX_GAUSS_POINTS], we[SHELL_MAX_GAUSS_POINTS];
-    shell_gauss_legendre(SHELL_EDGE_LOAD_POINTS, xe, we);
+    ancf_gauss_legendre(SHELL_EDGE_LOAD_POINTS, xe, we);
     for (int edge = 0; edge < 4; ++edge)
       for (int k = 0; k < SHELL_EDGE_LOAD_POINTS; ++k) {
         const int along_xi = edge % 2 == 0;
@@ -760,7 +735,7 @@ static int shell_init_reference(void *data, const double *e0,
   const double D[9] = {Dp, Dp * p->nu, 0.0, Dp * p->nu, Dp, 0.0,
                        0.0, 0.0, 0.5 * Dp * (1.0 - p->nu)};
   const int n = d->npoints;
-  shell_gauss_legendre(n, x, w);
+  ancf_gauss_legendre(n, x, w);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       shell_point *pt = &d->point[i * n + j];

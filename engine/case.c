@@ -323,6 +323,26 @@ static int add_mesh(loader *L, ancf_body *body, const ancf_mesh *mesh,
   return ANCF_OK;
 }
 
+/* angles_deg: [start, end] of an arc (0 < span <= 360). */
+static int read_arc_angles(loader *L, cnode *b, const char *what,
+                           double ang[2]) {
+  cnode *v;
+  ANCF_CALL(need(L, b, "angles_deg", what, &v));
+  if (v->kind != CN_SEQ || v->n != 2)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: angles_deg must be [start, end] in degrees",
+                     where(L, v));
+  ANCF_CALL(read_number(L, v->items[0], &ang[0]));
+  ANCF_CALL(read_number(L, v->items[1], &ang[1]));
+  double span = fabs(ang[1] - ang[0]);
+  if (!(span > 0.0) || span > 360.0)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: the arc must span more than 0 and at most 360 "
+                     "degrees, got %g",
+                     where(L, v), span);
+  return ANCF_OK;
+}
+
 /* plane: xy | yz | zx -> the two in-plane axes (u, v) and the normal w */
 static int read_plane(loader *L, cnode *v, double u[3], double w2[3],
                       double n[3]) {
@@ -404,19 +424,7 @@ static int load_shell_body(loader *L, cnode *b, const cnode *type,
     ANCF_CALL(read_positive(L, v, "radius", &R));
     ANCF_CALL(need(L, b, "length", "a shell_cylinder body", &v));
     ANCF_CALL(read_positive(L, v, "length", &len));
-    ANCF_CALL(need(L, b, "angles_deg", "a shell_cylinder body", &v));
-    if (v->kind != CN_SEQ || v->n != 2)
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: angles_deg must be [start, end] in degrees",
-                       where(L, v));
-    ANCF_CALL(read_number(L, v->items[0], &ang[0]));
-    ANCF_CALL(read_number(L, v->items[1], &ang[1]));
-    double span = fabs(ang[1] - ang[0]);
-    if (!(span > 0.0) || span > 360.0)
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: the arc must span more than 0 and at most 360 "
-                       "degrees, got %g",
-                       where(L, v), span);
+    ANCF_CALL(read_arc_angles(L, b, "a shell_cylinder body", ang));
     if ((v = cn_get(b, "axis"))) {
       ANCF_CALL(expect_kind(L, v, CN_SCALAR, "axis"));
       if (strcmp(v->scalar, "z") == 0)
@@ -546,37 +554,9 @@ static int load_body(loader *L, cnode *b) {
       ANCF_CALL(read_vec3(L, v, "center", c));
       ANCF_CALL(need(L, b, "radius", "a beam_arc body", &v));
       ANCF_CALL(read_positive(L, v, "radius", &R));
-      ANCF_CALL(need(L, b, "angles_deg", "a beam_arc body", &v));
-      if (v->kind != CN_SEQ || v->n != 2)
-        return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: angles_deg must be [start, end] in degrees",
-                         where(L, v));
-      ANCF_CALL(read_number(L, v->items[0], &ang[0]));
-      ANCF_CALL(read_number(L, v->items[1], &ang[1]));
-      double span = fabs(ang[1] - ang[0]);
-      if (!(span > 0.0) || span > 360.0)
-        return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: the arc must span more than 0 and at most 360 "
-                         "degrees, got %g",
-                         where(L, v), span);
-      if ((v = cn_get(b, "plane"))) {
-        ANCF_CALL(expect_kind(L, v, CN_SCALAR, "plane"));
-        double X[3] = {1, 0, 0}, Y[3] = {0, 1, 0}, Z[3] = {0, 0, 1};
-        const double *pu, *pv;
-        if (strcmp(v->scalar, "xy") == 0)
-          pu = X, pv = Y;
-        else if (strcmp(v->scalar, "yz") == 0)
-          pu = Y, pv = Z;
-        else if (strcmp(v->scalar, "zx") == 0)
-          pu = Z, pv = X;
-        else
-          return ancf_fail(L->err, ANCF_ERR_INPUT,
-                           "%s: plane must be xy, yz or zx (angles measured "
-                           "from the first axis towards the second)",
-                           where(L, v));
-        memcpy(u, pu, sizeof u);
-        memcpy(w, pv, sizeof w);
-      }
+      ANCF_CALL(read_arc_angles(L, b, "a beam_arc body", ang));
+      double nrm[3];
+      ANCF_CALL(read_plane(L, cn_get(b, "plane"), u, w, nrm));
       ANCF_CALL(cn_check_unused(b, "a beam_arc body",
                                 "name, type, material, section, elements, "
                                 "center, radius, angles_deg, plane, "
