@@ -57,61 +57,7 @@ extern const ancf_element_type ancf_shell_element;
 
 static const ancf_element_type *const shell = &ancf_shell_element;
 
-/* ---- small utilities ---------------------------------------------------- */
-
-typedef struct prng { uint64_t state; } prng;
-
-/* splitmix64, mapped to [-1, 1). */
-static double prng_uniform(prng *g) {
-  uint64_t z = (g->state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return 2.0 * ((double)(z >> 11) * (1.0 / 9007199254740992.0)) - 1.0;
-}
-
-static double norm(const double *v, int n) {
-  double s = 0.0;
-  for (int i = 0; i < n; ++i) s += v[i] * v[i];
-  return sqrt(s);
-}
-
-static double diff_norm(const double *u, const double *v, int n) {
-  double s = 0.0;
-  for (int i = 0; i < n; ++i) s += (u[i] - v[i]) * (u[i] - v[i]);
-  return sqrt(s);
-}
-
-static int all_finite(const double *v, int n) {
-  for (int i = 0; i < n; ++i)
-    if (!isfinite(v[i])) return 0;
-  return 1;
-}
-
-static void check(int *failures, const char *what, double value, double tol) {
-  int ok = value <= tol;
-  printf("  [%s] %-60s %10.3e (tol %.0e)\n", ok ? "ok" : "FAIL", what, value,
-         tol);
-  if (!ok) ++*failures;
-}
-
-static void check_true(int *failures, const char *what, int ok) {
-  printf("  [%s] %s\n", ok ? "ok" : "FAIL", what);
-  if (!ok) ++*failures;
-}
-
-/* Rotation matrix (row-major) about axis by angle t (Rodrigues). */
-static void rotation(const double axis[3], double t, double Q[9]) {
-  double n[3], len = norm(axis, 3);
-  for (int k = 0; k < 3; ++k) n[k] = axis[k] / len;
-  double c = cos(t), s = sin(t);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      Q[3 * i + j] = (1 - c) * n[i] * n[j] + (i == j ? c : 0.0);
-  Q[1] -= s * n[2]; Q[2] += s * n[1];
-  Q[3] += s * n[2]; Q[5] -= s * n[0];
-  Q[6] -= s * n[1]; Q[7] += s * n[0];
-}
+#include "test_util.h"
 
 static void mat3_vec(const double Q[9], const double v[3], double out[3]) {
   for (int i = 0; i < 3; ++i)
