@@ -27,6 +27,11 @@
  * when the solve fails (every converged step). */
 int ancf_run(const ancf_model *m, const char *dir, int progress,
              ancf_run_stats *stats, ancf_error *err);
+/* The same; the run stops cleanly (outputs complete, status failed) after
+ * the first written step at which *interrupt is non-zero. */
+int ancf_run_interruptible(const ancf_model *m, const char *dir, int progress,
+                           const volatile sig_atomic_t *interrupt,
+                           ancf_run_stats *stats, ancf_error *err);
 
 /* Compares dir/probes.csv with a reference table (format in
  * docs/reference-tables.md) and prints the table to report. Returns ANCF_OK

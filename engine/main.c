@@ -9,12 +9,21 @@
  * 2 bad input (nothing computed); 3 compare: a point out of tolerance;
  * 4 an output file could not be written.
  */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "ancf.h"
+
+/* SIGINT: the run stops after the step being written, outputs complete
+ * (the only global of the program: a signal handler needs one). */
+static volatile sig_atomic_t interrupted = 0;
+static void on_sigint(int sig) {
+  (void)sig;
+  interrupted = 1;
+}
 
 static void usage(FILE *f) {
   fprintf(f,
@@ -150,7 +159,8 @@ int main(int argc, char **argv) {
   if (!results) {
     ancf_run_stats st;
     int progress = !quiet && !is_compare && isatty(2);
-    rc = ancf_run(m, out_dir, progress, &st, &err);
+    signal(SIGINT, on_sigint);
+    rc = ancf_run_interruptible(m, out_dir, progress, &interrupted, &st, &err);
     if (rc != ANCF_OK) {
       fprintf(stderr, "%s\nresults up to the last converged step are in %s/\n",
               err.message, out_dir);

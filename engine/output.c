@@ -249,6 +249,11 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
   out->steps_written++;
   if (m->output.vtk && (step % m->output.vtk_every == 0 || t >= out->t_end))
     ANCF_CALL(write_vtu(out, step, t, q, err));
+  if (out->interrupt && *out->interrupt)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "interrupted (SIGINT) at t = %.9g: every step up to it is "
+                     "in %s/probes.csv",
+                     t, out->directory);
   if (out->progress) {
     double el = ancf_wall_seconds() - out->start_wall;
     double left = t > 0.0 ? el * (out->t_end - t) / t : 0.0;

@@ -8,6 +8,7 @@
 #ifndef ANCF_OUTPUT_H
 #define ANCF_OUTPUT_H
 
+#include <signal.h>
 #include <stdio.h>
 
 #include "model.h"
@@ -35,6 +36,9 @@ typedef struct ancf_output {
   double start_wall;
   double t_end;            /* for the time-left estimate                     */
   int monitors;            /* dynamic run: monitor columns in probes.csv     */
+  /* set (e.g. by a SIGINT handler of the caller) to stop the run cleanly
+   * after the step being written; NULL: never */
+  const volatile sig_atomic_t *interrupt;
   ancf_monitors extreme_min, extreme_max; /* over the written steps          */
 } ancf_output;
 

@@ -6,6 +6,12 @@
 
 int ancf_run(const ancf_model *m, const char *dir, int progress,
              ancf_run_stats *stats, ancf_error *err) {
+  return ancf_run_interruptible(m, dir, progress, NULL, stats, err);
+}
+
+int ancf_run_interruptible(const ancf_model *m, const char *dir, int progress,
+                           const volatile sig_atomic_t *interrupt,
+                           ancf_run_stats *stats, ancf_error *err) {
   ancf_run_stats local;
   if (!stats)
     stats = &local;
@@ -21,6 +27,7 @@ int ancf_run(const ancf_model *m, const char *dir, int progress,
       fclose(out.pvd);
     return rc;
   }
+  out.interrupt = interrupt;
   stats->mass_matrix = m->solver->needs_mass;
   double t0 = ancf_wall_seconds();
   rc = m->solver->run(m, m->solver_config, &out, stats, err);

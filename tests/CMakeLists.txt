@@ -141,3 +141,8 @@ add_test(NAME double_shell_pendulum_mesh_sequence
                  ${PROJECT_SOURCE_DIR} ${OUT}/double_pendulum)
 set_tests_properties(double_shell_pendulum_mesh_sequence PROPERTIES
                      LABELS "dynamics;slow" TIMEOUT 1800)
+
+add_test(NAME sigint_ends_run_cleanly
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_sigint.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/sigint)
+set_tests_properties(sigint_ends_run_cleanly PROPERTIES LABELS unit)
