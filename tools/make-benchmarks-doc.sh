@@ -19,6 +19,8 @@ doc=docs/benchmarks.md
   echo "$(free -g | awk '/Mem:/{print $2}') GiB; one thread per run; CPU seconds by clock()."
   echo "Errors and how they are measured: the note above each table."
   echo
+  # the discussion of the results (hand-written: update it when they change)
+  cat docs/benchmarks-findings.md
 } > "$doc"
 compare() { # case reference
   echo '```'
