@@ -123,6 +123,19 @@ static int bench_distance(const char *dir_a, const char *dir_b, double *dist,
   return ANCF_OK;
 }
 
+/* One run of a dynamic sweep: its error against the reference run, relative
+ * to length; a failed run is kept as failed. */
+static void bench_swept_run(bench *B, bench_run *r, const char **extra,
+                            int nextra, const char *ref_dir, double length) {
+  ancf_error e;
+  if (bench_run_case(B, B->case_path, extra, nextra, r, &e) == ANCF_OK &&
+      bench_distance(r->dir, ref_dir, &r->error, &e) == ANCF_OK)
+    r->error /= length;
+  else
+    r->ok = 0;
+  bench_progress(B, r);
+}
+
 static double option_number(const ancf_options *o, const char *key,
                             double def) {
   for (int i = 0; i < o->n; i++)
@@ -284,13 +297,7 @@ static int bench_dynamic(bench *B, ancf_model *m, ancf_error *err) {
       snprintf(s2, sizeof s2, "solver.generalized_alpha.h=%.17g", h);
       snprintf(s3, sizeof s3, "solver.generalized_alpha.rho_inf=%g", rhos[a]);
       const char *extra[3] = {s1, s2, s3};
-      ancf_error e;
-      if (bench_run_case(B, B->case_path, extra, 3, r, &e) == ANCF_OK &&
-          bench_distance(r->dir, ref[0].dir, &r->error, &e) == ANCF_OK)
-        r->error /= length;
-      else
-        r->ok = 0;
-      bench_progress(B, r);
+      bench_swept_run(B, r, extra, 3, ref[0].dir, length);
     }
   for (int a = 0; a < 2; a++)
     for (int k = 0; k < 6; k++) {
@@ -304,13 +311,7 @@ static int bench_dynamic(bench *B, ancf_model *m, ancf_error *err) {
                a ? "ggl" : "index3");
       snprintf(s3, sizeof s3, "solver.ida.rtol=%g", rtols[k]);
       const char *extra[3] = {s1, s2, s3};
-      ancf_error e;
-      if (bench_run_case(B, B->case_path, extra, 3, r, &e) == ANCF_OK &&
-          bench_distance(r->dir, ref[0].dir, &r->error, &e) == ANCF_OK)
-        r->error /= length;
-      else
-        r->ok = 0;
-      bench_progress(B, r);
+      bench_swept_run(B, r, extra, 3, ref[0].dir, length);
     }
   char note[512];
   snprintf(note, sizeof note,
