@@ -19,6 +19,8 @@
 #define ANCF_MAX_ELEMENTS_PER_BODY 1000000
 #define ANCF_MAX_NODES 4000000
 #define ANCF_MAX_RAMP_POINTS 100000
+/* reference data of all elements (beam 2.7 kB, shell 30 kB each) */
+#define ANCF_MAX_ELEMENT_DATA_BYTES ((size_t)4 << 30)
 
 typedef struct case_material {
   char name[ANCF_NAME_SIZE];
@@ -919,7 +921,21 @@ static int load_boundary_conditions(loader *L, cnode *bcs, cnode *ns) {
 
 /* ---- loads --------------------------------------------------------------- */
 
+static int load_ramp_table(loader *L, cnode *r, ancf_ramp *ramp);
+
+/* A ramp; on failure nothing stays allocated in *ramp. */
 static int load_ramp(loader *L, cnode *r, ancf_ramp *ramp) {
+  memset(ramp, 0, sizeof *ramp);
+  int rc = load_ramp_table(L, r, ramp);
+  if (rc != ANCF_OK) {
+    free(ramp->t);
+    free(ramp->f);
+    memset(ramp, 0, sizeof *ramp);
+  }
+  return rc;
+}
+
+static int load_ramp_table(loader *L, cnode *r, ancf_ramp *ramp) {
   ramp->kind = ANCF_RAMP_LINEAR;
   if (!r)
     return ANCF_OK;
@@ -1741,6 +1757,13 @@ static int init_elements(loader *L) {
     if (m->element_type[k]->ndof > m->max_element_ndof)
       m->max_element_ndof = m->element_type[k]->ndof;
   }
+  if (total > ANCF_MAX_ELEMENT_DATA_BYTES)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: the scene's %d elements need %.1f GiB of reference "
+                     "data, more than the limit of %.0f GiB: use fewer "
+                     "elements",
+                     L->path, m->nelements, (double)total / (1 << 30),
+                     (double)ANCF_MAX_ELEMENT_DATA_BYTES / (1 << 30));
   m->element_data = calloc(total ? total : 1, 1);
   double *e0 = malloc((size_t)m->max_element_ndof * sizeof(double));
   if (!m->element_data || !e0) {
@@ -1770,8 +1793,12 @@ static int init_elements(loader *L) {
 
 /* ---- the case ------------------------------------------------------------ */
 
-static int load_all(loader *L, const char *const *sets, int nsets) {
-  ANCF_CALL(cn_load_file(L->path, &L->root, L->err));
+static int load_all(loader *L, const char *text, size_t size,
+                    const char *const *sets, int nsets) {
+  if (text)
+    ANCF_CALL(cn_load_buffer(L->path, text, size, &L->root, L->err));
+  else
+    ANCF_CALL(cn_load_file(L->path, &L->root, L->err));
   for (int i = 0; i < nsets; i++)
     ANCF_CALL(cn_apply_set(L->root, sets[i], L->err));
   cnode *root = L->root, *v;
@@ -1820,8 +1847,9 @@ static int load_all(loader *L, const char *const *sets, int nsets) {
   return init_elements(L);
 }
 
-int ancf_case_load(const char *path, const char *const *sets, int nsets,
-                   ancf_model **model, ancf_error *err) {
+static int case_load(const char *path, const char *text, size_t size,
+                     const char *const *sets, int nsets, ancf_model **model,
+                     ancf_error *err) {
   *model = NULL;
   loader L;
   memset(&L, 0, sizeof L);
@@ -1830,7 +1858,7 @@ int ancf_case_load(const char *path, const char *const *sets, int nsets,
   L.m = calloc(1, sizeof *L.m);
   if (!L.m)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  int rc = load_all(&L, sets, nsets);
+  int rc = load_all(&L, text, size, sets, nsets);
   cn_free(L.root);
   cn_params_free(&L.params);
   free(L.materials);
@@ -1842,4 +1870,14 @@ int ancf_case_load(const char *path, const char *const *sets, int nsets,
   }
   *model = L.m;
   return ANCF_OK;
+}
+
+int ancf_case_load(const char *path, const char *const *sets, int nsets,
+                   ancf_model **model, ancf_error *err) {
+  return case_load(path, NULL, 0, sets, nsets, model, err);
+}
+
+int ancf_case_load_text(const char *name, const char *text, size_t size,
+                        ancf_model **model, ancf_error *err) {
+  return case_load(name, text, size, NULL, 0, model, err);
 }

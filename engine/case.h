@@ -9,11 +9,17 @@
 #ifndef ANCF_CASE_H
 #define ANCF_CASE_H
 
+#include <stddef.h>
+
 #include "model.h"
 #include "status.h"
 
 /* sets: "a.b=value" overrides applied before validation (may be NULL). */
 int ancf_case_load(const char *path, const char *const *sets, int nsets,
                    ancf_model **model, ancf_error *err);
+/* The same from text[size] (name stands for the file in messages; relative
+ * paths of a bench: block resolve against it). */
+int ancf_case_load_text(const char *name, const char *text, size_t size,
+                        ancf_model **model, ancf_error *err);
 
 #endif

@@ -254,30 +254,44 @@ int cn_load_file(const char *path, cnode **root, ancf_error *err) {
   if (!f)
     return ancf_fail(err, ANCF_ERR_INPUT, "%s: cannot open the case file: %s",
                      path, strerror(errno));
-  char *text = malloc(CN_MAX_FILE_BYTES + 1);
-  if (!text) {
-    fclose(f);
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory reading %s", path);
+  size_t cap = 1 << 16, n = 0;
+  char *text = malloc(cap);
+  while (text) {
+    n += fread(text + n, 1, cap - n, f);
+    if (n < cap || cap > (size_t)CN_MAX_FILE_BYTES)
+      break;
+    char *bigger = realloc(text, 2 * cap);
+    if (!bigger) {
+      free(text);
+      text = NULL;
+      break;
+    }
+    text = bigger;
+    cap *= 2;
   }
-  long n = (long)fread(text, 1, CN_MAX_FILE_BYTES + 1, f);
   fclose(f);
-  if (n > CN_MAX_FILE_BYTES) {
-    free(text);
+  if (!text)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory reading %s", path);
+  int rc = cn_load_buffer(path, text, n, root, err);
+  free(text);
+  return rc;
+}
+
+int cn_load_buffer(const char *path, const char *text, size_t size,
+                   cnode **root, ancf_error *err) {
+  *root = NULL;
+  long n = (long)size;
+  if (size > (size_t)CN_MAX_FILE_BYTES)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "%s: the case file is larger than %ld MiB", path,
                      CN_MAX_FILE_BYTES >> 20);
-  }
   int prc = cn_check_flow_depth(text, n, path, err);
-  if (prc != ANCF_OK) {
-    free(text);
+  if (prc != ANCF_OK)
     return prc;
-  }
   yaml_parser_t parser;
   yaml_document_t doc;
-  if (!yaml_parser_initialize(&parser)) {
-    free(text);
+  if (!yaml_parser_initialize(&parser))
     return ancf_fail(err, ANCF_ERR_MEMORY, "cannot initialise libyaml");
-  }
   yaml_parser_set_input_string(&parser, (const unsigned char *)text,
                                (size_t)n);
   int rc = ANCF_OK;
@@ -341,7 +355,6 @@ int cn_load_file(const char *path, cnode **root, ancf_error *err) {
     yaml_document_delete(&doc);
   }
   yaml_parser_delete(&parser);
-  free(text);
   return rc;
 }
 

@@ -15,6 +15,8 @@
 #ifndef ANCF_CASE_YAML_H
 #define ANCF_CASE_YAML_H
 
+#include <stddef.h>
+
 #include "status.h"
 
 typedef enum { CN_SCALAR, CN_MAP, CN_SEQ } cn_kind;
@@ -34,6 +36,10 @@ typedef struct cnode {
 
 /* Parses path into a tree. ANCF_ERR_INPUT with file:line:column on error. */
 int cn_load_file(const char *path, cnode **root, ancf_error *err);
+/* The same from a buffer (text[size], not NUL-terminated); path names it in
+ * messages. */
+int cn_load_buffer(const char *path, const char *text, size_t size,
+                   cnode **root, ancf_error *err);
 void cn_free(cnode *n);
 
 /* Applies "a.b.c=value" (sequence items by index: bodies.0.elements=20). */
