@@ -339,7 +339,7 @@ static int bench_static(bench *B, ancf_model *m, ancf_error *err) {
     memset(r, 0, sizeof *r);
     snprintf(r->series, sizeof r->series, "mesh sequence");
     const char *base = strrchr(c->mesh_case[i], '/');
-    snprintf(r->setting, sizeof r->setting, "%s",
+    snprintf(r->setting, sizeof r->setting, "%.120s",
              base ? base + 1 : c->mesh_case[i]);
     snprintf(r->dir, sizeof r->dir, "%s/runs/mesh_%d", B->out, i);
     ancf_error e;

@@ -807,7 +807,7 @@ static void test_bad_input(const fixture *fx, void *data, int *failures) {
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
     int rc = shell->init_reference(data, fx->e0, &bad[i].p, &err);
     char what[160];
-    snprintf(what, sizeof what, "%s rejected (%s)", bad[i].what, err.message);
+    snprintf(what, sizeof what, "%s rejected (%.100s)", bad[i].what, err.message);
     check_true(failures, what, rc == ANCF_ERR_INPUT);
   }
   ancf_element_params p = params(1.0, 0.3, 0.01, 1.0, 0);
