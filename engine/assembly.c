@@ -2,9 +2,9 @@
  *
  * Pattern: every pair of free coordinates that share an element is a
  * structural entry (kept even when its value is 0, so KLU's symbolic
- * analysis stays valid, SOLVER-NOTES.md). Built once: sorted unique
- * (column, row) keys -> CSC; then each element's ndof x ndof block gets its
- * position map by binary search. Evaluation only scatters.
+ * analysis stays valid, SOLVER-NOTES.md). Built once by ancf_csc_build
+ * (sparse.c), which also gives each element-block entry its position in the
+ * value array. Evaluation only scatters.
  */
 #include "assembly.h"
 
@@ -12,25 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int cmp_i64(const void *a, const void *b) {
-  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-  return (x > y) - (x < y);
-}
-
-/* Position of (row, col) in the CSC arrays, or -1. */
-static int64_t csc_find(const ancf_assembly *a, int64_t row, int64_t col) {
-  int64_t lo = a->colptr[col], hi = a->colptr[col + 1] - 1;
-  while (lo <= hi) {
-    int64_t mid = (lo + hi) / 2;
-    if (a->rowind[mid] == row)
-      return mid;
-    if (a->rowind[mid] < row)
-      lo = mid + 1;
-    else
-      hi = mid - 1;
-  }
-  return -1;
-}
+#include "sparse.h"
 
 /* Free index of local coordinate i of element k (or -1). */
 static void element_dofs(const ancf_model *m, int k, int *dofs) {
@@ -67,90 +49,90 @@ int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
   a->model = m;
   a->n = m->ndof;
   int nd = m->max_element_ndof;
-  int *dofs = malloc((size_t)nd * sizeof(int));
-  size_t nkeys = 0;
+  /* (row, col) of every element-block entry, then of every node's diagonal
+   * block (for state-dependent loads such as end moments; those entries are
+   * inside the element blocks already), eliminated coordinates as -1 */
+  size_t nelem = 0, ndiag = 0;
   for (int k = 0; k < m->nelements; k++)
-    nkeys += (size_t)m->element_type[k]->ndof * (size_t)m->element_type[k]->ndof;
-  int64_t *keys = malloc((nkeys ? nkeys : 1) * sizeof *keys);
+    nelem += (size_t)m->element_type[k]->ndof * (size_t)m->element_type[k]->ndof;
+  for (int k = 0; k < m->nnodes; k++)
+    ndiag += (size_t)m->node_ncoord[k] * (size_t)m->node_ncoord[k];
+  size_t np = nelem + ndiag;
+  int *dofs = malloc((size_t)nd * sizeof(int));
+  int64_t *rows = malloc((np ? np : 1) * sizeof(int64_t));
+  int64_t *cols = malloc((np ? np : 1) * sizeof(int64_t));
+  int64_t *pos = malloc((np ? np : 1) * sizeof(int64_t));
   a->element_map_start = malloc(((size_t)m->nelements + 1) * sizeof(int64_t));
-  a->element_map = malloc((nkeys ? nkeys : 1) * sizeof(int64_t));
-  a->colptr = calloc((size_t)a->n + 1, sizeof(int64_t));
+  a->element_map = malloc((nelem ? nelem : 1) * sizeof(int64_t));
+  a->node_diag_start = malloc(((size_t)m->nnodes + 1) * sizeof(int64_t));
+  a->node_diag_map = malloc((ndiag ? ndiag : 1) * sizeof(int64_t));
   a->q = malloc((size_t)m->ncoord * sizeof(double));
   a->e = malloc((size_t)nd * sizeof(double));
   a->f = malloc((size_t)nd * sizeof(double));
   a->K = malloc((size_t)nd * (size_t)nd * sizeof(double));
-  a->node_diag_start = malloc(((size_t)m->nnodes + 1) * sizeof(int64_t));
-  if (!dofs || !keys || !a->element_map_start || !a->element_map ||
-      !a->colptr || !a->q || !a->e || !a->f || !a->K || !a->node_diag_start) {
+  if (!dofs || !rows || !cols || !pos || !a->element_map_start ||
+      !a->element_map || !a->node_diag_start || !a->node_diag_map || !a->q ||
+      !a->e || !a->f || !a->K) {
     free(dofs);
-    free(keys);
+    free(rows);
+    free(cols);
+    free(pos);
     ancf_assembly_free(a);
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory building the "
                                            "sparsity pattern");
   }
-  size_t nk = 0;
+  int64_t k_all = 0, k_free = 0;
   for (int k = 0; k < m->nelements; k++) {
     int ndof = m->element_type[k]->ndof;
+    a->element_map_start[k] = k_all;
     element_dofs(m, k, dofs);
     for (int j = 0; j < ndof; j++)
-      for (int i = 0; i < ndof; i++)
-        if (dofs[i] >= 0 && dofs[j] >= 0)
-          keys[nk++] = (int64_t)dofs[j] * a->n + dofs[i];
-  }
-  qsort(keys, nk, sizeof *keys, cmp_i64);
-  size_t nu = 0;
-  for (size_t i = 0; i < nk; i++)
-    if (nu == 0 || keys[i] != keys[nu - 1])
-      keys[nu++] = keys[i];
-  a->nnz = (int64_t)nu;
-  a->rowind = malloc((nu ? nu : 1) * sizeof(int64_t));
-  if (!a->rowind) {
-    free(dofs);
-    free(keys);
-    ancf_assembly_free(a);
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  }
-  for (size_t i = 0; i < nu; i++) {
-    int64_t col = keys[i] / a->n;
-    a->rowind[i] = keys[i] % a->n;
-    a->colptr[col + 1]++;
-  }
-  for (int64_t c = 0; c < a->n; c++)
-    a->colptr[c + 1] += a->colptr[c];
-  free(keys);
-  int64_t pos = 0;
-  for (int k = 0; k < m->nelements; k++) {
-    int ndof = m->element_type[k]->ndof;
-    a->element_map_start[k] = pos;
-    element_dofs(m, k, dofs);
-    for (int j = 0; j < ndof; j++)
-      for (int i = 0; i < ndof; i++)
-        a->element_map[pos++] =
-            (dofs[i] >= 0 && dofs[j] >= 0) ? csc_find(a, dofs[i], dofs[j]) : -1;
-  }
-  a->element_map_start[m->nelements] = pos;
-  /* per-node diagonal blocks, for state-dependent loads (end moments) */
-  size_t ndiag = 0;
-  for (int k = 0; k < m->nnodes; k++)
-    ndiag += (size_t)m->node_ncoord[k] * (size_t)m->node_ncoord[k];
-  a->node_diag_map = malloc((ndiag ? ndiag : 1) * sizeof(int64_t));
-  if (!a->node_diag_map) {
-    free(dofs);
-    ancf_assembly_free(a);
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  }
-  pos = 0;
-  for (int k = 0; k < m->nnodes; k++) {
-    int nc = m->node_ncoord[k], off = m->node_offset[k];
-    a->node_diag_start[k] = pos;
-    for (int j = 0; j < nc; j++)
-      for (int i = 0; i < nc; i++) {
-        int di = m->dof_of_coord[off + i], dj = m->dof_of_coord[off + j];
-        a->node_diag_map[pos++] = (di >= 0 && dj >= 0) ? csc_find(a, di, dj) : -1;
+      for (int i = 0; i < ndof; i++, k_all++) {
+        int free_entry = dofs[i] >= 0 && dofs[j] >= 0;
+        a->element_map[k_all] = free_entry ? k_free : -1;
+        if (free_entry) {
+          rows[k_free] = dofs[i];
+          cols[k_free++] = dofs[j];
+        }
       }
   }
-  a->node_diag_start[m->nnodes] = pos;
+  a->element_map_start[m->nelements] = k_all;
+  k_all = 0;
+  for (int k = 0; k < m->nnodes; k++) {
+    int nc = m->node_ncoord[k], off = m->node_offset[k];
+    a->node_diag_start[k] = k_all;
+    for (int j = 0; j < nc; j++)
+      for (int i = 0; i < nc; i++, k_all++) {
+        int di = m->dof_of_coord[off + i], dj = m->dof_of_coord[off + j];
+        a->node_diag_map[k_all] = di >= 0 && dj >= 0 ? k_free : -1;
+        if (di >= 0 && dj >= 0) {
+          rows[k_free] = di;
+          cols[k_free++] = dj;
+        }
+      }
+  }
+  a->node_diag_start[m->nnodes] = k_all;
   free(dofs);
+  ancf_csc A;
+  int rc = ancf_csc_build(a->n, k_free, rows, cols, &A, pos, err);
+  free(rows);
+  free(cols);
+  if (rc != ANCF_OK) {
+    free(pos);
+    ancf_assembly_free(a);
+    return rc;
+  }
+  a->nnz = A.nnz;
+  a->colptr = A.colptr;
+  a->rowind = A.rowind;
+  /* pair index -> position in the value array */
+  for (size_t k = 0; k < nelem; k++)
+    if (a->element_map[k] >= 0)
+      a->element_map[k] = pos[a->element_map[k]];
+  for (size_t k = 0; k < ndiag; k++)
+    if (a->node_diag_map[k] >= 0)
+      a->node_diag_map[k] = pos[a->node_diag_map[k]];
+  free(pos);
   a->gravity_force = calloc((size_t)m->nloads + 1, sizeof(double *));
   if (!a->gravity_force) {
     ancf_assembly_free(a);
