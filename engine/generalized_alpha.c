@@ -247,8 +247,8 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
           break;
         }
         int coord = m->coord_of_dof[i];
-        int comp = coord - m->node_offset[m->coord_node[coord]];
-        du = fmax(du, fabs(r[i]) / (comp < 3 ? L : 1.0));
+        int is_pos = ancf_model_is_position(m, coord);
+        du = fmax(du, fabs(r[i]) / (is_pos ? L : 1.0));
         nxt.u[i] += r[i];
         nxt.w[i] += gp * r[i];
         nxt.acc[i] += bp * r[i];

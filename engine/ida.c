@@ -345,8 +345,8 @@ static int ida_run_model(const ancf_model *m, const void *config,
     double *at = N_VGetArrayPointer(atol), *idv = N_VGetArrayPointer(id);
     for (int i = 0; i < n; i++) {
       int coord = m->coord_of_dof[i];
-      int comp = coord - m->node_offset[m->coord_node[coord]];
-      at[i] = comp < 3 ? ap : ag;
+      int is_pos = ancf_model_is_position(m, coord);
+      at[i] = is_pos ? ap : ag;
       at[n + i] = at[i] * av / ap;
       idv[i] = 1.0;
       idv[n + i] = c->ggl ? 1.0 : 0.0;

@@ -146,6 +146,13 @@ static inline const void *ancf_model_element_data(const ancf_model *m, int k) {
   return m->element_data + m->element_data_offset[k];
 }
 
+/* 1 if coordinate `coord` is a position component (x, y, z of its node), 0
+ * for a gradient component: the two have different units, hence different
+ * scales and tolerances in the solvers. */
+static inline int ancf_model_is_position(const ancf_model *m, int coord) {
+  return coord - m->node_offset[m->coord_node[coord]] < 3;
+}
+
 /* Gathers e (the element's nodal coordinates, size ndof) from q. */
 void ancf_model_gather(const ancf_model *m, int k, const double *q, double *e);
 

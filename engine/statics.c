@@ -224,10 +224,9 @@ static int static_run_model(const ancf_model *m, const void *config,
     double *us = N_VGetArrayPointer(uscale), *fs = N_VGetArrayPointer(fscale);
     for (int d = 0; d < m->ndof; d++) {
       int coord = m->coord_of_dof[d];
-      /* component within its node: 0-2 position, >= 3 gradient */
-      int comp = coord - m->node_offset[m->coord_node[coord]];
-      us[d] = comp < 3 ? 1.0 / L_ref : 1.0;
-      fs[d] = comp < 3 ? 1.0 / F_ref : 1.0 / (F_ref * L_ref);
+      int is_pos = ancf_model_is_position(m, coord);
+      us[d] = is_pos ? 1.0 / L_ref : 1.0;
+      fs[d] = is_pos ? 1.0 / F_ref : 1.0 / (F_ref * L_ref);
     }
     /* Round-off floor of the residual: a strain is computed to an absolute
      * error ~ eps, so row i of R cannot be resolved below ~ eps K_ii s_i

@@ -41,8 +41,8 @@ int main(int argc, char **argv) {
     s = s * 6364136223846793005UL + 1442695040888963407UL;
     double r = (double)(s >> 11) / 9007199254740992.0 - 0.5;
     int coord = m->coord_of_dof[i];
-    int comp = coord - m->node_offset[m->coord_node[coord]];
-    u[i] += 0.1 * r * (comp < 3 ? m->length_scale : 1.0);
+    int is_pos = ancf_model_is_position(m, coord);
+    u[i] += 0.1 * r * (is_pos ? m->length_scale : 1.0);
   }
   double t = 0.7;
   if (ancf_assembly_static_jacobian(a, u, t, vals, NULL, &err) != ANCF_OK) {
