@@ -243,21 +243,24 @@ void ancf_saddle_free(ancf_saddle *s) {
   free(s);
 }
 
-int ancf_dynamics_initial(ancf_dynamics *d, double t0, double *u, double *w,
-                          double *acc, double *lambda, ancf_error *err) {
+int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *shared, double t0,
+                          double *u, double *w, double *acc, double *lambda,
+                          ancf_error *err) {
   const ancf_model *m = d->model;
   int n = d->n, nm = d->m, rc;
   ancf_model_restrict(m, m->q_ref, u);
   ancf_model_restrict(m, m->v_init, w);
-  ancf_saddle *s;
-  ANCF_CALL(ancf_saddle_create(d, &s, err));
+  ancf_saddle *s = shared;
+  if (!s)
+    ANCF_CALL(ancf_saddle_create(d, &s, err));
   rc = ancf_saddle_factor(s, d, d->mass, 1.0, err);
   double *x = d->work, *phi = malloc((size_t)(nm + 1) * sizeof *phi);
   if (rc == ANCF_OK && !phi)
     rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   if (rc != ANCF_OK) {
     free(phi);
-    ancf_saddle_free(s);
+    if (!shared)
+      ancf_saddle_free(s);
     return rc == ANCF_ERR_SOLVE
                ? ancf_fail(err, ANCF_ERR_SOLVE,
                            "consistent initial values: [M Phi_u^T; Phi_u 0] "
@@ -309,7 +312,8 @@ int ancf_dynamics_initial(ancf_dynamics *d, double t0, double *u, double *w,
       memcpy(lambda, x + n, (size_t)nm * sizeof *lambda);
   }
   free(phi);
-  ancf_saddle_free(s);
+  if (!shared)
+    ancf_saddle_free(s);
   return rc;
 }
 

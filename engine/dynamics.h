@@ -29,7 +29,7 @@ typedef struct ancf_dynamics {
   double *q;           /* [ncoord] scratch                                  */
   double *work;        /* [n + m] scratch                                   */
   double *phi_t, *phi_tt; /* [m]                                            */
-  double length_scale, force_scale;
+  double length_scale;
 } ancf_dynamics;
 
 int ancf_dynamics_create(const ancf_model *m, ancf_dynamics **out,
@@ -72,9 +72,12 @@ void ancf_saddle_free(ancf_saddle *s);
  * velocities onto Phi_u w + Phi_t = 0 (M-orthogonally, from the case's
  * initial velocities), then accelerations and multipliers from
  *   [M Phi_u^T; Phi_u 0] [a; lambda] = [Q - F - C w; -Phi_tt].
- * u, w, acc [n]; lambda [m]. Not IDACalcIC (SOLVER-NOTES.md). */
-int ancf_dynamics_initial(ancf_dynamics *d, double t0, double *u, double *w,
-                          double *acc, double *lambda, ancf_error *err);
+ * u, w, acc [n]; lambda [m]. s: a saddle matrix of this scene to factor
+ * (its KLU analysis is reused, e.g. generalized-alpha's iteration matrix), or
+ * NULL to make a temporary one. Not IDACalcIC (SOLVER-NOTES.md). */
+int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *s, double t0,
+                          double *u, double *w, double *acc, double *lambda,
+                          ancf_error *err);
 
 /* Energies and constraint violation at a state, for probes.csv. */
 int ancf_dynamics_monitors(ancf_dynamics *d, const double *u, const double *w,

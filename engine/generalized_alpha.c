@@ -150,7 +150,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
   }
   if ((rc = ancf_saddle_create(d, &S, err)) != ANCF_OK)
     goto done;
-  if ((rc = ancf_dynamics_initial(d, 0.0, cur.u, cur.w, cur.acc, cur.lambda,
+  if ((rc = ancf_dynamics_initial(d, S, 0.0, cur.u, cur.w, cur.acc, cur.lambda,
                                   err)) != ANCF_OK)
     goto done;
   memcpy(cur.abar, cur.acc, (size_t)n * sizeof(double));

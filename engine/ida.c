@@ -77,7 +77,7 @@ typedef struct ida_run {
   ancf_csc J;          /* pattern of dG/dy + cj dG/dy'                     */
   int64_t *pos_uu, *pos_uw, *pos_K, *pos_M, *pos_phit, *pos_phi;
   int64_t *pos_mu_t, *pos_phi_w; /* ggl */
-  double *K, *tmp, *phi;
+  double *K, *tmp;
   ancf_error cb_err;
   int cb_failed;
   long jacobians;
@@ -259,7 +259,6 @@ static void ida_free_run(ida_run *R) {
   free(R->pos_phi_w);
   free(R->K);
   free(R->tmp);
-  free(R->phi);
   ancf_dynamics_free(R->d);
 }
 
@@ -297,8 +296,7 @@ static int ida_run_model(const ancf_model *m, const void *config,
   SUNLinearSolver LS = NULL;
   R.K = malloc((size_t)(d->a->nnz + 1) * sizeof(double));
   R.tmp = malloc((size_t)(n + 1) * sizeof(double));
-  R.phi = malloc((size_t)(nm + 1) * sizeof(double));
-  if (!R.K || !R.tmp || !R.phi) {
+  if (!R.K || !R.tmp) {
     rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
     goto done;
   }
@@ -325,7 +323,8 @@ static int ida_run_model(const ancf_model *m, const void *config,
   }
   N_VConst(0.0, y);
   N_VConst(0.0, yp);
-  rc = ancf_dynamics_initial(d, 0.0, yv, yv + n, acc, yv + 2 * n, err);
+  rc = ancf_dynamics_initial(d, NULL, 0.0, yv, yv + n, acc, yv + 2 * n,
+                              err);
   if (rc == ANCF_OK) {
     memcpy(ypv, yv + n, (size_t)n * sizeof(double)); /* u' = w   */
     memcpy(ypv + n, acc, (size_t)n * sizeof(double)); /* w' = a  */
