@@ -106,8 +106,11 @@ for name, sets in checks:
     if not cp < 1e-8:
         fail.append(f"{name}: constraint violation {cp:.3e}")
 
-# 3b. Rayleigh damping: with C = alpha M the total energy must fall (never
-# rise by more than the undamped run's drift) and end clearly lower
+# 3b. Rayleigh damping: with C = alpha M the total energy must fall. Bounds:
+# the dissipation rate is alpha * 2 * kinetic energy, so over 1 s with
+# alpha = 2/s it removes several times the peak kinetic energy; 0.1 of it is a
+# floor no damped run can miss. A rise between outputs may only be the
+# integrator's own drift, measured at 4.4e-5 (rho_inf = 1, check 3): 1e-4.
 rows = run("damped", GA, "damping.alpha=2.0", "solver.generalized_alpha.rho_inf=1")
 if rows:
     E = [float(r["energy.total"]) for r in rows]
