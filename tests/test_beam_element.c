@@ -614,42 +614,17 @@ static void gauss_table(const fixture *fx, void *data) {
   }
 }
 
-static double seconds_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 static void timing(const fixture *fx, void *data) {
   ancf_element_params p = params(1.0, 1.0, 1e-2, 1.0, 0);
   init_or_die(data, fx->e0, &p);
-  double e[NDOF], f[NDOF], K[NDOF * NDOF], U, sink = 0.0;
+  double e[NDOF], us[3];
   prng g = {31u};
   random_state(&g, fx, e);
   const int calls = 100000;
-  double t0 = seconds_now();
-  for (int i = 0; i < calls; ++i) {
-    e[0] += 1e-12;
-    beam->energy(data, e, &U);
-    sink += U;
-  }
-  double t1 = seconds_now();
-  for (int i = 0; i < calls; ++i) {
-    e[0] += 1e-12;
-    beam->elastic_force(data, e, f);
-    sink += f[3];
-  }
-  double t2 = seconds_now();
-  for (int i = 0; i < calls; ++i) {
-    e[0] += 1e-12;
-    beam->elastic_jacobian(data, e, f, K);
-    sink += K[17];
-  }
-  double t3 = seconds_now();
+  element_kernel_times(beam, data, e, calls, 1, us);
   printf("Timing, %s reference, default Gauss points, %d calls: energy %.3f us, "
-         "force %.3f us, jacobian+force %.3f us per call (sink %.3g)\n",
-         fx->name, calls, 1e6 * (t1 - t0) / calls, 1e6 * (t2 - t1) / calls,
-         1e6 * (t3 - t2) / calls, sink);
+         "force %.3f us, jacobian+force %.3f us per call\n",
+         fx->name, calls, us[0], us[1], us[2]);
 }
 
 int main(void) {

@@ -946,51 +946,19 @@ static void gauss_table(const fixture *const *fxs, int nfx, void *data) {
   }
 }
 
-static double seconds_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 /* Minimum over 15 batches of 1000 calls (robust against a loaded machine). */
 static void timing(const fixture *fx, void *data) {
-  static double K[NDOF * NDOF];
-  double e[NDOF], f[NDOF], U, sink = 0.0;
+  double e[NDOF], us[3];
   prng g = {5};
   random_state(&g, fx, 0.2, e);
   for (int n = 3; n <= 4; ++n) {
     ancf_element_params p = params(1.0, 0.3, 0.01, 1.0, n);
     init_or_die(data, fx->e0, &p);
     const int reps = 1000;
-    double best[3] = {1e30, 1e30, 1e30};
-    for (int batch = 0; batch < 15; ++batch) {
-      double t0 = seconds_now();
-      for (int r = 0; r < reps; ++r) {
-        e[0] += 1e-12;
-        shell->energy(data, e, &U);
-        sink += U;
-      }
-      double t1 = seconds_now();
-      for (int r = 0; r < reps; ++r) {
-        e[0] += 1e-12;
-        shell->elastic_force(data, e, f);
-        sink += f[3];
-      }
-      double t2 = seconds_now();
-      for (int r = 0; r < reps; ++r) {
-        e[0] += 1e-12;
-        shell->elastic_jacobian(data, e, f, K);
-        sink += K[37];
-      }
-      double t3 = seconds_now();
-      best[0] = fmin(best[0], t1 - t0);
-      best[1] = fmin(best[1], t2 - t1);
-      best[2] = fmin(best[2], t3 - t2);
-    }
+    element_kernel_times(shell, data, e, reps, 15, us);
     printf("timing (%s, %dx%d, best of 15 x %d): energy %.2f us, force %.2f "
-           "us, jacobian %.2f us per call (sink %g)\n",
-           fx->name, n, n, reps, 1e6 * best[0] / reps, 1e6 * best[1] / reps,
-           1e6 * best[2] / reps, sink > 0 ? 1.0 : 0.0);
+           "us, jacobian %.2f us per call\n",
+           fx->name, n, n, reps, us[0], us[1], us[2]);
   }
 }
 

@@ -7,6 +7,10 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "elements/element.h"
 
 
 typedef struct prng { uint64_t state; } prng;
@@ -61,6 +65,53 @@ static inline void rotation(const double axis[3], double t, double Q[9]) {
   Q[1] -= s * n[2]; Q[2] += s * n[1];
   Q[3] += s * n[2]; Q[5] -= s * n[0];
   Q[6] -= s * n[1]; Q[7] += s * n[0];
+}
+
+static inline double seconds_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Per-call times (us) of energy, force and force + Jacobian of an element at
+ * state e (perturbed by 1e-12 per call so nothing is hoisted): the best of
+ * `batches` batches of `reps` calls (robust against a loaded machine).
+ * Printed for information; never a pass criterion. */
+static inline void element_kernel_times(const ancf_element_type *T,
+                                        const void *data, double *e, int reps,
+                                        int batches, double us[3]) {
+  double *f = malloc((size_t)T->ndof * sizeof *f);
+  double *K = malloc((size_t)T->ndof * (size_t)T->ndof * sizeof *K);
+  double U, sink = 0.0;
+  us[0] = us[1] = us[2] = INFINITY;
+  for (int b = 0; f && K && b < batches; ++b) {
+    double t0 = seconds_now();
+    for (int r = 0; r < reps; ++r) {
+      e[0] += 1e-12;
+      T->energy(data, e, &U);
+      sink += U;
+    }
+    double t1 = seconds_now();
+    for (int r = 0; r < reps; ++r) {
+      e[0] += 1e-12;
+      T->elastic_force(data, e, f);
+      sink += f[3];
+    }
+    double t2 = seconds_now();
+    for (int r = 0; r < reps; ++r) {
+      e[0] += 1e-12;
+      T->elastic_jacobian(data, e, f, K);
+      sink += K[17];
+    }
+    double t3 = seconds_now();
+    us[0] = fmin(us[0], 1e6 * (t1 - t0) / reps);
+    us[1] = fmin(us[1], 1e6 * (t2 - t1) / reps);
+    us[2] = fmin(us[2], 1e6 * (t3 - t2) / reps);
+  }
+  if (!isfinite(sink))
+    printf("  (timing sink not finite)\n");
+  free(f);
+  free(K);
 }
 
 #endif
