@@ -357,6 +357,9 @@ static int ida_run_model(const ancf_model *m, const void *config,
   }
   mem = IDACreate(ctx);
   LS = SUNLinSol_KLU(y, A, ctx);
+  /* AMD, as our own KLU wrapper uses: SUNDIALS' default COLAMD gives more
+   * fill on these symmetric-pattern finite-element matrices. */
+  if (LS) SUNLinSol_KLUSetOrdering(LS, 0);
   if (!mem || !LS || IDAInit(mem, ida_residual, 0.0, y, yp) != IDA_SUCCESS ||
       IDASVtolerances(mem, c->rtol, atol) != IDA_SUCCESS ||
       IDASetUserData(mem, &R) != IDA_SUCCESS ||

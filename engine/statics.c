@@ -204,6 +204,9 @@ static int static_run_model(const ancf_model *m, const void *config,
     goto done;
   }
   LS = SUNLinSol_KLU(u, J, ctx);
+  /* AMD, as our own KLU wrapper uses: SUNDIALS' default COLAMD gave 1.6x
+   * the run time on the 16x24 pull-out (42 s -> 27 s, same iterates). */
+  if (LS) SUNLinSol_KLUSetOrdering(LS, 0);
   kin = KINCreate(ctx);
   if (!LS || !kin || KINInit(kin, static_residual, u) != KIN_SUCCESS ||
       KINSetUserData(kin, &S) != KIN_SUCCESS ||
