@@ -1741,6 +1741,38 @@ static int load_bench(loader *L, cnode *b) {
                          L->err);
 }
 
+/* The stability: block: bounds the run is checked against (docs/case-format.md). */
+static int load_stability(loader *L, cnode *b) {
+  ancf_stability_config *c = &L->m->stability;
+  if (!b)
+    return ANCF_OK;
+  ANCF_CALL(expect_kind(L, b, CN_MAP, "stability"));
+  c->present = 1;
+  static const char *const keys[5] = {"energy_growth", "energy_drift",
+                                      "energy_scale", "constraint_position",
+                                      "constraint_velocity"};
+  double *dst[5] = {&c->energy_growth, &c->energy_drift, &c->energy_scale,
+                    &c->constraint_position, &c->constraint_velocity};
+  for (int i = 0; i < 5; i++) {
+    cnode *v = cn_get(b, keys[i]);
+    if (v)
+      ANCF_CALL(read_positive(L, v, keys[i], dst[i]));
+  }
+  if (L->m->solver && !L->m->solver->needs_mass &&
+      (c->energy_growth > 0 || c->energy_drift > 0 ||
+       c->constraint_position > 0 || c->constraint_velocity > 0))
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: energy and constraint bounds need a dynamic solver "
+                     "(a static run has no energy or constraint monitors); "
+                     "keep an empty stability: {} to check only for finite "
+                     "outputs",
+                     where(L, b));
+  return cn_check_unused(b, "stability",
+                         "energy_growth, energy_drift, energy_scale, "
+                         "constraint_position, constraint_velocity",
+                         L->err);
+}
+
 /* ---- element reference data --------------------------------------------- */
 
 static int init_elements(loader *L) {
@@ -1838,11 +1870,12 @@ static int load_all(loader *L, const char *text, size_t size,
   ANCF_CALL(load_output(L, cn_get(root, "output")));
   ANCF_CALL(load_solver(L, cn_get(root, "solver")));
   ANCF_CALL(load_bench(L, cn_get(root, "bench")));
+  ANCF_CALL(load_stability(L, cn_get(root, "stability")));
   ANCF_CALL(cn_check_unused(root, "the case",
                             "case, description, units, parameters, materials, "
                             "bodies, node_sets, boundary_conditions, loads, "
                             "joints, initial_conditions, damping, solver, "
-                            "output, probes, bench",
+                            "output, probes, bench, stability",
                             L->err));
   return init_elements(L);
 }

@@ -170,9 +170,13 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
   st->max_step = 0.0;
   const long nout = (long)floor(c->times.t_end / c->times.output_interval + 0.5);
   while (out_index <= nout) {
-    /* land exactly on the next output time */
+    /* land exactly on the next output time; a step that would stop short
+     * of it by less than 1e-3 h is stretched instead, so that no sliver
+     * step follows (after halvings t can sit off the grid of h by the
+     * tolerance of the grow-back test below; the slivers were as short as
+     * 1.6e-12 s at h = 1e-2) */
     double he = h, t1 = t + h;
-    if (t1 >= next_out - 1e-9 * h) {
+    if (t1 >= next_out - 1e-3 * h) {
       t1 = next_out;
       he = next_out - t;
     }

@@ -84,6 +84,19 @@ typedef struct ancf_bench_config {
   int steps[ANCF_BENCH_MAX];     /* statics: load-increment sweep            */
 } ancf_bench_config;
 
+/* What "stable" means for a case (the case's stability: block), checked at
+ * the end of a run and reported in summary.json; a bound of 0 is unchecked.
+ * Energies are relative to energy_scale (0: the largest kinetic energy of
+ * the run). Every run also checks that every written value is finite. */
+typedef struct ancf_stability_config {
+  int present;
+  double energy_growth;       /* max_t (E(t) - E(0)) / scale              */
+  double energy_drift;        /* max_t |E(t) - E(0)| / scale              */
+  double energy_scale;        /* J                                        */
+  double constraint_position; /* max |Phi|                                */
+  double constraint_velocity; /* max |Phi_q v + Phi_t|                    */
+} ancf_stability_config;
+
 typedef struct ancf_model {
   char case_name[ANCF_NAME_SIZE * 2];
   char case_path[1024];
@@ -136,6 +149,7 @@ typedef struct ancf_model {
 
   ancf_output_config output;
   ancf_bench_config bench;
+  ancf_stability_config stability;
   double length_scale;   /* smallest body length scale                      */
 } ancf_model;
 

@@ -229,6 +229,16 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
             q[off + 1], q[off + 2], q[off] - m->q_ref[off],
             q[off + 1] - m->q_ref[off + 1], q[off + 2] - m->q_ref[off + 2]);
   }
+  int finite = 1;
+  for (int i = 0; i < m->ncoord && finite; i++)
+    finite = isfinite(q[i]);
+  if (out->monitors && mon)
+    for (const double *v = &mon->kinetic; v <= &mon->velocity && finite; v++)
+      finite = isfinite(*v);
+  if (!finite && out->nonfinite_steps++ == 0)
+    out->nonfinite_t = t;
+  if (out->monitors && mon && out->steps_written == 0)
+    out->first = *mon;
   if (out->monitors && mon) {
     fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.6g,%.6g", mon->kinetic,
             mon->strain, mon->gravity, mon->total, mon->position,
@@ -287,6 +297,55 @@ static void json_number(FILE *f, double v) {
     fprintf(f, "%.12g", v);
   else
     fputs("null", f);
+}
+
+/* The stability figures of the run against the case's stability: block
+ * (ancf_stability_config); sets out->stability_failed and the message. */
+static void write_stability(FILE *f, ancf_output *out) {
+  const ancf_stability_config *c = &out->model->stability;
+  char *msg = out->stability_message;
+  size_t size = sizeof out->stability_message, used = 0;
+  msg[0] = '\0';
+  fprintf(f, ",\n  \"stability\": {\"finite\": %s",
+          out->nonfinite_steps ? "false" : "true");
+  if (out->nonfinite_steps)
+    used += (size_t)snprintf(msg + used, size - used,
+                             "%ld written steps hold NaN or Inf, the first at "
+                             "t = %.9g; ",
+                             out->nonfinite_steps, out->nonfinite_t);
+  if (out->monitors && out->steps_written > 0) {
+    double scale = c->energy_scale > 0 ? c->energy_scale
+                                       : out->extreme_max.kinetic;
+    if (!(scale > 0))
+      scale = 1.0; /* nothing moved: report energies in J */
+    double growth = (out->extreme_max.total - out->first.total) / scale;
+    double drop = (out->first.total - out->extreme_min.total) / scale;
+    double drift = growth > drop ? growth : drop;
+    fprintf(f, ", \"energy_scale\": ");
+    json_number(f, scale);
+    fprintf(f, ", \"energy_growth\": ");
+    json_number(f, growth);
+    fprintf(f, ", \"energy_drift\": ");
+    json_number(f, drift);
+    const char *names[4] = {"energy_growth", "energy_drift",
+                            "constraint_position", "constraint_velocity"};
+    double value[4] = {growth, drift, out->extreme_max.position,
+                       out->extreme_max.velocity};
+    double bound[4] = {c->energy_growth, c->energy_drift,
+                       c->constraint_position, c->constraint_velocity};
+    for (int i = 0; i < 4; i++) {
+      if (!(bound[i] > 0))
+        continue;
+      fprintf(f, ", \"%s_bound\": ", names[i]);
+      json_number(f, bound[i]);
+      if (!(value[i] <= bound[i]) && used < size)
+        used += (size_t)snprintf(msg + used, size - used,
+                                 "%s %.3g exceeds the bound %.3g; ", names[i],
+                                 value[i], bound[i]);
+    }
+  }
+  out->stability_failed = msg[0] != '\0';
+  fprintf(f, ", \"pass\": %s}", out->stability_failed ? "false" : "true");
 }
 
 int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
@@ -390,6 +449,7 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
     json_number(f, hi[5]);
     fprintf(f, "}");
   }
+  write_stability(f, out);
   fprintf(f, ",\n  \"t\": ");
   json_number(f, out->last_t);
   fprintf(f, "\n}\n");

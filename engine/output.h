@@ -40,6 +40,13 @@ typedef struct ancf_output {
    * after the step being written; NULL: never */
   const volatile sig_atomic_t *interrupt;
   ancf_monitors extreme_min, extreme_max; /* over the written steps          */
+  ancf_monitors first;     /* monitors of the first written step              */
+  long nonfinite_steps;    /* written steps with a NaN or Inf anywhere        */
+  double nonfinite_t;      /* the first of them                               */
+  /* set by ancf_output_close: the stability check failed (why in
+   * stability_message; summary.json has the figures) */
+  int stability_failed;
+  char stability_message[512];
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress

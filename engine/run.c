@@ -39,5 +39,10 @@ int ancf_run_interruptible(const ancf_model *m, const char *dir, int progress,
     *err = close_err;
     rc = rc2;
   }
+  if (rc == ANCF_OK && out.stability_failed)
+    rc = ancf_fail(err, ANCF_ERR_COMPARE,
+                   "the run finished but is not stable by the case's "
+                   "stability: bounds: %s(figures in %s/summary.json)",
+                   out.stability_message, out.directory);
   return rc;
 }

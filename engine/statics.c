@@ -329,15 +329,30 @@ static int static_run_model(const ancf_model *m, const void *config,
       retry_ls = 0;
       if (++cutbacks > c->max_cutbacks) {
         const char *why = S.failed ? cb_err.message : kinsol_reason(flag);
+        /* A residual that stalls far below the load but above the tolerance
+         * is a round-off floor of an ill-conditioned tangent, not a limit
+         * point: measured on the semicircular shell at t/R = 1e-4, which
+         * stalls at 3.2e-6 with tolerance 1e-10 and converges with 1e-7
+         * (cases/extreme/thin_shell_roll_up.yaml). */
+        int stalled = !S.failed && fnorm < 1e-3;
         rc = ancf_fail(err, ANCF_ERR_SOLVE,
                        "static solve stopped at load factor %.6g (last "
                        "converged; trying %.6g): %s (KINSOL flag %d, scaled "
-                       "residual %.3g) after %d halvings of the increment. Try "
-                       "more steps (--set solver.steps=...), more "
+                       "residual %.3g) after %d halvings of the increment. %s"
+                       "Try more steps (--set solver.steps=...), more "
                        "max_cutbacks, or, if the load passed a limit point, "
-                       "a smaller total load: load control cannot pass a "
-                       "limit point",
-                       lambda, target, why, flag, fnorm, c->max_cutbacks);
+                       "a smaller total load or solver.control: arc_length: "
+                       "load control cannot pass a limit point",
+                       lambda, target, why, flag, fnorm, c->max_cutbacks,
+                       stalled ? "The residual stalled far below the load "
+                                 "scale: the tangent is probably "
+                                 "ill-conditioned (very thin shell, large "
+                                 "stiffness ratio: try a looser "
+                                 "solver.tolerance, e.g. 1e-7) or there is "
+                                 "no equilibrium nearby (e.g. a curved beam "
+                                 "bent straight: its energy has a kink "
+                                 "there). "
+                               : "");
         goto done;
       }
       dl *= 0.5;

@@ -146,3 +146,13 @@ add_test(NAME sigint_ends_run_cleanly
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_sigint.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/sigint)
 set_tests_properties(sigint_ends_run_cleanly PROPERTIES LABELS unit)
+
+# The stiff and extreme suite (cases/extreme/, tests/check_extreme.py): each
+# case runs its variants and prints the stability figures per run.
+foreach(c inextensible_pendulum hinge_stiffness_ratio long_run_conservative
+          thin_shell_roll_up shell_fold arc_bent_straight slack_cable arch_snap)
+  add_test(NAME extreme_${c}
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_extreme.py ${ANCF}
+                   ${PROJECT_SOURCE_DIR} ${OUT}/extreme_${c} ${c})
+  set_tests_properties(extreme_${c} PROPERTIES LABELS extreme TIMEOUT 1200)
+endforeach()
