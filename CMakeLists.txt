@@ -32,6 +32,7 @@ add_library(ancf
   engine/generalized_alpha.c
   engine/ida.c
   engine/output.c
+  engine/checkpoint.c
   engine/run.c
   engine/compare.c
   engine/bench.c

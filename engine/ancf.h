@@ -32,6 +32,13 @@ int ancf_run(const ancf_model *m, const char *dir, int progress,
 int ancf_run_interruptible(const ancf_model *m, const char *dir, int progress,
                            const volatile sig_atomic_t *interrupt,
                            ancf_run_stats *stats, ancf_error *err);
+/* The same, continuing a dynamic run from the last checkpoint in dir
+ * (checkpoint.h; the backup if the last is unreadable): probes.csv, the VTK
+ * series and the summary's counters go on from it. Refused (ANCF_ERR_INPUT)
+ * if the checkpoint was written for another case or settings. */
+int ancf_run_restart(const ancf_model *m, const char *dir, int progress,
+                     const volatile sig_atomic_t *interrupt,
+                     ancf_run_stats *stats, ancf_error *err);
 
 /* Compares dir/probes.csv with a reference table (format in
  * docs/reference-tables.md) and prints the table to report. Returns ANCF_OK

@@ -1561,7 +1561,17 @@ static int load_output(loader *L, cnode *o) {
     ANCF_CALL(read_int(L, v, "vtk_every", 1, 1000000000, &c->vtk_every));
   if ((v = cn_get(o, "vtk_samples")))
     ANCF_CALL(read_int(L, v, "vtk_samples", 1, 64, &c->vtk_samples));
-  return cn_check_unused(o, "output", "directory, vtk, vtk_every, vtk_samples",
+  if ((v = cn_get(o, "checkpoint_every"))) {
+    ANCF_CALL(read_number(L, v, &c->checkpoint_every));
+    if (!(c->checkpoint_every >= 0.0 && c->checkpoint_every < 1e300))
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: checkpoint_every must be >= 0 (simulated seconds; "
+                       "0: no checkpoints), got %g",
+                       where(L, v), c->checkpoint_every);
+  }
+  return cn_check_unused(o, "output",
+                         "directory, vtk, vtk_every, vtk_samples, "
+                         "checkpoint_every",
                          L->err);
 }
 

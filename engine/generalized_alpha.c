@@ -123,6 +123,94 @@ static int ga_output(const ancf_model *m, ancf_dynamics *d, ancf_output *out,
   return ancf_output_step(out, step, t, d->q, &mon, newton, err);
 }
 
+/* What a checkpoint holds besides the outputs (checkpoint.h): the whole
+ * state of the integrator, so that a restart continues bit for bit. The
+ * reused factorization enters the iterates, so the checkpoint also holds the
+ * matrix whose full factorization chose KLU's pivots (values_full) and the
+ * last matrix factored with them (values_cur): a restart factors the first
+ * and refactors the second, which rebuilds the same factors. Layout: this
+ * header, then u, w, acc, abar [n], lambda [m], values_full, values_cur
+ * [saddle_nnz]. */
+typedef struct ga_resume {
+  double t, h, h_factored, next_out;
+  long step, out_index, good_steps;
+  int halvings, jac_valid, last_full, n, nm;
+  int64_t saddle_nnz;
+} ga_resume;
+
+static int ga_checkpoint(ancf_output *out, const ga_resume *r,
+                         const ga_state *s, const double *values_full,
+                         const double *values_cur, const ancf_run_stats *st,
+                         ancf_error *err) {
+  size_t n = (size_t)r->n, nm = (size_t)r->nm, nz = (size_t)r->saddle_nnz;
+  size_t bytes = sizeof *r + (4 * n + nm + 2 * nz) * sizeof(double);
+  unsigned char *b = malloc(bytes);
+  if (!b)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for a checkpoint");
+  unsigned char *p = b;
+  memcpy(p, r, sizeof *r);
+  p += sizeof *r;
+  const double *parts[7] = {s->u, s->w, s->acc, s->abar, s->lambda,
+                            values_full, values_cur};
+  const size_t sizes[7] = {n, n, n, n, nm, nz, nz};
+  for (int i = 0; i < 7; i++) {
+    memcpy(p, parts[i], sizes[i] * sizeof(double));
+    p += sizes[i] * sizeof(double);
+  }
+  int rc = ancf_output_checkpoint(out, r->t, r->out_index, st, b, bytes, err);
+  free(b);
+  return rc;
+}
+
+/* Restores the state written by ga_checkpoint and rebuilds the factors. */
+static int ga_restore(const ancf_checkpoint *c, ga_resume *r, ga_state *s,
+                      ancf_saddle *S, const ancf_dynamics *d,
+                      double *values_full, double *values_cur,
+                      ancf_error *err) {
+  size_t n = (size_t)d->n, nm = (size_t)d->m, nz = (size_t)S->A.nnz;
+  if (c->solver_bytes < sizeof *r)
+    return ancf_fail(err, ANCF_ERR_INPUT, "--restart: the checkpoint holds "
+                                          "no generalized-alpha state");
+  memcpy(r, c->solver_state, sizeof *r);
+  if (r->n != d->n || r->nm != d->m || r->saddle_nnz != S->A.nnz ||
+      c->solver_bytes != sizeof *r + (4 * n + nm + 2 * nz) * sizeof(double))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "--restart: the checkpoint's generalized-alpha state "
+                     "does not fit this model (written by another version?)");
+  const unsigned char *p = c->solver_state + sizeof *r;
+  double *parts[7] = {s->u, s->w, s->acc, s->abar, s->lambda, values_full,
+                      values_cur};
+  const size_t sizes[7] = {n, n, n, n, nm, nz, nz};
+  for (int i = 0; i < 7; i++) {
+    memcpy(parts[i], p, sizes[i] * sizeof(double));
+    p += sizes[i] * sizeof(double);
+  }
+  /* a fresh KLU factors values_full in full (the same pivots as in the
+   * interrupted run), then refactors values_cur with them */
+  memcpy(S->values, values_full, nz * sizeof(double));
+  ANCF_CALL(ancf_klu_factor(S->klu, S->values, err));
+  if (!r->last_full) {
+    memcpy(S->values, values_cur, nz * sizeof(double));
+    ANCF_CALL(ancf_klu_factor(S->klu, S->values, err));
+    if (ancf_klu_last_was_full(S->klu))
+      return ancf_fail(err, ANCF_ERR_INTERNAL,
+                       "--restart: KLU did not reuse the restored pivots");
+  }
+  return ANCF_OK;
+}
+
+/* After a factorization: keep what a checkpoint needs to rebuild it. */
+static void ga_track_factor(const ancf_saddle *S, double *values_full,
+                            double *values_cur, int *last_full) {
+  if (!values_full)
+    return;
+  size_t bytes = (size_t)S->A.nnz * sizeof(double);
+  *last_full = ancf_klu_last_was_full(S->klu);
+  memcpy(values_cur, S->values, bytes);
+  if (*last_full)
+    memcpy(values_full, S->values, bytes);
+}
+
 static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
                   ancf_run_stats *st, ancf_error *err) {
   const ga_config *c = config;
@@ -130,6 +218,8 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
   ancf_saddle *S = NULL;
   ga_state cur = {0}, nxt = {0};
   double *K = NULL, *B = NULL, *r = NULL, *phi = NULL, *tmp = NULL;
+  double *values_full = NULL, *values_cur = NULL; /* for checkpoints */
+  int last_full = 1;
   int rc = ancf_dynamics_create(m, &d, err);
   if (rc != ANCF_OK)
     return rc;
@@ -150,12 +240,30 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
   }
   if ((rc = ancf_saddle_create(d, &S, err)) != ANCF_OK)
     goto done;
-  if ((rc = ancf_dynamics_initial(d, S, 0.0, cur.u, cur.w, cur.acc, cur.lambda,
-                                  err)) != ANCF_OK)
-    goto done;
-  memcpy(cur.abar, cur.acc, (size_t)n * sizeof(double));
-  if ((rc = ga_output(m, d, out, 0, 0.0, &cur, 0, err)) != ANCF_OK)
-    goto done;
+  if (out->checkpoint_every > 0.0 || out->restart) {
+    values_full = malloc((size_t)(S->A.nnz + 1) * sizeof(double));
+    values_cur = malloc((size_t)(S->A.nnz + 1) * sizeof(double));
+    if (!values_full || !values_cur) {
+      rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+      goto done;
+    }
+  }
+  ga_resume res;
+  memset(&res, 0, sizeof res);
+  if (out->restart) {
+    if ((rc = ga_restore(out->restart, &res, &cur, S, d, values_full,
+                         values_cur, err)) != ANCF_OK)
+      goto done;
+    last_full = res.last_full;
+  } else {
+    if ((rc = ancf_dynamics_initial(d, S, 0.0, cur.u, cur.w, cur.acc,
+                                    cur.lambda, err)) != ANCF_OK)
+      goto done;
+    ga_track_factor(S, values_full, values_cur, &last_full);
+    memcpy(cur.abar, cur.acc, (size_t)n * sizeof(double));
+    if ((rc = ga_output(m, d, out, 0, 0.0, &cur, 0, err)) != ANCF_OK)
+      goto done;
+  }
 
   const double rho = c->rho_inf;
   const double am = (2.0 * rho - 1.0) / (rho + 1.0), af = rho / (rho + 1.0);
@@ -166,8 +274,20 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
   long step = 0, out_index = 1, good_steps = 0;
   int halvings = 0, jac_valid = 0;
   double next_out = c->times.output_interval;
-  st->min_step = INFINITY;
-  st->max_step = 0.0;
+  if (out->restart) {
+    t = res.t;
+    h = res.h;
+    h_factored = res.h_factored;
+    next_out = res.next_out;
+    step = res.step;
+    out_index = res.out_index;
+    good_steps = res.good_steps;
+    halvings = res.halvings;
+    jac_valid = res.jac_valid;
+  } else {
+    st->min_step = INFINITY;
+    st->max_step = 0.0;
+  }
   const long nout = (long)floor(c->times.t_end / c->times.output_interval + 0.5);
   while (out_index <= nout) {
     /* land exactly on the next output time */
@@ -213,6 +333,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         st->factorizations++;
         if (step_rc != ANCF_OK)
           break;
+        ga_track_factor(S, values_full, values_cur, &last_full);
         jac_valid = 1;
         h_factored = he;
       } else {
@@ -283,9 +404,14 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       halvings = 0;
       if (it > 6)
         jac_valid = 0;
+      int wrote = 0, out_rc = ANCF_OK;
       if (t == next_out) {
-        if ((rc = ga_output(m, d, out, out_index, t, &cur, it, err)) != ANCF_OK)
+        out_rc = ga_output(m, d, out, out_index, t, &cur, it, err);
+        if (out_rc != ANCF_OK && !out->interrupted) {
+          rc = out_rc;
           goto done;
+        }
+        wrote = 1;
         out_index++;
         next_out = out_index * c->times.output_interval;
       }
@@ -296,6 +422,34 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
           h = fmin(2.0 * h, c->h);
           good_steps = 0;
         }
+      }
+      /* checkpoint after an output row (also when interrupted there) */
+      if (wrote && ancf_output_checkpoint_due(out, t)) {
+        ga_resume now;
+        memset(&now, 0, sizeof now); /* padding too: checkpoints compare */
+        now.t = t;
+        now.h = h;
+        now.h_factored = h_factored;
+        now.next_out = next_out;
+        now.step = step;
+        now.out_index = out_index;
+        now.good_steps = good_steps;
+        now.halvings = halvings;
+        now.jac_valid = jac_valid;
+        now.last_full = last_full;
+        now.n = n;
+        now.nm = nm;
+        now.saddle_nnz = S->A.nnz;
+        ancf_error ck_err;
+        if ((rc = ga_checkpoint(out, &now, &cur, values_full, values_cur, st,
+                                &ck_err)) != ANCF_OK) {
+          *err = ck_err;
+          goto done;
+        }
+      }
+      if (out_rc != ANCF_OK) {
+        rc = out_rc;
+        goto done;
       }
     } else {
       st->failed_steps++;
@@ -325,6 +479,8 @@ done:
   free(r);
   free(phi);
   free(tmp);
+  free(values_full);
+  free(values_cur);
   ancf_saddle_free(S);
   ancf_dynamics_free(d);
   return rc;

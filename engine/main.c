@@ -1,6 +1,6 @@
 /* main.c - the `ancf` command line on top of libancf.
  *
- *   ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet]
+ *   ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet] [--restart DIR]
  *   ancf check CASE [--set KEY=VALUE]...
  *   ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] [--set ...]
  *   ancf bench CASE [-o DIR] [--set ...]
@@ -30,7 +30,8 @@ static void usage(FILE *f) {
           "ancf " ANCF_VERSION " - flexible multibody dynamics with gradient-"
           "deficient ANCF beams and shells\n\n"
           "usage:\n"
-          "  ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
+          "  ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet] "
+          "[--restart DIR]\n"
           "  ancf check CASE [--set KEY=VALUE]...\n"
           "  ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] "
           "[--set KEY=VALUE]...\n"
@@ -40,7 +41,11 @@ static void usage(FILE *f) {
           "  -o DIR                  output directory (default: the case's "
           "output.directory, else out/CASE)\n"
           "  --results DIR           compare an existing run instead of "
-          "running the case\n\n"
+          "running the case\n"
+          "  --restart DIR           continue a dynamic run from the last "
+          "checkpoint in DIR\n"
+          "                          (output.checkpoint_every); outputs go on "
+          "in DIR\n\n"
           "exit codes: 0 ok, 1 solve stopped, 2 bad input, 3 out of "
           "tolerance, 4 output error\n"
           "case format: docs/case-format.md\n");
@@ -80,7 +85,8 @@ int main(int argc, char **argv) {
     usage(stderr);
     return 2;
   }
-  const char *case_path = NULL, *ref_path = NULL, *dir = NULL, *results = NULL;
+  const char *case_path = NULL, *ref_path = NULL, *dir = NULL, *results = NULL,
+             *restart = NULL;
   const char **sets = calloc((size_t)argc, sizeof *sets);
   int nsets = 0, quiet = 0;
   if (!sets)
@@ -95,6 +101,8 @@ int main(int argc, char **argv) {
       sets[nsets++] = a + 6;
     else if (strcmp(a, "--results") == 0 && i + 1 < argc && is_compare)
       results = argv[++i];
+    else if (strcmp(a, "--restart") == 0 && i + 1 < argc && is_run)
+      restart = argv[++i];
     else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
       quiet = 1;
     else if (a[0] == '-') {
@@ -116,6 +124,15 @@ int main(int argc, char **argv) {
     free(sets);
     return 2;
   }
+  if (restart && dir && strcmp(restart, dir) != 0) {
+    fprintf(stderr, "ancf run: --restart %s continues the outputs in %s; "
+                    "leave out -o %s\n",
+            restart, restart, dir);
+    free(sets);
+    return 2;
+  }
+  if (restart)
+    dir = restart;
   ancf_error err;
   err.message[0] = '\0';
   if (is_bench) {
@@ -160,7 +177,15 @@ int main(int argc, char **argv) {
     ancf_run_stats st;
     int progress = !quiet && !is_compare && isatty(2);
     signal(SIGINT, on_sigint);
-    rc = ancf_run_interruptible(m, out_dir, progress, &interrupted, &st, &err);
+    rc = restart ? ancf_run_restart(m, out_dir, progress, &interrupted, &st,
+                                    &err)
+                 : ancf_run_interruptible(m, out_dir, progress, &interrupted,
+                                          &st, &err);
+    if (rc == ANCF_ERR_INPUT) { /* --restart refused: nothing was run */
+      fprintf(stderr, "%s\n", err.message);
+      ancf_model_free(m);
+      return exit_code(rc);
+    }
     if (rc != ANCF_OK) {
       fprintf(stderr, "%s\nresults up to the last converged step are in %s/\n",
               err.message, out_dir);

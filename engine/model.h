@@ -70,6 +70,7 @@ typedef struct ancf_output_config {
   int vtk;            /* write VTU/PVD                                       */
   int vtk_every;      /* every n-th converged step (the last always)         */
   int vtk_samples;    /* sample points per element edge                       */
+  double checkpoint_every; /* dynamics: checkpoint every ... simulated s; 0 off */
 } ancf_output_config;
 
 /* `ancf bench` settings of a case (the case's bench: block). */

@@ -33,51 +33,191 @@ static int make_dirs(const char *path, ancf_error *err) {
   return ANCF_OK;
 }
 
-int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
-                     int progress, int monitors, double t_end,
-                     ancf_error *err) {
+static void probes_header(FILE *f, const ancf_model *m, int monitors) {
+  fprintf(f, "step,t");
+  for (int p = 0; p < m->nprobes; p++) {
+    const char *n = m->probes[p].name;
+    fprintf(f, ",%s.x,%s.y,%s.z,%s.ux,%s.uy,%s.uz", n, n, n, n, n, n);
+  }
+  if (monitors)
+    fprintf(f, ",energy.kinetic,energy.strain,energy.gravity,"
+               "energy.total,constraint.position,"
+               "constraint.velocity");
+  fprintf(f, "\n");
+}
+
+static const char pvd_head[] =
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
+    "version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+
+/* Opens path for appending after cutting it to `bytes` (the length it had
+ * at the checkpoint); fails if it is shorter or does not start with head. */
+static FILE *reopen_cut(const char *path, long bytes, const char *head,
+                        ancf_error *err) {
+  FILE *f = fopen(path, "r+");
+  if (!f) {
+    ancf_fail(err, ANCF_ERR_IO,
+              "--restart: cannot open %s: %s (the checkpoint needs the "
+              "outputs of the run it was written by)",
+              path, strerror(errno));
+    return NULL;
+  }
+  size_t nh = strlen(head);
+  char *got = malloc(nh + 1);
+  fseek(f, 0, SEEK_END);
+  long size = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  int ok = got && size >= bytes && (long)nh <= bytes &&
+           fread(got, 1, nh, f) == nh && memcmp(got, head, nh) == 0;
+  free(got);
+  if (!ok) {
+    fclose(f);
+    ancf_fail(err, ANCF_ERR_IO,
+              "--restart: %s is shorter than at the checkpoint (%ld < %ld "
+              "bytes) or has other columns: it is not the file the "
+              "checkpoint's run wrote; run without --restart",
+              path, size, bytes);
+    return NULL;
+  }
+  fflush(f);
+  if (ftruncate(fileno(f), (off_t)bytes) != 0 || fseek(f, 0, SEEK_END) != 0) {
+    fclose(f);
+    ancf_fail(err, ANCF_ERR_IO, "--restart: cannot cut %s: %s", path,
+              strerror(errno));
+    return NULL;
+  }
+  return f;
+}
+
+static int output_open(ancf_output *out, const ancf_model *m, const char *dir,
+                       int progress, int monitors, double t_end,
+                       const ancf_checkpoint *c, ancf_error *err) {
   memset(out, 0, sizeof *out);
   out->model = m;
   out->progress = progress;
   out->start_wall = ancf_wall_seconds();
   out->t_end = t_end;
   out->monitors = monitors;
+  out->restart = c;
+  out->checkpoint_every = m->output.checkpoint_every;
   snprintf(out->directory, sizeof out->directory, "%s",
            dir ? dir : m->output.directory);
   ANCF_CALL(make_dirs(out->directory, err));
   char path[1200];
   snprintf(path, sizeof path, "%s/probes.csv", out->directory);
-  out->probes = fopen(path, "w");
-  if (!out->probes)
-    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
-                     strerror(errno));
-  fprintf(out->probes, "step,t");
-  for (int p = 0; p < m->nprobes; p++) {
-    const char *n = m->probes[p].name;
-    fprintf(out->probes, ",%s.x,%s.y,%s.z,%s.ux,%s.uy,%s.uz", n, n, n, n, n, n);
-  }
-  if (monitors)
-    fprintf(out->probes, ",energy.kinetic,energy.strain,energy.gravity,"
-                         "energy.total,constraint.position,"
-                         "constraint.velocity");
-  fprintf(out->probes, "\n");
-  fflush(out->probes);
   out->last_q = malloc((size_t)m->ncoord * sizeof(double));
   if (!out->last_q)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  memcpy(out->last_q, m->q_ref, (size_t)m->ncoord * sizeof(double));
+  if (c) {
+    char *head = NULL;
+    size_t head_size = 0;
+    FILE *hs = open_memstream(&head, &head_size);
+    if (!hs)
+      return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    probes_header(hs, m, monitors);
+    fclose(hs);
+    out->probes = reopen_cut(path, c->probes_bytes, head, err);
+    free(head);
+    if (!out->probes)
+      return err->code;
+    memcpy(out->last_q, c->last_q, (size_t)m->ncoord * sizeof(double));
+    out->last_t = c->last_t;
+    out->last_checkpoint_t = c->t;
+    out->steps_written = c->steps_written;
+    out->vtk_files = c->vtk_files;
+    memcpy(&out->extreme_min.kinetic, c->extreme_min, sizeof c->extreme_min);
+    memcpy(&out->extreme_max.kinetic, c->extreme_max, sizeof c->extreme_max);
+    if (out->checkpoint_every > 0.0)
+      out->next_checkpoint =
+          (floor(c->t / out->checkpoint_every * (1.0 + 1e-12)) + 1.0) *
+          out->checkpoint_every;
+  } else {
+    out->probes = fopen(path, "w");
+    if (!out->probes)
+      return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                       strerror(errno));
+    probes_header(out->probes, m, monitors);
+    fflush(out->probes);
+    memcpy(out->last_q, m->q_ref, (size_t)m->ncoord * sizeof(double));
+    out->next_checkpoint = out->checkpoint_every;
+  }
   if (m->output.vtk) {
     snprintf(path, sizeof path, "%s/vtk", out->directory);
     ANCF_CALL(make_dirs(path, err));
     snprintf(path, sizeof path, "%s/vtk/%s.pvd", out->directory, m->case_name);
-    out->pvd = fopen(path, "w");
-    if (!out->pvd)
-      return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
-                       strerror(errno));
-    fprintf(out->pvd, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
-                      "version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                      "<Collection>\n");
+    if (c && c->pvd_bytes >= 0) {
+      out->pvd = reopen_cut(path, c->pvd_bytes, pvd_head, err);
+      if (!out->pvd)
+        return err->code;
+    } else {
+      out->pvd = fopen(path, "w");
+      if (!out->pvd)
+        return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                         strerror(errno));
+      fputs(pvd_head, out->pvd);
+    }
   }
+  return ANCF_OK;
+}
+
+int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
+                     int progress, int monitors, double t_end,
+                     ancf_error *err) {
+  return output_open(out, m, dir, progress, monitors, t_end, NULL, err);
+}
+
+int ancf_output_open_restart(ancf_output *out, const ancf_model *m,
+                             const char *dir, int progress, int monitors,
+                             double t_end, const ancf_checkpoint *c,
+                             ancf_error *err) {
+  return output_open(out, m, dir, progress, monitors, t_end, c, err);
+}
+
+int ancf_output_checkpoint_due(const ancf_output *out, double t) {
+  if (!(out->checkpoint_every > 0.0))
+    return 0;
+  if (out->interrupted)
+    return 1;
+  return t < out->t_end && t >= out->next_checkpoint * (1.0 - 1e-12);
+}
+
+int ancf_output_checkpoint(ancf_output *out, double t, long next_output,
+                           const ancf_run_stats *st, const void *state,
+                           size_t bytes, ancf_error *err) {
+  const ancf_model *m = out->model;
+  ancf_checkpoint c;
+  memset(&c, 0, sizeof c);
+  c.identity = ancf_model_identity(m);
+  c.ncoord = m->ncoord;
+  c.ndof = m->ndof;
+  c.nmultipliers = m->nmultipliers;
+  c.t = t;
+  c.next_output = next_output;
+  fflush(out->probes);
+  c.probes_bytes = ftell(out->probes);
+  c.pvd_bytes = -1;
+  if (out->pvd) {
+    fflush(out->pvd);
+    c.pvd_bytes = ftell(out->pvd);
+  }
+  c.steps_written = out->steps_written;
+  c.vtk_files = out->vtk_files;
+  c.last_t = out->last_t;
+  memcpy(c.extreme_min, &out->extreme_min.kinetic, sizeof c.extreme_min);
+  memcpy(c.extreme_max, &out->extreme_max.kinetic, sizeof c.extreme_max);
+  c.stats = *st;
+  c.last_q = out->last_q;
+  c.solver_bytes = bytes;
+  c.solver_state = (unsigned char *)state;
+  if (c.probes_bytes < 0)
+    return ancf_fail(err, ANCF_ERR_IO, "checkpoint: cannot tell the length "
+                                       "of probes.csv");
+  ANCF_CALL(ancf_checkpoint_write(out->directory, &c, err));
+  out->checkpoints_written++;
+  out->last_checkpoint_t = t;
+  out->next_checkpoint =
+      (floor(t / out->checkpoint_every * (1.0 + 1e-12)) + 1.0) *
+      out->checkpoint_every;
   return ANCF_OK;
 }
 
@@ -249,11 +389,17 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
   out->steps_written++;
   if (m->output.vtk && (step % m->output.vtk_every == 0 || t >= out->t_end))
     ANCF_CALL(write_vtu(out, step, t, q, err));
-  if (out->interrupt && *out->interrupt)
+  if (out->interrupt && *out->interrupt) {
+    out->interrupted = 1;
     return ancf_fail(err, ANCF_ERR_SOLVE,
                      "interrupted (SIGINT) at t = %.9g: every step up to it is "
-                     "in %s/probes.csv",
-                     t, out->directory);
+                     "in %s/probes.csv%s",
+                     t, out->directory,
+                     out->checkpoint_every > 0.0
+                         ? "; a checkpoint at this time is written: continue "
+                           "with `ancf run CASE --restart DIR`"
+                         : "");
+  }
   if (out->progress) {
     double el = ancf_wall_seconds() - out->start_wall;
     double left = t > 0.0 ? el * (out->t_end - t) / t : 0.0;
@@ -388,6 +534,17 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
     json_number(f, hi[4]);
     fprintf(f, ", \"velocity_max\": ");
     json_number(f, hi[5]);
+    fprintf(f, "}");
+  }
+  if (out->checkpoint_every > 0.0 || out->restart) {
+    fprintf(f, ",\n  \"checkpoints\": {\"every\": ");
+    json_number(f, out->checkpoint_every);
+    fprintf(f, ", \"written\": %ld, \"last_t\": ", out->checkpoints_written);
+    json_number(f, out->checkpoints_written || out->restart
+                       ? out->last_checkpoint_t
+                       : NAN);
+    fprintf(f, ", \"restarted_from\": ");
+    json_number(f, out->restart ? out->restart->t : NAN);
     fprintf(f, "}");
   }
   fprintf(f, ",\n  \"t\": ");

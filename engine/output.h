@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <stdio.h>
 
+#include "checkpoint.h"
 #include "model.h"
 #include "solver.h"
 #include "status.h"
@@ -40,6 +41,14 @@ typedef struct ancf_output {
    * after the step being written; NULL: never */
   const volatile sig_atomic_t *interrupt;
   ancf_monitors extreme_min, extreme_max; /* over the written steps          */
+  int interrupted;         /* 1 once ancf_output_step stopped for *interrupt */
+  /* checkpoints (checkpoint.h): every checkpoint_every simulated s, 0 off */
+  double checkpoint_every, next_checkpoint;
+  long checkpoints_written;
+  double last_checkpoint_t; /* time of the last checkpoint written or read  */
+  /* the checkpoint this run continues from (ancf_output_open_restart), or
+   * NULL: the solver restores its state from restart->solver_state */
+  const ancf_checkpoint *restart;
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress
@@ -47,6 +56,23 @@ typedef struct ancf_output {
 int ancf_output_open(ancf_output *out, const ancf_model *m, const char *dir,
                      int progress, int monitors, double t_end,
                      ancf_error *err);
+/* The same for a run that continues from checkpoint c (read from dir):
+ * probes.csv and the PVD series are cut back to their length at c->t
+ * (later rows of the interrupted run are dropped) and continued, the
+ * summary's counters and extremes go on from c. */
+int ancf_output_open_restart(ancf_output *out, const ancf_model *m,
+                             const char *dir, int progress, int monitors,
+                             double t_end, const ancf_checkpoint *c,
+                             ancf_error *err);
+/* 1 if a checkpoint is to be written after the output row at time t (a
+ * multiple of checkpoint_every reached, or the run was interrupted). */
+int ancf_output_checkpoint_due(const ancf_output *out, double t);
+/* Writes a checkpoint at time t (an output time, its row written):
+ * next_output the index of the next output row, stats the counters so far,
+ * state/bytes the solver's own block. */
+int ancf_output_checkpoint(ancf_output *out, double t, long next_output,
+                           const ancf_run_stats *stats, const void *state,
+                           size_t bytes, ancf_error *err);
 /* One converged step: q is the full coordinate vector; mon the monitors
  * (NULL in statics). */
 int ancf_output_step(ancf_output *out, long step, double t, const double *q,

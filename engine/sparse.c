@@ -69,6 +69,7 @@ struct ancf_klu {
   klu_l_symbolic *symbolic;
   klu_l_numeric *numeric;
   long factorizations;
+  int last_full; /* the last factorization chose its own pivots */
 };
 
 int ancf_klu_create(const ancf_csc *A, ancf_klu **out, ancf_error *err) {
@@ -96,17 +97,34 @@ int ancf_klu_factor(ancf_klu *k, const double *values, ancf_error *err) {
                        &k->common)) {
       /* the old pivot order may have become poor: check, refactor fully */
       klu_l_rcond(k->symbolic, k->numeric, &k->common);
-      if (k->common.rcond > 1e-14)
+      if (k->common.rcond > 1e-14) {
+        k->last_full = 0;
         return ANCF_OK;
+      }
     }
     klu_l_free_numeric(&k->numeric, &k->common);
   }
   k->numeric = klu_l_factor(k->A->colptr, k->A->rowind, v, k->symbolic,
                             &k->common);
-  if (!k->numeric)
+  k->last_full = 1;
+  if (!k->numeric) {
+    if (k->common.status == KLU_SINGULAR)
+      return ancf_fail(
+          err, ANCF_ERR_SOLVE,
+          "the iteration matrix is singular (KLU: no pivot in column %ld of "
+          "%ld): a zero-stiffness mode - a body not held (missing boundary "
+          "conditions or joints), a redundant joint, a body without mass, or "
+          "a straight cable / flat membrane with zero tension loaded "
+          "transversely (load it in its plane first, or start from a "
+          "slightly sagged shape)",
+          (long)k->common.singular_col, (long)k->A->n);
     return ancf_fail(err, ANCF_ERR_SOLVE,
-                     "the iteration matrix is singular (KLU status %ld)",
-                     (long)k->common.status);
+                     "the iteration matrix could not be factored (KLU status "
+                     "%ld%s)",
+                     (long)k->common.status,
+                     k->common.status == KLU_OUT_OF_MEMORY ? ": out of memory"
+                                                           : "");
+  }
   return ANCF_OK;
 }
 
@@ -128,3 +146,5 @@ void ancf_klu_free(ancf_klu *k) {
 }
 
 long ancf_klu_factorizations(const ancf_klu *k) { return k->factorizations; }
+
+int ancf_klu_last_was_full(const ancf_klu *k) { return k->last_full; }

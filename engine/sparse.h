@@ -36,5 +36,10 @@ int ancf_klu_factor(ancf_klu *k, const double *values, ancf_error *err);
 int ancf_klu_solve(ancf_klu *k, double *b, ancf_error *err);
 void ancf_klu_free(ancf_klu *k);
 long ancf_klu_factorizations(const ancf_klu *k);
+/* 1 if the last ancf_klu_factor chose its pivots (a full factorization), 0
+ * if it reused the previous pivot order. What a restart needs to rebuild
+ * the same factors: a full factorization of the matrix that chose the
+ * pivots, then (if 0) ancf_klu_factor of the last matrix. */
+int ancf_klu_last_was_full(const ancf_klu *k);
 
 #endif
