@@ -271,6 +271,79 @@ static int ida_output(ida_run *R, const ancf_model *m, ancf_output *out,
   return ancf_output_step(out, index, t, R->d->q, &mon, newton, err);
 }
 
+/* IDA's counters on top of base (the counters of the run a restart
+ * continues; zero otherwise). */
+static void ida_fill_stats(void *mem, const ida_run *R,
+                           const ancf_run_stats *base, ancf_run_stats *st) {
+  long v = 0;
+  IDAGetNumSteps(mem, &v);
+  st->steps = base->steps + v;
+  IDAGetNumNonlinSolvIters(mem, &v);
+  st->newton_iterations = base->newton_iterations + v;
+  IDAGetNumResEvals(mem, &v);
+  st->residual_evaluations = base->residual_evaluations + v;
+  IDAGetNumErrTestFails(mem, &v);
+  st->error_test_failures = base->error_test_failures + v;
+  IDAGetNumNonlinSolvConvFails(mem, &v);
+  st->convergence_failures = base->convergence_failures + v;
+  IDAGetNumLinSolvSetups(mem, &v);
+  st->factorizations = base->factorizations + v;
+  st->jacobian_evaluations = base->jacobian_evaluations + R->jacobians;
+  st->failed_steps = st->error_test_failures + st->convergence_failures;
+}
+
+/* A checkpoint of IDA (checkpoint.h): y, y' at an output time. A restart
+ * begins a new IDA history there (order 1, its own first step), so it agrees
+ * with the uninterrupted run within the integration tolerances, not bit for
+ * bit. Layout: this header, then y [N], y' [N]. */
+typedef struct ida_resume {
+  double t;
+  long next_output;
+  int n, m, N, ggl;
+} ida_resume;
+
+static int ida_checkpoint(ancf_output *out, const ida_run *R, double t,
+                          long next_output, const double *y, const double *yp,
+                          const ancf_run_stats *st, ancf_error *err) {
+  ida_resume h;
+  memset(&h, 0, sizeof h);
+  h.t = t;
+  h.next_output = next_output;
+  h.n = R->n;
+  h.m = R->m;
+  h.N = R->N;
+  h.ggl = R->c->ggl;
+  size_t bytes = sizeof h + 2 * (size_t)R->N * sizeof(double);
+  unsigned char *b = malloc(bytes);
+  if (!b)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for a checkpoint");
+  memcpy(b, &h, sizeof h);
+  memcpy(b + sizeof h, y, (size_t)R->N * sizeof(double));
+  memcpy(b + sizeof h + (size_t)R->N * sizeof(double), yp,
+         (size_t)R->N * sizeof(double));
+  int rc = ancf_output_checkpoint(out, t, next_output, st, b, bytes, err);
+  free(b);
+  return rc;
+}
+
+static int ida_restore(const ancf_checkpoint *c, const ida_run *R,
+                       ida_resume *h, double *y, double *yp, ancf_error *err) {
+  size_t bytes = sizeof *h + 2 * (size_t)R->N * sizeof(double);
+  if (c->solver_bytes != bytes)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "--restart: the checkpoint holds no IDA state of this "
+                     "model (another solver or formulation?)");
+  memcpy(h, c->solver_state, sizeof *h);
+  if (h->n != R->n || h->m != R->m || h->N != R->N || h->ggl != R->c->ggl)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "--restart: the checkpoint's IDA state does not fit "
+                     "this model");
+  memcpy(y, c->solver_state + sizeof *h, (size_t)R->N * sizeof(double));
+  memcpy(yp, c->solver_state + sizeof *h + (size_t)R->N * sizeof(double),
+         (size_t)R->N * sizeof(double));
+  return ANCF_OK;
+}
+
 static int ida_run_model(const ancf_model *m, const void *config,
                          ancf_output *out, ancf_run_stats *st,
                          ancf_error *err) {
@@ -323,15 +396,26 @@ static int ida_run_model(const ancf_model *m, const void *config,
   }
   N_VConst(0.0, y);
   N_VConst(0.0, yp);
-  rc = ancf_dynamics_initial(d, NULL, 0.0, yv, yv + n, acc, yv + 2 * n,
-                              err);
-  if (rc == ANCF_OK) {
-    memcpy(ypv, yv + n, (size_t)n * sizeof(double)); /* u' = w   */
-    memcpy(ypv + n, acc, (size_t)n * sizeof(double)); /* w' = a  */
+  ida_resume res;
+  memset(&res, 0, sizeof res);
+  res.next_output = 1;
+  if (out->restart) {
+    /* y, y' as IDA returned them at the checkpoint's output time: consistent
+     * to within the tolerances */
+    rc = ida_restore(out->restart, &R, &res, yv, ypv, err);
+  } else {
+    rc = ancf_dynamics_initial(d, NULL, 0.0, yv, yv + n, acc, yv + 2 * n,
+                               err);
+    if (rc == ANCF_OK) {
+      memcpy(ypv, yv + n, (size_t)n * sizeof(double)); /* u' = w   */
+      memcpy(ypv + n, acc, (size_t)n * sizeof(double)); /* w' = a  */
+    }
   }
   free(acc);
   if (rc != ANCF_OK)
     goto done;
+  const double t_start = out->restart ? res.t : 0.0;
+  const ancf_run_stats base = *st;
   /* tolerances in physical units; id: 1 differential, 0 algebraic */
   {
     double L = d->length_scale, dt = c->times.output_interval;
@@ -360,7 +444,7 @@ static int ida_run_model(const ancf_model *m, const void *config,
   /* AMD, as our own KLU wrapper uses: SUNDIALS' default COLAMD gives more
    * fill on these symmetric-pattern finite-element matrices. */
   if (LS) SUNLinSol_KLUSetOrdering(LS, 0);
-  if (!mem || !LS || IDAInit(mem, ida_residual, 0.0, y, yp) != IDA_SUCCESS ||
+  if (!mem || !LS || IDAInit(mem, ida_residual, t_start, y, yp) != IDA_SUCCESS ||
       IDASVtolerances(mem, c->rtol, atol) != IDA_SUCCESS ||
       IDASetUserData(mem, &R) != IDA_SUCCESS ||
       IDASetId(mem, id) != IDA_SUCCESS ||
@@ -374,13 +458,15 @@ static int ida_run_model(const ancf_model *m, const void *config,
   IDASetMaxNonlinIters(mem, 8);
   IDASetMaxNumSteps(mem, c->max_steps);
   IDASetStopTime(mem, c->times.t_end);
-  if ((rc = ida_output(&R, m, out, 0, 0.0, yv, 0, err)) != ANCF_OK)
-    goto done;
-  st->min_step = INFINITY;
-  st->max_step = 0.0;
+  if (!out->restart) {
+    if ((rc = ida_output(&R, m, out, 0, 0.0, yv, 0, err)) != ANCF_OK)
+      goto done;
+    st->min_step = INFINITY;
+    st->max_step = 0.0;
+  }
   long nout = (long)floor(c->times.t_end / c->times.output_interval + 0.5);
   long nni_prev = 0;
-  for (long k = 1; k <= nout; k++) {
+  for (long k = res.next_output; k <= nout; k++) {
     double tout = k * c->times.output_interval, tret = 0.0;
     if (k == nout)
       tout = c->times.t_end;
@@ -388,7 +474,7 @@ static int ida_run_model(const ancf_model *m, const void *config,
     long nst = 0, nni = 0;
     IDAGetNumSteps(mem, &nst);
     IDAGetNumNonlinSolvIters(mem, &nni);
-    st->steps = nst;
+    st->steps = base.steps + nst;
     double hl = 0.0;
     if (IDAGetLastStep(mem, &hl) == IDA_SUCCESS && hl > 0.0) {
       st->min_step = fmin(st->min_step, hl);
@@ -403,26 +489,24 @@ static int ida_run_model(const ancf_model *m, const void *config,
       break;
     }
     st->t_reached = tret;
-    if ((rc = ida_output(&R, m, out, k, tret, yv, (int)(nni - nni_prev),
-                         err)) != ANCF_OK)
+    rc = ida_output(&R, m, out, k, tret, yv, (int)(nni - nni_prev), err);
+    if (rc != ANCF_OK && !out->interrupted)
       break;
     nni_prev = nni;
+    /* checkpoint after an output row (also when interrupted there) */
+    if (ancf_output_checkpoint_due(out, tret)) {
+      ancf_error ck_err;
+      ida_fill_stats(mem, &R, &base, st);
+      int ck_rc = ida_checkpoint(out, &R, tret, k + 1, yv, ypv, st, &ck_err);
+      if (ck_rc != ANCF_OK) {
+        *err = ck_err;
+        rc = ck_rc;
+      }
+    }
+    if (rc != ANCF_OK)
+      break;
   }
-  {
-    long v = 0;
-    IDAGetNumNonlinSolvIters(mem, &v);
-    st->newton_iterations = v;
-    IDAGetNumResEvals(mem, &v);
-    st->residual_evaluations = v;
-    IDAGetNumErrTestFails(mem, &v);
-    st->error_test_failures = v;
-    IDAGetNumNonlinSolvConvFails(mem, &v);
-    st->convergence_failures = v;
-    IDAGetNumLinSolvSetups(mem, &v);
-    st->factorizations = v;
-    st->jacobian_evaluations = R.jacobians;
-    st->failed_steps = st->error_test_failures + st->convergence_failures;
-  }
+  ida_fill_stats(mem, &R, &base, st);
 done:
   if (mem)
     IDAFree(&mem);

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -89,6 +90,35 @@ static FILE *reopen_cut(const char *path, long bytes, const char *head,
   return f;
 }
 
+/* Removes dir/vtk/CASE_NNNNNN.vtu with NNNNNN >= first: files of the
+ * interrupted run after the checkpoint (they are written again, or, beyond
+ * a shorter t_end, would be stale). */
+static void remove_later_vtu(const char *dir, const char *case_name,
+                             long first) {
+  char path[1200];
+  snprintf(path, sizeof path, "%s/vtk", dir);
+  DIR *d = opendir(path);
+  if (!d)
+    return;
+  size_t nc = strlen(case_name);
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    const char *n = e->d_name;
+    size_t len = strlen(n);
+    if (len != nc + 11 || strncmp(n, case_name, nc) != 0 || n[nc] != '_' ||
+        strcmp(n + len - 4, ".vtu") != 0)
+      continue;
+    char *end;
+    long step = strtol(n + nc + 1, &end, 10);
+    if (end != n + len - 4 || step < first)
+      continue;
+    char file[1500];
+    snprintf(file, sizeof file, "%s/%s", path, n);
+    remove(file);
+  }
+  closedir(d);
+}
+
 static int output_open(ancf_output *out, const ancf_model *m, const char *dir,
                        int progress, int monitors, double t_end,
                        const ancf_checkpoint *c, ancf_error *err) {
@@ -145,6 +175,8 @@ static int output_open(ancf_output *out, const ancf_model *m, const char *dir,
     snprintf(path, sizeof path, "%s/vtk", out->directory);
     ANCF_CALL(make_dirs(path, err));
     snprintf(path, sizeof path, "%s/vtk/%s.pvd", out->directory, m->case_name);
+    if (c)
+      remove_later_vtu(out->directory, m->case_name, c->next_output);
     if (c && c->pvd_bytes >= 0) {
       out->pvd = reopen_cut(path, c->pvd_bytes, pvd_head, err);
       if (!out->pvd)

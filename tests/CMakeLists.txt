@@ -146,3 +146,10 @@ add_test(NAME sigint_ends_run_cleanly
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_sigint.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/sigint)
 set_tests_properties(sigint_ends_run_cleanly PROPERTIES LABELS unit)
+
+# Checkpoint/restart: generalized-alpha bit for bit, IDA within its
+# tolerance, backup fallback, refused mismatch (tests/check_restart.py)
+add_test(NAME restart_continues_dynamic_run
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_restart.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/restart)
+set_tests_properties(restart_continues_dynamic_run PROPERTIES LABELS "unit;dynamics")
