@@ -11,6 +11,9 @@ generalized-alpha: probes.csv byte for byte equal, the final checkpoint
 (the integrator's whole state at 0.4 s: q, v, a, abar, lambda, step size,
 Jacobian-reuse state, the iteration matrices, the counters) byte for byte
 equal, the PVD series and every VTU file equal, summary.json counters equal.
+The same after Ctrl-C: a SIGINT writes a checkpoint at the row it stops
+after, and --restart from it matches the uninterrupted run (the double shell
+pendulum 6x4, joints and shells, t_end 0.6 s).
 A damaged checkpoint.bin falls back to checkpoint.prev.bin (restart from
 0.1 s, still equal); a checkpoint of other settings is refused (exit 2)
 without touching the outputs.
@@ -25,7 +28,7 @@ allows for the global accumulation of the two runs' different step sequences
 over the 0.3 s after the restart (set before running; not tuned).
 
 Usage: check_restart.py ANCF SOURCE_DIR OUT_DIR"""
-import csv, filecmp, json, os, shutil, subprocess, sys
+import csv, filecmp, json, os, shutil, signal, subprocess, sys, time
 
 ancf, src, out = sys.argv[1:4]
 case = os.path.join(src, "cases/benchmarks/flexible_pendulum.yaml")
@@ -105,6 +108,36 @@ if open(os.path.join(c, "probes.csv")).read() != before:
 r = run(["--restart", os.path.join(out, "no_such_dir")] + common, expect=2)
 if "no usable checkpoint" not in r.stderr:
     fail.append("missing checkpoint: message " + r.stderr)
+
+# SIGINT writes a checkpoint; --restart continues bit for bit
+shell = os.path.join(src, "cases/paper/double_shell_pendulum_6x4.yaml")
+common = ["--quiet", "--set", "output.checkpoint_every=0.05", "--set", "output.vtk=false",
+          "--set", "solver.t_end=0.6"]
+full, cut = os.path.join(out, "shell_full"), os.path.join(out, "shell_sigint")
+for d in (full, cut):
+    shutil.rmtree(d, ignore_errors=True)
+subprocess.run([ancf, "run", shell, "-o", full] + common, capture_output=True)
+p = subprocess.Popen([ancf, "run", shell, "-o", cut] + common, stderr=subprocess.PIPE, text=True)
+probes = os.path.join(cut, "probes.csv")
+deadline = time.time() + 60
+while time.time() < deadline:
+    time.sleep(0.02)
+    if os.path.exists(probes) and sum(1 for _ in open(probes)) > 4:
+        break
+p.send_signal(signal.SIGINT)
+_, err = p.communicate(timeout=120)
+if p.returncode == 1 and "--restart" in err:
+    stop = float(rows(cut)[-1][1])
+    r = subprocess.run([ancf, "run", shell, "--restart", cut] + common, capture_output=True, text=True)
+    same = r.returncode == 0 and filecmp.cmp(os.path.join(full, "probes.csv"), probes, shallow=False) \
+        and filecmp.cmp(os.path.join(full, "checkpoint.bin"), os.path.join(cut, "checkpoint.bin"), shallow=False)
+    print(f"SIGINT at t = {stop}, restarted: probes.csv and final state identical: {'yes' if same else 'no'}")
+    if not same:
+        fail.append(f"restart after SIGINT at {stop}: differs from the uninterrupted run ({r.stderr.strip()})")
+elif p.returncode == 0:
+    print("SIGINT came after the end of the run: restart after SIGINT not checked")
+else:
+    fail.append(f"SIGINT: exit {p.returncode}, message: {err.strip()}")
 
 # IDA: within the tolerance
 a, b = pair("ida", ["--set", "output.vtk=false"])
