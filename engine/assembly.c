@@ -181,17 +181,77 @@ void ancf_assembly_free(ancf_assembly *a) {
   free(a);
 }
 
+static int body_of_element(const ancf_model *m, int k);
 static int element_failure(const ancf_model *m, int k, double t,
                            ancf_error *err) {
-  int b = 0;
-  while (b + 1 < m->nbodies && k >= m->bodies[b + 1].first_element)
-    b++;
+  int b = body_of_element(m, k);
   return ancf_fail(err, ANCF_ERR_SOLVE,
                    "at t = %.6g: element %d of body '%s' (%s) reached a "
                    "degenerate state (zero tangent, or a value that is not "
                    "finite); try smaller load increments",
                    t, k - m->bodies[b].first_element, m->bodies[b].name,
                    m->element_type[k]->name);
+}
+
+/* Body of element k (bodies hold consecutive elements). */
+static int body_of_element(const ancf_model *m, int k) {
+  int b = 0;
+  while (b + 1 < m->nbodies && k >= m->bodies[b + 1].first_element)
+    b++;
+  return b;
+}
+
+static int all_finite(const double *x, int64_t n) {
+  double s = 0.0;
+  for (int64_t i = 0; i < n; i++)
+    s += x[i] * 0.0; /* NaN for a NaN or an Inf, 0 otherwise */
+  return s == 0.0;
+}
+
+/* An assembled value is not finite (found by one sum over the assembled
+ * vector/matrix): only now find where it came from - the state itself, the
+ * first element whose force or stiffness block is not finite, or the loads. */
+static int locate_non_finite(ancf_assembly *a, const double *u, double t,
+                             int jacobian, ancf_error *err) {
+  const ancf_model *m = a->model;
+  for (int64_t i = 0; i < a->n; i++)
+    if (!isfinite(u[i])) {
+      int coord = m->coord_of_dof[i], node = m->coord_node[coord];
+      return ancf_fail(err, ANCF_ERR_SOLVE,
+                       "at t = %.6g: the state is not finite (coordinate %d "
+                       "of node %d, body '%s'): the iteration diverged; try "
+                       "a smaller step or load increment",
+                       t, coord - m->node_offset[node], node,
+                       m->bodies[m->node_body[node]].name);
+    }
+  for (int k = 0; k < m->nelements; k++) {
+    const ancf_element_type *T = m->element_type[k];
+    ancf_model_gather(m, k, a->q, a->e);
+    int bad = jacobian ? T->elastic_jacobian(ancf_model_element_data(m, k),
+                                             a->e, a->f, a->K)
+                       : T->elastic_force(ancf_model_element_data(m, k), a->e,
+                                          a->f);
+    if (bad == 0)
+      bad = !all_finite(a->f, T->ndof) ||
+            (jacobian && !all_finite(a->K, (int64_t)T->ndof * T->ndof));
+    if (bad) {
+      int b = body_of_element(m, k);
+      return ancf_fail(
+          err, ANCF_ERR_SOLVE,
+          "at t = %.6g: element %d of body '%s' (%s, element %d of the "
+          "scene) gives a %s that is not finite (NaN or Inf) at this state: "
+          "the state is far from a physical one (a diverging iteration) or "
+          "the material/section values overflow; try a smaller time step or "
+          "load increment, and check E, rho and the section",
+          t, k - m->bodies[b].first_element, m->bodies[b].name, T->name, k,
+          jacobian ? "force or stiffness" : "force");
+    }
+  }
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "at t = %.6g: the applied loads are not finite at this "
+                   "state (a load on a vanishing gradient, or values that "
+                   "overflow); check the loads' values",
+                   t);
 }
 
 /* Adds -Q(q, t) into R (over free coordinates; skipped if R is NULL); with
@@ -293,7 +353,10 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
       return element_failure(m, k, t, err);
     scatter_vector(m, k, a->f, R);
   }
-  return add_external_loads(a, t, R, NULL, err);
+  ANCF_CALL(add_external_loads(a, t, R, NULL, err));
+  if (!all_finite(R, a->n))
+    return locate_non_finite(a, u, t, 0, err);
+  return ANCF_OK;
 }
 
 int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
@@ -318,7 +381,10 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
     if (R)
       scatter_vector(m, k, a->f, R);
   }
-  return add_external_loads(a, t, R, values, err);
+  ANCF_CALL(add_external_loads(a, t, R, values, err));
+  if (!all_finite(values, a->nnz) || (R && !all_finite(R, a->n)))
+    return locate_non_finite(a, u, t, 1, err);
+  return ANCF_OK;
 }
 
 void ancf_assembly_mass(ancf_assembly *a, double *values) {

@@ -211,6 +211,35 @@ static void ga_track_factor(const ancf_saddle *S, double *values_full,
     memcpy(values_full, S->values, bytes);
 }
 
+/* Where Newton was worst in the last iteration of a failed step: the
+ * coordinate with the largest scaled correction and the joint with the
+ * largest violation, for the failure message. */
+static void ga_where(const ancf_model *m, int dof, double du, int row,
+                     double phi, char *buf, size_t size) {
+  buf[0] = '\0';
+  if (dof >= 0) {
+    int coord = m->coord_of_dof[dof], node = m->coord_node[coord];
+    static const char *const comp[9] = {"x",    "y",    "z",
+                                        "rx.x", "rx.y", "rx.z",
+                                        "ry.x", "ry.y", "ry.z"};
+    int k = coord - m->node_offset[node];
+    snprintf(buf, size,
+             "; largest Newton correction %.3g (relative to the element "
+             "size) at %s of node %d of body '%s'",
+             du, k >= 0 && k < 9 ? comp[k] : "a coordinate", node,
+             m->bodies[m->node_body[node]].name);
+  }
+  if (row >= 0) {
+    int c = 0, r0 = 0;
+    while (c + 1 < m->nconstraints && row >= r0 + m->constraints[c].nrows)
+      r0 += m->constraints[c++].nrows;
+    size_t len = strlen(buf);
+    snprintf(buf + len, size - len,
+             "; largest constraint violation %.3g m in joint '%s' (%s)", phi,
+             m->constraints[c].name, m->constraints[c].type->name);
+  }
+}
+
 static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
                   ancf_run_stats *st, ancf_error *err) {
   const ga_config *c = config;
@@ -309,8 +338,8 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     }
     if (nm)
       memcpy(nxt.lambda, cur.lambda, (size_t)nm * sizeof(double));
-    int converged = 0, it = 0;
-    double prev_norm = INFINITY;
+    int converged = 0, it = 0, worst_dof = -1, worst_row = -1;
+    double prev_norm = INFINITY, worst_du = 0.0, worst_phi = 0.0;
     ancf_error step_err;
     step_err.message[0] = '\0';
     int step_rc = ANCF_OK;
@@ -353,7 +382,11 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       ancf_dynamics_constraints(d, nxt.u, t1, phi, NULL, NULL);
       double phi_norm = 0.0;
       for (int j = 0; j < nm; j++)
-        phi_norm = fmax(phi_norm, fabs(phi[j]));
+        if (fabs(phi[j]) > phi_norm) {
+          phi_norm = fabs(phi[j]);
+          worst_row = j;
+        }
+      worst_phi = phi_norm;
       /* scaled system: [B Phi^T; Phi 0][du; dlambda bh2] = -[bh2 r; phi] */
       for (int i = 0; i < n; i++)
         r[i] *= -bh2;
@@ -369,13 +402,18 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         }
         int coord = m->coord_of_dof[i];
         int is_pos = ancf_model_is_position(m, coord);
-        du = fmax(du, fabs(r[i]) / (is_pos ? L : 1.0));
+        double dui = fabs(r[i]) / (is_pos ? L : 1.0);
+        if (dui > du) {
+          du = dui;
+          worst_dof = i;
+        }
         nxt.u[i] += r[i];
         nxt.w[i] += gp * r[i];
         nxt.acc[i] += bp * r[i];
       }
       for (int j = 0; j < nm; j++)
         nxt.lambda[j] += r[n + j] / bh2;
+      worst_du = du;
       st->newton_iterations++;
       if (!isfinite(du)) {
         step_rc = ancf_fail(&step_err, ANCF_ERR_SOLVE,
@@ -457,15 +495,26 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       jac_valid = 0;
       good_steps = 0;
       if (++halvings > c->max_halvings) {
+        char where[600] = "";
+        if (step_rc == ANCF_OK)
+          ga_where(m, worst_dof, worst_du, worst_row < 0 ? -1 : worst_row,
+                   worst_phi, where, sizeof where);
         rc = ancf_fail(err, ANCF_ERR_SOLVE,
-                       "generalized-alpha stopped at t = %.9g: Newton %s "
-                       "after %d halvings of the step (h = %.3g)%s%s. Try a "
-                       "smaller h, a looser tolerance, more max_iterations, "
-                       "or rho_inf < 1 for damping of high frequencies",
-                       t,
-                       step_rc == ANCF_OK ? "did not converge" : "failed",
+                       "generalized-alpha stopped at t = %.9g (the last "
+                       "converged step; trying t = %.9g): Newton %s after "
+                       "%d halvings of the step (h = %.3g)%s%s%s. Try a "
+                       "smaller h, more max_iterations (now %d) or "
+                       "max_halvings (now %d), a looser tolerance, rho_inf < "
+                       "1 for damping of high frequencies, or check the "
+                       "loads and prescribed motions for a jump at this "
+                       "time",
+                       t, t + he,
+                       step_rc == ANCF_OK
+                           ? "did not converge within max_iterations"
+                           : "failed",
                        c->max_halvings, he, step_err.message[0] ? ": " : "",
-                       step_err.message);
+                       step_err.message, where, c->max_iterations,
+                       c->max_halvings);
         goto done;
       }
       h = he / 2.0;

@@ -271,6 +271,36 @@ static int ida_output(ida_run *R, const ancf_model *m, ancf_output *out,
   return ancf_output_step(out, index, t, R->d->q, &mon, newton, err);
 }
 
+/* What an IDA failure means for this model, and what to try. */
+static const char *ida_reason(int flag) {
+  switch (flag) {
+  case IDA_TOO_MUCH_WORK:
+    return "max_steps steps within one output interval. Try a larger "
+           "max_steps, a looser rtol, or rho_inf < 1 with generalized_alpha "
+           "if high frequencies force tiny steps";
+  case IDA_ERR_FAIL:
+  case IDA_CONV_FAIL:
+    return "the step size became too small (repeated error-test or Newton "
+           "failures). Try a looser rtol, formulation: ggl, "
+           "generalized_alpha, or check the loads and prescribed motions for "
+           "a jump at this time";
+  case IDA_LSETUP_FAIL:
+  case IDA_LSOLVE_FAIL:
+    return "the iteration matrix could not be factored (singular: a "
+           "zero-stiffness mode - a body not held, a redundant joint, a "
+           "body without mass, or a straight cable / flat membrane with "
+           "zero tension loaded transversely: load it in its plane first or "
+           "start from a slightly sagged shape)";
+  case IDA_RES_FAIL:
+  case IDA_REP_RES_ERR:
+  case IDA_FIRST_RES_FAIL:
+    return "an element or load could not be evaluated (see above). Try a "
+           "looser rtol or a smaller initial load rate";
+  default:
+    return "Try a looser rtol, formulation: ggl, or generalized_alpha";
+  }
+}
+
 /* IDA's counters on top of base (the counters of the run a restart
  * continues; zero otherwise). */
 static void ida_fill_stats(void *mem, const ida_run *R,
@@ -482,10 +512,11 @@ static int ida_run_model(const ancf_model *m, const void *config,
     }
     if (flag < 0) {
       rc = ancf_fail(err, ANCF_ERR_SOLVE,
-                     "IDA stopped at t = %.9g (flag %d): %s. Try a looser "
-                     "rtol, formulation: ggl, or generalized_alpha",
-                     tret, flag,
-                     R.cb_err.message[0] ? R.cb_err.message : "no message");
+                     "IDA stopped at t = %.9g (flag %d; the last output row "
+                     "is t = %.9g): %s; %s",
+                     tret, flag, st->t_reached,
+                     R.cb_err.message[0] ? R.cb_err.message : "no message",
+                     ida_reason(flag));
       break;
     }
     st->t_reached = tret;

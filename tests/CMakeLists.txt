@@ -153,3 +153,10 @@ add_test(NAME restart_continues_dynamic_run
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_restart.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/restart)
 set_tests_properties(restart_continues_dynamic_run PROPERTIES LABELS "unit;dynamics")
+
+# A dynamic run that cannot go on: exit 1, message with t and what to try,
+# every converged step in probes.csv/summary.json (tests/check_dynamic_failure.py)
+add_test(NAME dynamic_solve_failure_keeps_results
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_dynamic_failure.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/dynamic_failure)
+set_tests_properties(dynamic_solve_failure_keeps_results PROPERTIES LABELS "unit;dynamics")
