@@ -188,7 +188,8 @@ static int element_failure(const ancf_model *m, int k, double t,
   return ancf_fail(err, ANCF_ERR_SOLVE,
                    "at t = %.6g: element %d of body '%s' (%s) reached a "
                    "degenerate state (zero tangent, or a value that is not "
-                   "finite); try smaller load increments",
+                   "finite); try smaller load increments or a smaller time "
+                   "step",
                    t, k - m->bodies[b].first_element, m->bodies[b].name,
                    m->element_type[k]->name);
 }

@@ -25,7 +25,8 @@
  * (measured on the 12x8 double shell pendulum: 310 instead of 931
  * factorizations, 15.9 instead of 27.8 s, F unchanged to 1e-9 m, at 9052
  * instead of 6222 Newton iterations); a failed step is halved
- * (at most max_halvings times in a row) and h grows back by doubling after 5
+ * (at most max_halvings times in a row, never below h / 2^max_halvings)
+ * and h grows back by doubling after 5
  * good steps. Steps land exactly on the output times.
  * Joints of ANCF coordinates are linear, so (Phi_u^T lambda)_u = 0.
  */
@@ -494,15 +495,19 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       st->convergence_failures++;
       jac_valid = 0;
       good_steps = 0;
-      if (++halvings > c->max_halvings) {
+      /* also never below h / 2^max_halvings: failures that alternate with
+       * successes (a state the step cannot pass) must not shrink the step
+       * without end */
+      const double h_min = c->h * ldexp(1.0, -c->max_halvings);
+      if (++halvings > c->max_halvings || he / 2.0 < h_min * (1.0 - 1e-12)) {
         char where[600] = "";
         if (step_rc == ANCF_OK)
           ga_where(m, worst_dof, worst_du, worst_row < 0 ? -1 : worst_row,
                    worst_phi, where, sizeof where);
         rc = ancf_fail(err, ANCF_ERR_SOLVE,
                        "generalized-alpha stopped at t = %.9g (the last "
-                       "converged step; trying t = %.9g): Newton %s after "
-                       "%d halvings of the step (h = %.3g)%s%s%s. Try a "
+                       "converged step; trying t = %.9g): Newton %s with "
+                       "the step halved %d times (h = %.3g)%s%s%s. Try a "
                        "smaller h, more max_iterations (now %d) or "
                        "max_halvings (now %d), a looser tolerance, rho_inf < "
                        "1 for damping of high frequencies, or check the "

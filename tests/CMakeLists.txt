@@ -160,3 +160,10 @@ add_test(NAME dynamic_solve_failure_keeps_results
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_dynamic_failure.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/dynamic_failure)
 set_tests_properties(dynamic_solve_failure_keeps_results PROPERTIES LABELS "unit;dynamics")
+
+# A NaN from an element: the assembly names it, a run stops cleanly
+add_executable(test_nonfinite test_nonfinite.c)
+target_link_libraries(test_nonfinite PRIVATE ancf)
+add_test(NAME nonfinite_element_stops_run
+         COMMAND test_nonfinite ${CASES}/benchmarks/flexible_pendulum.yaml ${OUT}/nonfinite)
+set_tests_properties(nonfinite_element_stops_run PROPERTIES LABELS "unit;dynamics")
