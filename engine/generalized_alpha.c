@@ -212,6 +212,34 @@ static void ga_track_factor(const ancf_saddle *S, double *values_full,
     memcpy(values_full, S->values, bytes);
 }
 
+/* The unknown of saddle column col, for a singular-matrix message: a
+ * coordinate of a node, or a row of a joint. */
+static void ga_describe_column(const ancf_model *m, long col, char *buf,
+                               size_t size) {
+  static const char *const comp[9] = {"x",    "y",    "z",    "rx.x", "rx.y",
+                                      "rx.z", "ry.x", "ry.y", "ry.z"};
+  buf[0] = '\0';
+  if (col < 0)
+    return;
+  if (col < m->ndof) {
+    int coord = m->coord_of_dof[col], node = m->coord_node[coord];
+    int k = coord - m->node_offset[node];
+    snprintf(buf, size, " (the column of %s of node %d of body '%s')",
+             k >= 0 && k < 9 ? comp[k] : "a coordinate", node,
+             m->bodies[m->node_body[node]].name);
+    return;
+  }
+  long row = col - m->ndof;
+  int c = 0, r0 = 0;
+  while (c + 1 < m->nconstraints && row >= r0 + m->constraints[c].nrows)
+    r0 += m->constraints[c++].nrows;
+  if (c < m->nconstraints)
+    snprintf(buf, size,
+             " (the column of row %ld of joint '%s' (%s): redundant with "
+             "another joint or a fixed coordinate?)",
+             row - r0, m->constraints[c].name, m->constraints[c].type->name);
+}
+
 /* Where Newton was worst in the last iteration of a failed step: the
  * coordinate with the largest scaled correction and the joint with the
  * largest violation, for the failure message. */
@@ -287,8 +315,15 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     last_full = res.last_full;
   } else {
     if ((rc = ancf_dynamics_initial(d, S, 0.0, cur.u, cur.w, cur.acc,
-                                    cur.lambda, err)) != ANCF_OK)
+                                    cur.lambda, err)) != ANCF_OK) {
+      char which[300];
+      ga_describe_column(m, ancf_klu_singular_column(S->klu), which,
+                         sizeof which);
+      ancf_error e = *err;
+      rc = ancf_fail(err, rc, "generalized-alpha stopped at t = 0: %s%s",
+                     e.message, which);
       goto done;
+    }
     ga_track_factor(S, values_full, values_cur, &last_full);
     memcpy(cur.abar, cur.acc, (size_t)n * sizeof(double));
     if ((rc = ga_output(m, d, out, 0, 0.0, &cur, 0, err)) != ANCF_OK)
@@ -361,8 +396,15 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
                  (d->damping ? sc * d->damping[k] : 0.0);
         step_rc = ancf_saddle_factor(S, d, B, 1.0, &step_err);
         st->factorizations++;
-        if (step_rc != ANCF_OK)
+        if (step_rc != ANCF_OK) {
+          char which[300];
+          ga_describe_column(m, ancf_klu_singular_column(S->klu), which,
+                             sizeof which);
+          size_t len = strlen(step_err.message);
+          snprintf(step_err.message + len, sizeof step_err.message - len,
+                   "%s", which);
           break;
+        }
         ga_track_factor(S, values_full, values_cur, &last_full);
         jac_valid = 1;
         h_factored = he;

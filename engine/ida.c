@@ -436,6 +436,10 @@ static int ida_run_model(const ancf_model *m, const void *config,
   } else {
     rc = ancf_dynamics_initial(d, NULL, 0.0, yv, yv + n, acc, yv + 2 * n,
                                err);
+    if (rc != ANCF_OK) {
+      ancf_error e = *err;
+      rc = ancf_fail(err, rc, "IDA stopped at t = 0: %s", e.message);
+    }
     if (rc == ANCF_OK) {
       memcpy(ypv, yv + n, (size_t)n * sizeof(double)); /* u' = w   */
       memcpy(ypv + n, acc, (size_t)n * sizeof(double)); /* w' = a  */

@@ -148,3 +148,9 @@ void ancf_klu_free(ancf_klu *k) {
 long ancf_klu_factorizations(const ancf_klu *k) { return k->factorizations; }
 
 int ancf_klu_last_was_full(const ancf_klu *k) { return k->last_full; }
+
+long ancf_klu_singular_column(const ancf_klu *k) {
+  return k->numeric == NULL && k->common.status == KLU_SINGULAR
+             ? (long)k->common.singular_col
+             : -1;
+}

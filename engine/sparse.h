@@ -41,5 +41,8 @@ long ancf_klu_factorizations(const ancf_klu *k);
  * the same factors: a full factorization of the matrix that chose the
  * pivots, then (if 0) ancf_klu_factor of the last matrix. */
 int ancf_klu_last_was_full(const ancf_klu *k);
+/* The column without a pivot if the last factorization failed as singular,
+ * else -1 (for messages that name the coordinate or joint). */
+long ancf_klu_singular_column(const ancf_klu *k);
 
 #endif
