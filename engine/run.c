@@ -49,8 +49,7 @@ static int run(const ancf_model *m, const char *dir, int progress,
   stats->mass_matrix = m->solver->needs_mass;
   double t0 = ancf_wall_seconds();
   rc = m->solver->run(m, m->solver_config, &out, stats, err);
-  stats->wall_seconds = (restart ? ck.stats.wall_seconds : 0.0) +
-                        ancf_wall_seconds() - t0;
+  stats->wall_seconds = ancf_wall_seconds() - t0; /* this invocation */
   if (rc == ANCF_ERR_SOLVE && !out.interrupted &&
       (out.checkpoints_written > 0 || restart)) {
     size_t len = strlen(err->message);
