@@ -282,12 +282,15 @@ static int vtk_npoints(const ancf_model *m, int k) {
 static int write_vtu(ancf_output *out, long step, double t, const double *q,
                      ancf_error *err) {
   const ancf_model *m = out->model;
-  char name[256], path[1400];
+  char name[256], path[1400], tmp[1500];
   snprintf(name, sizeof name, "%s_%06ld.vtu", m->case_name, step);
   snprintf(path, sizeof path, "%s/vtk/%s", out->directory, name);
-  FILE *f = fopen(path, "w");
+  /* through a temporary file: a run killed while writing leaves no
+   * truncated VTU behind */
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
   if (!f)
-    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", tmp,
                      strerror(errno));
   long npts = 0, ncells = 0;
   for (int k = 0; k < m->nelements; k++) {
@@ -305,6 +308,7 @@ static int write_vtu(ancf_output *out, long step, double t, const double *q,
     free(e);
     free(e0);
     fclose(f);
+    remove(tmp);
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   }
   for (int pass = 0; pass < 2; pass++) {
@@ -381,7 +385,7 @@ static int write_vtu(ancf_output *out, long step, double t, const double *q,
              "</VTKFile>\n");
   free(e);
   free(e0);
-  if (fclose(f) != 0)
+  if (fclose(f) != 0 || rename(tmp, path) != 0)
     return ancf_fail(err, ANCF_ERR_IO, "error writing %s", path);
   fprintf(out->pvd, "<DataSet timestep=\"%.12g\" part=\"0\" file=\"%s\"/>\n", t,
           name);
