@@ -74,7 +74,11 @@ uint64_t ancf_model_identity(const ancf_model *m) {
       continue;
     h = fnv(h, o->key, strlen(o->key));
     h = fnv(h, "=", 1);
-    h = fnv(h, o->value, strlen(o->value));
+    /* by value, so that 1e-3 and 0.001 are the same setting */
+    if (o->is_number)
+      h = fnv_double(h, o->number);
+    else
+      h = fnv(h, o->value, strlen(o->value));
   }
   return h;
 }
