@@ -212,12 +212,16 @@ static void ga_track_factor(const ancf_saddle *S, double *values_full,
     memcpy(values_full, S->values, bytes);
 }
 
+/* Names of a node's coordinates, as in `fix` components. */
+static const char *const ga_component[9] = {"x",    "y",    "z",
+                                            "rx.x", "rx.y", "rx.z",
+                                            "ry.x", "ry.y", "ry.z"};
+
 /* The unknown of saddle column col, for a singular-matrix message: a
  * coordinate of a node, or a row of a joint. */
 static void ga_describe_column(const ancf_model *m, long col, char *buf,
                                size_t size) {
-  static const char *const comp[9] = {"x",    "y",    "z",    "rx.x", "rx.y",
-                                      "rx.z", "ry.x", "ry.y", "ry.z"};
+  const char *const *comp = ga_component;
   buf[0] = '\0';
   if (col < 0)
     return;
@@ -248,9 +252,7 @@ static void ga_where(const ancf_model *m, int dof, double du, int row,
   buf[0] = '\0';
   if (dof >= 0) {
     int coord = m->coord_of_dof[dof], node = m->coord_node[coord];
-    static const char *const comp[9] = {"x",    "y",    "z",
-                                        "rx.x", "rx.y", "rx.z",
-                                        "ry.x", "ry.y", "ry.z"};
+    const char *const *comp = ga_component;
     int k = coord - m->node_offset[node];
     snprintf(buf, size,
              "; largest Newton correction %.3g (relative to the element "
@@ -544,8 +546,8 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
       if (++halvings > c->max_halvings || he / 2.0 < h_min * (1.0 - 1e-12)) {
         char where[600] = "";
         if (step_rc == ANCF_OK)
-          ga_where(m, worst_dof, worst_du, worst_row < 0 ? -1 : worst_row,
-                   worst_phi, where, sizeof where);
+          ga_where(m, worst_dof, worst_du, worst_row, worst_phi, where,
+                   sizeof where);
         rc = ancf_fail(err, ANCF_ERR_SOLVE,
                        "generalized-alpha stopped at t = %.9g (the last "
                        "converged step; trying t = %.9g): Newton %s with "
