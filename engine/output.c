@@ -162,6 +162,13 @@ static int output_open(ancf_output *out, const ancf_model *m, const char *dir,
           (floor(c->t / out->checkpoint_every * (1.0 + 1e-12)) + 1.0) *
           out->checkpoint_every;
   } else {
+    /* a fresh run replaces the outputs of an older one in dir: its
+     * checkpoints no longer match them */
+    char old[1300];
+    snprintf(old, sizeof old, "%s/checkpoint.bin", out->directory);
+    remove(old);
+    snprintf(old, sizeof old, "%s/checkpoint.prev.bin", out->directory);
+    remove(old);
     out->probes = fopen(path, "w");
     if (!out->probes)
       return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
