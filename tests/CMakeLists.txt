@@ -156,3 +156,23 @@ foreach(c inextensible_pendulum hinge_stiffness_ratio long_run_conservative
                    ${PROJECT_SOURCE_DIR} ${OUT}/extreme_${c} ${c})
   set_tests_properties(extreme_${c} PROPERTIES LABELS extreme TIMEOUT 1200)
 endforeach()
+# Checkpoint/restart: generalized-alpha bit for bit, IDA within its
+# tolerance, backup fallback, refused mismatch (tests/check_restart.py)
+add_test(NAME restart_continues_dynamic_run
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_restart.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/restart)
+set_tests_properties(restart_continues_dynamic_run PROPERTIES LABELS "unit;dynamics")
+
+# A dynamic run that cannot go on: exit 1, message with t and what to try,
+# every converged step in probes.csv/summary.json (tests/check_dynamic_failure.py)
+add_test(NAME dynamic_solve_failure_keeps_results
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_dynamic_failure.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/dynamic_failure)
+set_tests_properties(dynamic_solve_failure_keeps_results PROPERTIES LABELS "unit;dynamics")
+
+# A NaN from an element: the assembly names it, a run stops cleanly
+add_executable(test_nonfinite test_nonfinite.c)
+target_link_libraries(test_nonfinite PRIVATE ancf)
+add_test(NAME nonfinite_element_stops_run
+         COMMAND test_nonfinite ${CASES}/benchmarks/flexible_pendulum.yaml ${OUT}/nonfinite)
+set_tests_properties(nonfinite_element_stops_run PROPERTIES LABELS "unit;dynamics")
