@@ -11,6 +11,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+# ASan + UBSan build of everything (library, CLI, tests): the test suite's
+# second pass in tools/test-all.sh. Any finding aborts (no recovery).
+option(ANCF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ANCF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_definitions(_DEFAULT_SOURCE)
 
 find_package(SUNDIALS 6 REQUIRED CONFIG)

@@ -187,7 +187,7 @@ static int read_one(const char *path, ancf_checkpoint *c, char *why,
   memset(c, 0, sizeof *c);
   FILE *f = fopen(path, "rb");
   if (!f) {
-    snprintf(why, why_size, "%s: %s", path, strerror(errno));
+    snprintf(why, why_size, "%.1100s: %s", path, strerror(errno));
     return ANCF_ERR_IO;
   }
   fseek(f, 0, SEEK_END);
@@ -197,20 +197,20 @@ static int read_one(const char *path, ancf_checkpoint *c, char *why,
   if (!p || fread(p, 1, (size_t)size, f) != (size_t)size) {
     fclose(f);
     free(p);
-    snprintf(why, why_size, "%s: cannot read it", path);
+    snprintf(why, why_size, "%.1100s: cannot read it", path);
     return ANCF_ERR_IO;
   }
   fclose(f);
   uint64_t sum = 0;
   if ((size_t)size < 8 + sizeof sum || memcmp(p, CKPT_MAGIC, 8) != 0) {
     free(p);
-    snprintf(why, why_size, "%s: not an ancf checkpoint", path);
+    snprintf(why, why_size, "%.1100s: not an ancf checkpoint", path);
     return ANCF_ERR_IO;
   }
   memcpy(&sum, p + size - (long)sizeof sum, sizeof sum);
   if (fnv(FNV_START, p + 8, (size_t)size - 8 - sizeof sum) != sum) {
     free(p);
-    snprintf(why, why_size, "%s: damaged (checksum does not match; cut short "
+    snprintf(why, why_size, "%.1100s: damaged (checksum does not match; cut short "
                             "while it was written?)",
              path);
     return ANCF_ERR_IO;
@@ -250,7 +250,7 @@ static int read_one(const char *path, ancf_checkpoint *c, char *why,
   free(p);
   if (r.failed || !c->last_q || !c->solver_state || r.at != r.n) {
     ancf_checkpoint_free(c);
-    snprintf(why, why_size, "%s: inconsistent contents", path);
+    snprintf(why, why_size, "%.1100s: inconsistent contents", path);
     return ANCF_ERR_IO;
   }
   return ANCF_OK;

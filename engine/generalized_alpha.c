@@ -570,7 +570,15 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
                        c->max_halvings);
         goto done;
       }
-      h = he / 2.0;
+      /* the largest h0 / 2^k not above he / 2: he can be a step shortened
+       * or stretched to land on an output time, and a halved h off the
+       * h0 / 2^k ladder never passes the grid test of the grow-back (the
+       * step stayed at 6.25e-4 instead of 5e-3 for 2000 s after 348
+       * failures in the first 5 s: 6.3 million steps instead of ~0.4) */
+      double half = he / 2.0;
+      h = c->h;
+      while (h > half * (1.0 + 1e-12))
+        h *= 0.5;
     }
   }
 done:

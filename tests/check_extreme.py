@@ -59,7 +59,12 @@ MATRIX = {
         ("generalized_alpha rho 0.5 h 5e-3 (no growth)",
          ga("0.5", "5e-3")[1] + ["stability.energy_growth=1e-3"]),
         ("generalized_alpha rho 1 h 5e-3 (bounded)", ga("1", "5e-3")[1]),
-        ("ida ggl rtol 1e-4 (bounded)", ida("1e-4")[1]),
+        # IDA needs 11.5 million steps (150 s) for the full 2000 s at rtol
+        # 1e-4 and 46 million (990 s) at 1e-6 (measured; both lose 86-92%
+        # of the largest kinetic energy to BDF dissipation, never gain):
+        # the suite runs it over the first 100 periods (200 s).
+        ("ida ggl rtol 1e-4, 200 s (bounded)",
+         ida("1e-4")[1] + ["solver.t_end=200"]),
     ],
     "thin_shell_roll_up": [("static", [])],
     "shell_fold": [("static", [])],
