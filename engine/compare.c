@@ -12,6 +12,14 @@
  * A quantity is [-]PROBE.COMPONENT (x y z ux uy uz) or [-]dist(P:Q), the
  * distance between two probes' current positions. Probes are interpolated
  * linearly in the abscissa.
+ *
+ * The abscissa may be negated (`# abscissa: -C.uz`), so that a path is
+ * compared against a displacement that grows along it (an arc-length run,
+ * whose load factor t goes down past a limit point: then `t` is a
+ * quantity). An abscissa that is not monotone in probes.csv is allowed:
+ * each reference row is taken at the FIRST crossing along the path (for a
+ * load factor that is the point load control would reach, i.e. the stable
+ * branch while the load rises); the report says how often it turned.
  */
 #include <ctype.h>
 #include <math.h>
@@ -251,6 +259,52 @@ int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
   free(meta);
   int ax_ref = csv_column(&ref, ref.names[0]);
   int ax_pr = csv_column(&pr, abscissa);
+  if (ax_pr < 0 && abscissa[0] == '-' && pr.ncols < CMP_MAX_COLS) {
+    /* negated column: append it to the table */
+    int src = csv_column(&pr, abscissa + 1);
+    if (src >= 0) {
+      int nc = pr.ncols + 1;
+      double *d = malloc((size_t)(pr.nrows ? pr.nrows : 1) * (size_t)nc *
+                         sizeof *d);
+      char *name = malloc(strlen(abscissa) + 1);
+      if (!d || !name) {
+        free(d);
+        free(name);
+        csv_free(&ref);
+        csv_free(&pr);
+        return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+      }
+      for (int r = 0; r < pr.nrows; r++) {
+        memcpy(d + (size_t)r * nc, pr.data + (size_t)r * pr.ncols,
+               (size_t)pr.ncols * sizeof *d);
+        d[(size_t)r * nc + pr.ncols] = -pr.data[(size_t)r * pr.ncols + src];
+      }
+      free(pr.data);
+      pr.data = d;
+      pr.caprows = pr.nrows;
+      strcpy(name, abscissa);
+      pr.names[pr.ncols] = name;
+      ax_pr = pr.ncols++;
+    }
+  }
+  if (ax_pr >= 0) {
+    /* turns of the abscissa along the path (limit points of a load) */
+    int turns = 0, dir = 0;
+    for (int r = 1; r < pr.nrows; r++) {
+      double dx = pr.data[(size_t)r * pr.ncols + ax_pr] -
+                  pr.data[(size_t)(r - 1) * pr.ncols + ax_pr];
+      int d = (dx > 0) - (dx < 0);
+      if (d != 0 && dir != 0 && d != dir)
+        turns++;
+      if (d != 0)
+        dir = d;
+    }
+    if (turns)
+      fprintf(report,
+              "note: %s is not monotone in probes.csv (it turns %d time(s)); "
+              "each row is compared at its first crossing along the path\n",
+              abscissa, turns);
+  }
   int tcol = csv_column(&ref, "tolerance");
   if (ax_pr < 0 || (tol < 0 && tcol < 0 && ntol == 0)) {
     csv_free(&ref);

@@ -29,6 +29,8 @@ typedef struct ancf_run_stats {
   long factorizations;        /* LU factorizations of the iteration matrix    */
   int mass_matrix;            /* 1 if a mass matrix was assembled             */
   long multipliers;           /* Lagrange multipliers (constraint rows)        */
+  char stop_reason[256];      /* why a successful run stopped ("" : it ran to
+                                 its end), for summary.json's message       */
 } ancf_run_stats;
 
 typedef struct ancf_solver_type {

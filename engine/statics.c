@@ -39,8 +39,10 @@
 #include "assembly.h"
 #include "output.h"
 #include "solver.h"
+#include "sparse.h"
 
 typedef struct static_config {
+  int control;    /* 0 load (factor stepped 0 -> 1), 1 arc_length          */
   int steps;
   int max_cutbacks;
   int max_iterations;
@@ -48,11 +50,19 @@ typedef struct static_config {
   double step_tolerance;
   int line_search; /* 0 never, 1 always, 2 auto: Newton, line search on retry */
   int predictor;  /* 0 none, 1 secant */
+  /* control: arc_length (see static_run_arc_length) */
+  double arc_length, arc_length_min, arc_length_max;
+  double arc_load_weight;      /* psi: weight of the load factor in the arc  */
+  int arc_target_iterations;
+  int arc_max_steps;
+  double end_load_factor;
 } static_config;
 
 static const char *const static_keys[] = {
-    "steps", "max_cutbacks", "max_iterations", "tolerance", "step_tolerance",
-    "line_search", "predictor", NULL};
+    "control", "steps", "max_cutbacks", "max_iterations", "tolerance",
+    "step_tolerance", "line_search", "predictor", "arc_length",
+    "arc_length_min", "arc_length_max", "arc_load_weight",
+    "arc_target_iterations", "arc_max_steps", "end_load_factor", NULL};
 
 static int static_configure(ancf_options *o, void **config, ancf_error *err) {
   static_config *c = calloc(1, sizeof *c);
@@ -74,6 +84,27 @@ static int static_configure(ancf_options *o, void **config, ancf_error *err) {
                                     &c->line_search, err));
   ANCF_CALL(ancf_options_get_choice(o, "predictor", 0, predictors,
                                     &c->predictor, err));
+  static const char *const controls[] = {"load", "arc_length", NULL};
+  ANCF_CALL(ancf_options_get_choice(o, "control", 0, controls, &c->control,
+                                    err));
+  /* arc length (dimensionless, see static_run_arc_length): the default makes
+   * the first increment 1/steps of the load on the linear path */
+  ANCF_CALL(ancf_options_get_double(o, "arc_length", 1.0 / c->steps,
+                                    1e-8, 100.0, &c->arc_length, err));
+  ANCF_CALL(ancf_options_get_double(o, "arc_length_min", c->arc_length / 1024,
+                                    1e-12, c->arc_length, &c->arc_length_min,
+                                    err));
+  ANCF_CALL(ancf_options_get_double(o, "arc_length_max", 4.0 * c->arc_length,
+                                    c->arc_length, 1e4, &c->arc_length_max,
+                                    err));
+  ANCF_CALL(ancf_options_get_double(o, "arc_load_weight", 0.0, 0.0, 1e6,
+                                    &c->arc_load_weight, err));
+  ANCF_CALL(ancf_options_get_int(o, "arc_target_iterations", 5, 1, 100,
+                                 &c->arc_target_iterations, err));
+  ANCF_CALL(ancf_options_get_int(o, "arc_max_steps", 1000, 1, 100000000,
+                                 &c->arc_max_steps, err));
+  ANCF_CALL(ancf_options_get_double(o, "end_load_factor", 1.0, 1e-12, 1e12,
+                                    &c->end_load_factor, err));
   return ancf_options_check_unused(o, static_keys, err);
 }
 
@@ -165,10 +196,56 @@ static const char *kinsol_reason(int flag) {
   }
 }
 
+/* Unknown and residual scales (see the header): us[d] = 1/L_ref for a
+ * position, 1 for a gradient; fs[d] = 1/(F_ref_d + floor_d/tolerance).
+ * work[ndof] is scratch. */
+static int static_scales(const ancf_model *m, ancf_assembly *a,
+                         double tolerance, double *us, double *fs,
+                         double *work, ancf_error *err) {
+  double L_ref = m->length_scale;
+  double F_ref = ancf_assembly_load_scale(a, L_ref);
+  for (int d = 0; d < m->ndof; d++) {
+    int coord = m->coord_of_dof[d];
+    int is_pos = ancf_model_is_position(m, coord);
+    us[d] = is_pos ? 1.0 / L_ref : 1.0;
+    fs[d] = is_pos ? 1.0 / F_ref : 1.0 / (F_ref * L_ref);
+  }
+  /* Round-off floor of the residual: a strain is computed to an absolute
+   * error ~ eps, so row i of R cannot be resolved below ~ eps K_ii s_i
+   * (s_i = L_ref for positions, 1 for gradients; K at the reference). A
+   * small load on a stiff structure (P = 1e-6 EA) would otherwise never
+   * meet a load-relative tolerance. Rows are scaled by
+   * 1 / (F_ref_i + floor_i / tolerance): converged means
+   * |R_i| <= tolerance F_ref_i + floor_i. */
+  double *K = malloc((size_t)a->nnz * sizeof *K);
+  if (!K)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  ancf_model_restrict(m, m->q_ref, work);
+  int rc = ancf_assembly_static_jacobian(a, work, 0.0, K, NULL, err);
+  if (rc != ANCF_OK) {
+    free(K);
+    return rc;
+  }
+  for (int64_t col = 0; col < a->n; col++)
+    for (int64_t p = a->colptr[col]; p < a->colptr[col + 1]; p++)
+      if (a->rowind[p] == col) {
+        double floor_i = 1e3 * DBL_EPSILON * fabs(K[p]) / us[col];
+        fs[col] = 1.0 / (1.0 / fs[col] + floor_i / tolerance);
+      }
+  free(K);
+  return ANCF_OK;
+}
+
+static int static_run_arc_length(const ancf_model *m, const static_config *c,
+                                 ancf_output *out, ancf_run_stats *st,
+                                 ancf_error *err);
+
 static int static_run_model(const ancf_model *m, const void *config,
                             ancf_output *out, ancf_run_stats *st,
                             ancf_error *err) {
   const static_config *c = config;
+  if (c->control == 1)
+    return static_run_arc_length(m, c, out, st, err);
   int rc = ANCF_OK;
   SUNContext ctx = NULL;
   void *kin = NULL;
@@ -221,43 +298,10 @@ static int static_run_model(const ancf_model *m, const void *config,
   KINSetNumMaxIters(kin, c->max_iterations);
   KINSetMaxSetupCalls(kin, 1);
 
-  double L_ref = m->length_scale;
-  double F_ref = ancf_assembly_load_scale(a, L_ref);
-  {
-    double *us = N_VGetArrayPointer(uscale), *fs = N_VGetArrayPointer(fscale);
-    for (int d = 0; d < m->ndof; d++) {
-      int coord = m->coord_of_dof[d];
-      int is_pos = ancf_model_is_position(m, coord);
-      us[d] = is_pos ? 1.0 / L_ref : 1.0;
-      fs[d] = is_pos ? 1.0 / F_ref : 1.0 / (F_ref * L_ref);
-    }
-    /* Round-off floor of the residual: a strain is computed to an absolute
-     * error ~ eps, so row i of R cannot be resolved below ~ eps K_ii s_i
-     * (s_i = L_ref for positions, 1 for gradients; K at the reference). A
-     * small load on a stiff structure (P = 1e-6 EA) would otherwise never
-     * meet a load-relative tolerance. Rows are scaled by
-     * 1 / (F_ref_i + floor_i / tolerance): converged means
-     * |R_i| <= tolerance F_ref_i + floor_i. */
-    double *K = malloc((size_t)a->nnz * sizeof *K);
-    if (!K) {
-      rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-      goto done;
-    }
-    ancf_model_restrict(m, m->q_ref, N_VGetArrayPointer(u));
-    if ((rc = ancf_assembly_static_jacobian(a, N_VGetArrayPointer(u), 0.0, K,
-                                            NULL, err)) != ANCF_OK) {
-      free(K);
-      goto done;
-    }
-    for (int64_t col = 0; col < a->n; col++)
-      for (int64_t p = a->colptr[col]; p < a->colptr[col + 1]; p++)
-        if (a->rowind[p] == col) {
-          double floor_i =
-              1e3 * DBL_EPSILON * fabs(K[p]) / us[col];
-          fs[col] = 1.0 / (1.0 / fs[col] + floor_i / c->tolerance);
-        }
-    free(K);
-  }
+  if ((rc = static_scales(m, a, c->tolerance, N_VGetArrayPointer(uscale),
+                          N_VGetArrayPointer(fscale), N_VGetArrayPointer(u),
+                          err)) != ANCF_OK)
+    goto done;
 
   ancf_model_restrict(m, m->q_ref, N_VGetArrayPointer(u));
   N_VScale(1.0, u, u_prev);
@@ -362,6 +406,394 @@ done:
     SUNContext_Free(&ctx);
   ancf_assembly_free(a);
   free(q);
+  return rc;
+}
+
+/* ---- control: arc_length ------------------------------------------------
+ *
+ * Continuation past limit points of the load (Riks 1979; Crisfield 1981,
+ * "A fast incremental/iterative solution procedure that handles
+ * snap-through", Comput Struct 13:55-62). The load factor lambda becomes an
+ * unknown and each increment (Du, Dl) from the last converged state is held
+ * on the sphere
+ *   g(Du, Dl) = |Du|_A^2 + psi^2 Dl^2 - Ds^2 = 0,                      (A1)
+ *   |x|_A^2 = sum_d (s_d x_d)^2 / u_ref^2,
+ * s_d = 1/L_ref for a position and 1 for a gradient (the KINSOL unknown
+ * scale above), u_ref = |K0^-1 dQ/dlambda|_s the response of the linear
+ * (reference) tangent to the whole load, so that Ds is dimensionless: on
+ * the linear path |Du|_A = Dl. psi = arc_load_weight (0, the default: the
+ * cylindrical arc length, displacements only, Crisfield's choice for
+ * structures; measured on the 8x12 pull-out cylinder, psi = 0.1 and 1 let
+ * the increments step over its shallow limit point, where the load drops
+ * by ~0.4% of Pmax, and psi = 0 resolves it).
+ *
+ * Newton on the bordered system R(u, lambda) = 0, g = 0 (consistently
+ * linearised, so quadratic convergence and no root selection):
+ *   [K      -q    ] [du]    [R]      K = dR/du, q = dQ/dlambda = -dR/dlambda
+ *   [2 A Du  2psi^2Dl] [dl] = -[g],                                     (A2)
+ * solved by bordering with one KLU factorization of K and two solves,
+ *   K du_R = -R,  K du_F = q,  dl = -(g + 2 A Du . du_R) / (2 A Du . du_F
+ *   + 2 psi^2 Dl),  du = du_R + dl du_F                                 (A3)
+ * (A = diag(s_d^2)/u_ref^2). q is a central difference of R in lambda
+ * (exact for linear ramps up to round-off), so every load kind and ramp
+ * works. Predictor: the tangent du_t = K^-1 q at the converged state,
+ * Dl = +-Ds / sqrt(|du_t|_A^2 + psi^2), Du = Dl du_t, the sign that keeps
+ * the direction of the previous increment (positive A-product with it;
+ * Feng, Peric, Owen 1996): at a limit point du_t turns round and the sign
+ * of Dl flips, which is how the load factor comes down again. Step size:
+ * Ds *= sqrt(arc_target_iterations / iterations), by at most 2x up or down,
+ * within [arc_length_min, arc_length_max]; a failed increment is retried
+ * from the same state with Ds halved (the predictor direction is kept).
+ * Stop: when lambda passes end_load_factor on the way up, the state is
+ * re-solved at exactly that load factor (load control from the linear
+ * interpolation of the increment) and written as the last step; or at
+ * arc_max_steps (an error: the end was not reached). probes.csv has one row
+ * per converged increment, its t column the load factor, which may go down. */
+
+typedef struct arc_run {
+  const ancf_model *m;
+  ancf_assembly *a;
+  ancf_klu *klu;
+  int n;
+  double *K, *R, *Rp, *q, *w, *fs;
+  long residuals, jacobians;
+} arc_run;
+
+static double arc_dot(const arc_run *S, const double *x, const double *y) {
+  double d = 0.0;
+  for (int i = 0; i < S->n; i++)
+    d += S->w[i] * x[i] * y[i];
+  return d;
+}
+
+static double arc_residual_norm(const arc_run *S) {
+  double r = 0.0;
+  for (int i = 0; i < S->n; i++) {
+    double v = fabs(S->fs[i] * S->R[i]);
+    if (!(v <= r)) /* a NaN wins */
+      r = v;
+  }
+  return r;
+}
+
+/* S->q = dQ/dlambda = -dR/dlambda at (u, lambda), central difference. */
+static int arc_load_vector(arc_run *S, const double *u, double lambda,
+                           ancf_error *err) {
+  const double h = 1e-6;
+  S->residuals += 2;
+  ANCF_CALL(ancf_assembly_static_residual(S->a, u, lambda - h, S->Rp, err));
+  ANCF_CALL(ancf_assembly_static_residual(S->a, u, lambda + h, S->q, err));
+  for (int i = 0; i < S->n; i++)
+    S->q[i] = (S->Rp[i] - S->q[i]) / (2.0 * h);
+  return ANCF_OK;
+}
+
+/* K and R at (u, lambda). */
+static int arc_tangent(arc_run *S, const double *u, double lambda,
+                       ancf_error *err) {
+  S->jacobians++;
+  S->residuals++;
+  return ancf_assembly_static_jacobian(S->a, u, lambda, S->K, S->R, err);
+}
+
+static int arc_all_finite(const double *x, int n) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(x[i]))
+      return 0;
+  return 1;
+}
+
+/* Newton at a fixed load factor from u (landing on end_load_factor). */
+static int arc_land(arc_run *S, const static_config *c, double *u,
+                    double lambda, double *du, int *iterations,
+                    ancf_error *err) {
+  for (int it = 0; it <= c->max_iterations; it++) {
+    ANCF_CALL(arc_tangent(S, u, lambda, err));
+    if (arc_residual_norm(S) <= c->tolerance) {
+      *iterations = it;
+      return ANCF_OK;
+    }
+    if (it == c->max_iterations)
+      break;
+    ANCF_CALL(ancf_klu_factor(S->klu, S->K, err));
+    for (int i = 0; i < S->n; i++)
+      du[i] = -S->R[i];
+    ANCF_CALL(ancf_klu_solve(S->klu, du, err));
+    for (int i = 0; i < S->n; i++)
+      u[i] += du[i];
+    if (!arc_all_finite(u, S->n))
+      break;
+  }
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "Newton at the end load factor did not converge");
+}
+
+static int static_run_arc_length(const ancf_model *m, const static_config *c,
+                                 ancf_output *out, ancf_run_stats *st,
+                                 ancf_error *err) {
+  int rc = ANCF_OK;
+  int n = m->ndof;
+  long newton_total = 0;
+  arc_run S;
+  memset(&S, 0, sizeof S);
+  S.m = m;
+  S.n = n;
+  ancf_csc csc;
+  memset(&csc, 0, sizeof csc);
+  double *q_full = malloc((size_t)m->ncoord * sizeof *q_full);
+  double *us = malloc((size_t)n * sizeof *us);
+  double *work = calloc((size_t)n * 10 + 1, sizeof *work);
+  ancf_error step_err;
+  step_err.message[0] = '\0';
+  if (!q_full || !us || !work) {
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    goto done;
+  }
+  double *u = work, *u_try = work + n, *Du = work + 2 * n,
+         *Du_prev = work + 3 * n, *du_t = work + 4 * n, *du_R = work + 5 * n,
+         *du_F = work + 6 * n;
+  S.R = work + 7 * n;
+  S.Rp = work + 8 * n;
+  S.q = work + 9 * n;
+  S.fs = malloc((size_t)n * sizeof *S.fs);
+  S.w = malloc((size_t)n * sizeof *S.w);
+  if (!S.fs || !S.w) {
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    goto done;
+  }
+  if ((rc = ancf_assembly_create(m, &S.a, err)) != ANCF_OK)
+    goto done;
+  S.K = malloc((size_t)S.a->nnz * sizeof *S.K);
+  if (!S.K) {
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    goto done;
+  }
+  /* a view of the assembly's fixed pattern for the KLU wrapper */
+  csc.n = S.a->n;
+  csc.nnz = S.a->nnz;
+  csc.colptr = S.a->colptr;
+  csc.rowind = S.a->rowind;
+  if ((rc = static_scales(m, S.a, c->tolerance, us, S.fs, u, err)) != ANCF_OK)
+    goto done;
+  if ((rc = ancf_klu_create(&csc, &S.klu, err)) != ANCF_OK)
+    goto done;
+
+  const double psi2 = c->arc_load_weight * c->arc_load_weight;
+  const double lambda_end = c->end_load_factor;
+  double lambda = 0.0;
+  ancf_model_restrict(m, m->q_ref, u);
+  st->min_step = INFINITY;
+  st->max_step = 0.0;
+  ancf_model_expand(m, u, q_full);
+  if ((rc = ancf_output_step(out, 0, 0.0, q_full, NULL, 0, err)) != ANCF_OK)
+    goto done;
+
+  /* u_ref: the linear response to the whole load (A1) */
+  if ((rc = arc_tangent(&S, u, 0.0, err)) != ANCF_OK ||
+      (rc = arc_load_vector(&S, u, 0.0, err)) != ANCF_OK)
+    goto done;
+  if ((rc = ancf_klu_factor(S.klu, S.K, err)) != ANCF_OK) {
+    rc = ancf_fail(err, ANCF_ERR_SOLVE,
+                   "arc length: the tangent at the reference state is "
+                   "singular (%s): a zero-stiffness mode; fix it with "
+                   "boundary conditions",
+                   err->message);
+    goto done;
+  }
+  memcpy(du_t, S.q, (size_t)n * sizeof *du_t);
+  if ((rc = ancf_klu_solve(S.klu, du_t, err)) != ANCF_OK)
+    goto done;
+  double u_ref = 0.0;
+  for (int i = 0; i < n; i++)
+    u_ref += us[i] * us[i] * du_t[i] * du_t[i];
+  u_ref = sqrt(u_ref);
+  if (!(u_ref > 0.0) || !isfinite(u_ref)) {
+    rc = ancf_fail(err, ANCF_ERR_INPUT,
+                   "arc length needs a load that moves the structure (the "
+                   "linear response to the load at factor 1 is %g)",
+                   u_ref);
+    goto done;
+  }
+  for (int i = 0; i < n; i++)
+    S.w[i] = us[i] * us[i] / (u_ref * u_ref);
+
+  double ds = c->arc_length, Dl_prev = 0.0;
+  int have_prev = 0, tangent_factored = 1, cutbacks = 0, turns = 0;
+  long step = 0;
+  while (1) {
+    if (step >= c->arc_max_steps) {
+      rc = ancf_fail(err, ANCF_ERR_SOLVE,
+                     "arc length: arc_max_steps = %d increments done at load "
+                     "factor %.6g before reaching end_load_factor %.6g (%d "
+                     "limit point(s) passed). Raise arc_max_steps or "
+                     "arc_length_max",
+                     c->arc_max_steps, lambda, lambda_end, turns);
+      goto done;
+    }
+    /* predictor: tangent at the converged state (K there already holds
+     * its values after a converged increment) */
+    if (!tangent_factored) {
+      if ((rc = ancf_klu_factor(S.klu, S.K, &step_err)) != ANCF_OK) {
+        rc = ancf_fail(err, ANCF_ERR_SOLVE,
+                       "arc length: the tangent at load factor %.6g is "
+                       "singular (%s): the path meets a bifurcation or "
+                       "the step landed on a limit point; try another "
+                       "arc_length",
+                       lambda, step_err.message);
+        goto done;
+      }
+      if ((rc = arc_load_vector(&S, u, lambda, err)) != ANCF_OK)
+        goto done;
+      memcpy(du_t, S.q, (size_t)n * sizeof *du_t);
+      if ((rc = ancf_klu_solve(S.klu, du_t, err)) != ANCF_OK)
+        goto done;
+      tangent_factored = 1;
+    }
+    double nt2 = arc_dot(&S, du_t, du_t);
+    double sign = 1.0;
+    if (have_prev)
+      sign = arc_dot(&S, Du_prev, du_t) + psi2 * Dl_prev >= 0.0 ? 1.0 : -1.0;
+
+    int converged = 0, iterations = 0, landed = 0;
+    double lam_try = lambda, Dl = 0.0;
+    while (!converged) {
+      /* one attempt at arc length ds */
+      Dl = sign * ds / sqrt(nt2 + psi2);
+      for (int i = 0; i < n; i++) {
+        Du[i] = Dl * du_t[i];
+        u_try[i] = u[i] + Du[i];
+      }
+      lam_try = lambda + Dl;
+      const char *why = "Newton reached max_iterations";
+      step_err.message[0] = '\0';
+      for (int it = 0;; it++) {
+        if (arc_tangent(&S, u_try, lam_try, &step_err) != ANCF_OK) {
+          why = step_err.message;
+          break;
+        }
+        double rn = arc_residual_norm(&S);
+        if (rn <= c->tolerance) {
+          converged = 1;
+          iterations = it;
+          break;
+        }
+        if (it == c->max_iterations || !isfinite(rn)) {
+          if (!isfinite(rn))
+            why = "the residual is not finite";
+          break;
+        }
+        if (ancf_klu_factor(S.klu, S.K, &step_err) != ANCF_OK ||
+            arc_load_vector(&S, u_try, lam_try, &step_err) != ANCF_OK) {
+          why = step_err.message;
+          break;
+        }
+        for (int i = 0; i < n; i++) {
+          du_R[i] = -S.R[i];
+          du_F[i] = S.q[i];
+        }
+        if (ancf_klu_solve(S.klu, du_R, &step_err) != ANCF_OK ||
+            ancf_klu_solve(S.klu, du_F, &step_err) != ANCF_OK) {
+          why = step_err.message;
+          break;
+        }
+        double g = arc_dot(&S, Du, Du) + psi2 * Dl * Dl - ds * ds;
+        double denom = 2.0 * arc_dot(&S, Du, du_F) + 2.0 * psi2 * Dl;
+        double dl = -(g + 2.0 * arc_dot(&S, Du, du_R)) / denom; /* (A3) */
+        if (!isfinite(dl)) {
+          why = "the bordered system is singular";
+          break;
+        }
+        for (int i = 0; i < n; i++) {
+          double d = du_R[i] + dl * du_F[i];
+          Du[i] += d;
+          u_try[i] += d;
+        }
+        Dl += dl;
+        lam_try += dl;
+        newton_total++;
+      }
+      if (converged && lambda < lambda_end && lam_try >= lambda_end) {
+        /* land on end_load_factor exactly */
+        double s = (lambda_end - lambda) / (lam_try - lambda);
+        for (int i = 0; i < n; i++)
+          u_try[i] = u[i] + s * Du[i];
+        int land_it = 0;
+        if (arc_land(&S, c, u_try, lambda_end, du_R, &land_it, &step_err) ==
+            ANCF_OK) {
+          lam_try = lambda_end;
+          iterations += land_it;
+          newton_total += land_it;
+          landed = 1;
+        } else {
+          converged = 0;
+          why = step_err.message;
+        }
+      }
+      if (!converged) {
+        st->failed_steps++;
+        st->convergence_failures++;
+        ds *= 0.5;
+        if (ds < c->arc_length_min || ++cutbacks > c->max_cutbacks) {
+          rc = ancf_fail(err, ANCF_ERR_SOLVE,
+                         "arc length stopped at load factor %.6g (step %ld, "
+                         "last converged): %s; the arc length was halved to "
+                         "%.3g (arc_length_min %.3g, %d halvings in a row, "
+                         "max_cutbacks %d). Try a smaller arc_length or "
+                         "arc_length_max, more max_iterations, or a smaller "
+                         "arc_length_min",
+                         lambda, step, why, ds, c->arc_length_min, cutbacks,
+                         c->max_cutbacks);
+          goto done;
+        }
+        /* retry from u with the same predictor direction du_t */
+      }
+    }
+    /* accept */
+    if (have_prev && (Dl > 0.0) != (Dl_prev > 0.0))
+      turns++;
+    st->min_step = fmin(st->min_step, ds);
+    st->max_step = fmax(st->max_step, ds);
+    memcpy(Du_prev, Du, (size_t)n * sizeof *Du);
+    Dl_prev = Dl;
+    have_prev = 1;
+    memcpy(u, u_try, (size_t)n * sizeof *u);
+    lambda = lam_try;
+    step++;
+    st->steps = step;
+    st->t_reached = lambda;
+    ancf_model_expand(m, u, q_full);
+    if ((rc = ancf_output_step(out, step, lambda, q_full, NULL, iterations,
+                               err)) != ANCF_OK)
+      goto done;
+    if (landed) {
+      snprintf(st->stop_reason, sizeof st->stop_reason,
+               "arc length: reached end_load_factor %.6g after %ld "
+               "increments; the load factor turned %d time(s) on the way "
+               "(limit points)",
+               lambda_end, step, turns);
+      break;
+    }
+    cutbacks = 0;
+    tangent_factored = 0; /* K holds the converged state's values */
+    double f = sqrt((double)c->arc_target_iterations /
+                    (double)(iterations > 0 ? iterations : 1));
+    f = fmin(2.0, fmax(0.5, f));
+    ds = fmin(c->arc_length_max, fmax(c->arc_length_min, ds * f));
+  }
+done:
+  st->newton_iterations = newton_total;
+  st->residual_evaluations = S.residuals;
+  st->jacobian_evaluations = S.jacobians;
+  if (S.klu)
+    st->factorizations = ancf_klu_factorizations(S.klu);
+  ancf_klu_free(S.klu);
+  ancf_assembly_free(S.a);
+  free(S.K);
+  free(S.fs);
+  free(S.w);
+  free(work);
+  free(us);
+  free(q_full);
   return rc;
 }
 
