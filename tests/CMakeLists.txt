@@ -146,3 +146,50 @@ add_test(NAME sigint_ends_run_cleanly
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_sigint.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/sigint)
 set_tests_properties(sigint_ends_run_cleanly PROPERTIES LABELS unit)
+
+# Continuation (solver.control: arc_length, docs/continuation.md).
+# Pull-out cylinder through its snap (Sze et al. 2004 test 3.5): the stable
+# branches against the reference (first crossing of each load level), and
+# the path through the band 0.50-0.525 followed, with the load going down
+# (tests/check_arc_length_path.py); the same check on the load-controlled
+# run must fail (it jumps).
+ancf_reference_test(sze2004_pullout_8x12_arc_length
+  ${CASES}/paper/pullout_cylinder_16x24_arc_length.yaml
+  ${REF}/sze2004_pullout_cylinder_arc_length.csv
+  --set parameters.n_circ=12 --set parameters.n_axial=8)
+set_tests_properties(reference_sze2004_pullout_8x12_arc_length PROPERTIES
+                     FIXTURES_SETUP pullout_arc_8x12)
+add_test(NAME pullout_8x12_arc_length_follows_snap
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_arc_length_path.py
+                 ${OUT}/sze2004_pullout_8x12_arc_length/probes.csv -B.ux 0.50 0.525 0.1 4)
+set_tests_properties(pullout_8x12_arc_length_follows_snap PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED pullout_arc_8x12)
+set_tests_properties(reference_sze2004_pullout_8x12 PROPERTIES
+                     FIXTURES_SETUP pullout_load_8x12)
+add_test(NAME pullout_8x12_load_control_jumps_snap
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 1 python3
+                 ${PROJECT_SOURCE_DIR}/tests/check_arc_length_path.py
+                 ${OUT}/sze2004_pullout_8x12/probes.csv -B.ux 0.50 0.525 0.1 4)
+set_tests_properties(pullout_8x12_load_control_jumps_snap PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED pullout_load_8x12)
+ancf_reference_test(sze2004_pullout_16x24_arc_length
+  ${CASES}/paper/pullout_cylinder_16x24_arc_length.yaml
+  ${REF}/sze2004_pullout_cylinder_arc_length.csv)
+set_tests_properties(reference_sze2004_pullout_16x24_arc_length PROPERTIES
+                     LABELS "reference;slow" FIXTURES_SETUP pullout_arc_16x24)
+add_test(NAME pullout_16x24_arc_length_follows_snap
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_arc_length_path.py
+                 ${OUT}/sze2004_pullout_16x24_arc_length/probes.csv -B.ux 0.50 0.525 0.1 4)
+set_tests_properties(pullout_16x24_arc_length_follows_snap PROPERTIES
+                     LABELS "reference;slow" FIXTURES_REQUIRED pullout_arc_16x24)
+# Snapping hinged cylindrical roof (Sze et al. 2004 test 3.8, h = 12.7): the
+# load factor at the tabulated centre deflections, through both limit
+# points; E x 1.05 must fail (exit 3: out of tolerance).
+ancf_reference_test(sze2004_hinged_roof
+  ${CASES}/benchmarks/snapping_roof.yaml ${REF}/sze2004_hinged_roof_h12.7.csv)
+add_test(NAME reference_sze2004_hinged_roof_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3 ${ANCF} compare
+                 ${CASES}/benchmarks/snapping_roof.yaml ${REF}/sze2004_hinged_roof_h12.7.csv
+                 -o ${OUT}/hinged_roof_perturbed_E --set materials.mat.E=1.05*E
+                 --set solver.end_load_factor=1.2)
+set_tests_properties(reference_sze2004_hinged_roof_perturbed_E_fails PROPERTIES LABELS reference)
