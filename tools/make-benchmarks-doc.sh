@@ -48,7 +48,9 @@ bench() { # case
            paper/parallelogram_plate_10x3:liu2012_table1_plate_10x3 \
            paper/parallelogram_plate_20x6:liu2012_table1_plate_20x6 \
            paper/parallelogram_plate_50x15:liu2012_table1_plate_50x15 \
-           paper/pullout_cylinder_16x24:sze2004_pullout_cylinder; do
+           paper/pullout_cylinder_16x24:sze2004_pullout_cylinder \
+           paper/pullout_cylinder_16x24_arc_length:sze2004_pullout_cylinder_arc_length \
+           benchmarks/snapping_roof:sze2004_hinged_roof_h12.7; do
     echo "### ${c%%:*}"
     echo
     compare "cases/${c%%:*}.yaml" "tests/reference/${c##*:}.csv"
