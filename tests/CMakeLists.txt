@@ -193,3 +193,27 @@ add_test(NAME reference_sze2004_hinged_roof_perturbed_E_fails
                  -o ${OUT}/hinged_roof_perturbed_E --set materials.mat.E=1.05*E
                  --set solver.end_load_factor=1.2)
 set_tests_properties(reference_sze2004_hinged_roof_perturbed_E_fails PROPERTIES LABELS reference)
+# The thinner roof, h = 6.35: snap-through and snap-back (the deflection
+# turns back too), compared by distance to the computed path
+# (tests/check_path_distance.py); E x 1.05 must fail.
+add_test(NAME hinged_roof_h6.35_run
+         COMMAND ${ANCF} run ${CASES}/benchmarks/snapping_roof.yaml -o ${OUT}/hinged_roof_h6.35
+                 --quiet --set parameters.h=6.35)
+set_tests_properties(hinged_roof_h6.35_run PROPERTIES LABELS reference
+                     FIXTURES_SETUP hinged_roof_thin)
+add_test(NAME reference_sze2004_hinged_roof_h6.35_snap_back
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_path_distance.py
+                 ${OUT}/hinged_roof_h6.35/probes.csv ${REF}/sze2004_hinged_roof_h6.35.csv 0.01)
+set_tests_properties(reference_sze2004_hinged_roof_h6.35_snap_back PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED hinged_roof_thin)
+add_test(NAME hinged_roof_h6.35_perturbed_E_run
+         COMMAND ${ANCF} run ${CASES}/benchmarks/snapping_roof.yaml -o ${OUT}/hinged_roof_h6.35_E
+                 --quiet --set parameters.h=6.35 --set materials.mat.E=1.05*E)
+set_tests_properties(hinged_roof_h6.35_perturbed_E_run PROPERTIES LABELS reference
+                     FIXTURES_SETUP hinged_roof_thin_E)
+add_test(NAME reference_sze2004_hinged_roof_h6.35_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 1 python3
+                 ${PROJECT_SOURCE_DIR}/tests/check_path_distance.py
+                 ${OUT}/hinged_roof_h6.35_E/probes.csv ${REF}/sze2004_hinged_roof_h6.35.csv 0.01)
+set_tests_properties(reference_sze2004_hinged_roof_h6.35_perturbed_E_fails PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED hinged_roof_thin_E)

@@ -3,17 +3,19 @@
 # *.png): the snapping hinged roof (arc length) against Sze et al. (2004),
 # and the pull-out cylinder near its snap, arc length against load control.
 # Usage (after building into build/): tools/make-continuation-plots.sh [build/ancf]
-# About a minute on a 2-core machine (the two 16x24 pull-out runs).
+# About two minutes on a 2-core machine (the two 16x24 pull-out runs).
 set -eu
 cd "$(dirname "$0")/.."
 ancf=${1:-build/ancf}
 out=out/continuation
 mkdir -p "$out" docs/continuation
 "$ancf" run cases/benchmarks/snapping_roof.yaml -o "$out/roof" --quiet
+"$ancf" run cases/benchmarks/snapping_roof.yaml -o "$out/roof_thin" --quiet --set parameters.h=6.35
 "$ancf" run cases/paper/pullout_cylinder_16x24_arc_length.yaml -o "$out/pullout_arc" --quiet
 "$ancf" run cases/paper/pullout_cylinder_16x24.yaml -o "$out/pullout_load" --quiet --set output.vtk=false
 # reference tables without comments, for gnuplot
 grep -v '^#' tests/reference/sze2004_hinged_roof_h12.7.csv | tail -n +2 > "$out/roof_ref.dat"
+grep -v '^#' tests/reference/sze2004_hinged_roof_h6.35.csv | tail -n +2 > "$out/roof_thin_ref.dat"
 grep -v '^#' tests/reference/sze2004_pullout_cylinder_arc_length.csv | tail -n +2 > "$out/pullout_ref.dat"
 col() { # probes.csv column number of a name
   head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1
@@ -36,6 +38,11 @@ set xlabel 'W_C, deflection of the centre'
 set ylabel 'P / Pmax (Pmax = 3000)'
 plot '$out/roof/probes.csv' every ::1 using (-\$$cuz):2 with linespoints pt 7 ps 0.4 lw 1.5 title 'ancf, arc length (one point per increment)', \
      '$out/roof_ref.dat' using 1:2 with points pt 6 ps 1.2 lw 1.5 title 'Sze et al. 2004 (ABAQUS S4R)'
+set output 'docs/continuation/snapping_roof_h6.35.$term'
+set title 'Hinged cylindrical roof, h = 6.35 (Sze et al. 2004 test 3.8): snap-through and snap-back, 12x12 quarter'
+set key top left
+plot '$out/roof_thin/probes.csv' every ::1 using (-\$$cuz):2 with linespoints pt 7 ps 0.4 lw 1.5 title 'ancf, arc length (one point per increment)', \
+     '$out/roof_thin_ref.dat' using 1:2 with points pt 6 ps 1.2 lw 1.5 title 'Sze et al. 2004 (ABAQUS S4R)'
 set output 'docs/continuation/pullout_snap.$term'
 set title 'Pull-out cylinder near the snap (Sze et al. 2004 test 3.5), 16x24'
 set xlabel 'displacement'
@@ -52,4 +59,4 @@ plot '$out/pullout_arc/probes.csv' every ::1 using (-\$$bux):2 with linespoints 
      '$out/pullout_ref.dat' using 4:1 with points pt 12 ps 1.4 lw 1.5 lc rgb 'black' title '-U_C, Sze et al. 2004'
 GP
 done
-echo "wrote docs/continuation/{snapping_roof,pullout_snap}.{svg,png}"
+echo "wrote docs/continuation/{snapping_roof,snapping_roof_h6.35,pullout_snap}.{svg,png}"

@@ -37,6 +37,10 @@
 #   24x24   0.7418 (10.76)   0.1703 (19.49)   0.029 (W_C 15.7)
 #   Sze 2004 (tabulated rows): max 0.7421 (11.29), min 0.1729 (19.85).
 # 12x12: 124 increments, 250 Newton iterations, none rejected, ~6 s CPU.
+# h = 6.35 (--set parameters.h=6.35, same Pmax): snap-through and
+# snap-back (W_C turns back as well), compared by distance to the path
+# (tests/reference/sze2004_hinged_roof_h6.35.csv, tests/check_path_distance.py):
+# worst 0.0064 of the ranges on 12x12, 53 increments.
 # The load factor turns twice; W_C grows monotonically, so the comparison
 # (tests/reference/sze2004_hinged_roof_h12.7.csv) takes the load factor at
 # the tabulated W_C, the unstable branch included.
