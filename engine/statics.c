@@ -7,8 +7,11 @@
  * by KLU; the pattern is fixed, so KLU's symbolic analysis is done once.
  * A failed increment is halved and retried (at most `max_cutbacks` times in a
  * row); after a success the increment grows back (doubling) towards the
- * nominal one. KINSOL has no continuation: this is load control only, so a
- * limit point of the load stops it (the message says so).
+ * nominal one. KINSOL has no continuation: load control (`control: load`,
+ * the default) stops at a limit point of the load or jumps it (the message
+ * says so); `control: arc_length` (static_run_arc_length below, its own
+ * bordered Newton on the project's KLU wrapper) follows the path through
+ * limit points.
  *
  * Globalization (`line_search`): `auto` (default) runs plain Newton and
  * retries a failed increment once with KINSOL's line search before halving
@@ -618,7 +621,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
     S.w[i] = us[i] * us[i] / (u_ref * u_ref);
 
   double ds = c->arc_length, Dl_prev = 0.0;
-  int have_prev = 0, tangent_factored = 1, cutbacks = 0, turns = 0;
+  int have_prev = 0, tangent_valid = 1, cutbacks = 0, turns = 0;
   long step = 0;
   while (1) {
     if (step >= c->arc_max_steps) {
@@ -630,9 +633,9 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
                      c->arc_max_steps, lambda, lambda_end, turns);
       goto done;
     }
-    /* predictor: tangent at the converged state (K there already holds
-     * its values after a converged increment) */
-    if (!tangent_factored) {
+    /* predictor: tangent du_t = K^-1 q at the converged state (S.K holds
+     * K there: the converged iterate's tangent, assembled by its check) */
+    if (!tangent_valid) {
       if ((rc = ancf_klu_factor(S.klu, S.K, &step_err)) != ANCF_OK) {
         rc = ancf_fail(err, ANCF_ERR_SOLVE,
                        "arc length: the tangent at load factor %.6g is "
@@ -647,7 +650,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
       memcpy(du_t, S.q, (size_t)n * sizeof *du_t);
       if ((rc = ancf_klu_solve(S.klu, du_t, err)) != ANCF_OK)
         goto done;
-      tangent_factored = 1;
+      tangent_valid = 1;
     }
     double nt2 = arc_dot(&S, du_t, du_t);
     double sign = 1.0;
@@ -774,7 +777,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
       break;
     }
     cutbacks = 0;
-    tangent_factored = 0; /* K holds the converged state's values */
+    tangent_valid = 0; /* K holds the converged state's values */
     double f = sqrt((double)c->arc_target_iterations /
                     (double)(iterations > 0 ? iterations : 1));
     f = fmin(2.0, fmax(0.5, f));
