@@ -211,7 +211,10 @@ static int write_vtu(ancf_output *out, long step, double t, const double *q,
   free(e0);
   if (fclose(f) != 0)
     return ancf_fail(err, ANCF_ERR_IO, "error writing %s", path);
-  fprintf(out->pvd, "<DataSet timestep=\"%.12g\" part=\"0\" file=\"%s\"/>\n", t,
+  /* a load factor that goes down (arc length) is no time axis for a
+   * viewer, which sorts by timestep: use the increment number there */
+  fprintf(out->pvd, "<DataSet timestep=\"%.12g\" part=\"0\" file=\"%s\"/>\n",
+          out->pvd_by_step ? (double)step : t,
           name);
   fflush(out->pvd);
   out->vtk_files++;

@@ -40,6 +40,8 @@ typedef struct ancf_output {
    * after the step being written; NULL: never */
   const volatile sig_atomic_t *interrupt;
   ancf_monitors extreme_min, extreme_max; /* over the written steps          */
+  int pvd_by_step;         /* PVD timestep = step number, not t (set by
+                              arc-length statics, whose t is not monotone) */
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress

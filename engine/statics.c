@@ -581,6 +581,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
   if ((rc = ancf_klu_create(&csc, &S.klu, err)) != ANCF_OK)
     goto done;
 
+  out->pvd_by_step = 1;
   const double psi2 = c->arc_load_weight * c->arc_load_weight;
   const double lambda_end = c->end_load_factor;
   double lambda = 0.0;

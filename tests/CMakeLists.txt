@@ -217,3 +217,8 @@ add_test(NAME reference_sze2004_hinged_roof_h6.35_perturbed_E_fails
                  ${OUT}/hinged_roof_h6.35_E/probes.csv ${REF}/sze2004_hinged_roof_h6.35.csv 0.01)
 set_tests_properties(reference_sze2004_hinged_roof_h6.35_perturbed_E_fails PROPERTIES
                      LABELS reference FIXTURES_REQUIRED hinged_roof_thin_E)
+add_test(NAME outputs_complete_and_readable_arc_length
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_outputs.py ${ANCF}
+                 ${CASES}/benchmarks/snapping_roof.yaml ${OUT}/outputs_check_arc_length
+                 --set output.vtk=true --set parameters.n_circ=4 --set parameters.n_axial=4)
+set_tests_properties(outputs_complete_and_readable_arc_length PROPERTIES LABELS unit)
