@@ -33,8 +33,9 @@ int ancf_run_interruptible(const ancf_model *m, const char *dir, int progress,
   rc = m->solver->run(m, m->solver_config, &out, stats, err);
   stats->wall_seconds = ancf_wall_seconds() - t0;
   ancf_error close_err;
-  int rc2 = ancf_output_close(&out, stats, rc, rc == ANCF_OK ? stats->stop_reason : err->message,
-                              &close_err);
+  int rc2 = ancf_output_close(
+      &out, stats, rc, rc == ANCF_OK ? stats->stop_reason : err->message,
+      &close_err);
   if (rc == ANCF_OK && rc2 != ANCF_OK) {
     *err = close_err;
     rc = rc2;
