@@ -447,6 +447,9 @@ done:
  * Ds *= sqrt(arc_target_iterations / iterations), by at most 2x up or down,
  * within [arc_length_min, arc_length_max]; a failed increment is retried
  * from the same state with Ds halved (the predictor direction is kept).
+ * Converged: scaled residual <= tolerance, or stalled at round-off
+ * (arc_converged); an attempt whose residual grows tenfold over the
+ * predictor's is rejected (see the loop).
  * Stop: when lambda passes end_load_factor on the way up, the state is
  * re-solved at exactly that load factor (load control from the linear
  * interpolation of the increment) and written as the last step; or at
@@ -506,16 +509,31 @@ static int arc_all_finite(const double *x, int n) {
   return 1;
 }
 
+/* Converged: the scaled residual meets the tolerance, or it has stalled at
+ * its round-off level (within 1e3 x tolerance, and less than halved by the
+ * last Newton step, where quadratic convergence would have gained orders of
+ * magnitude) - the counterpart of KINSOL's accepted KIN_STEP_LT_STPTOL in
+ * load control. Measured on the 10x3 parallelogram plate: the residual sat
+ * at 1e-10 ... 3.6e-10 for 30 iterations with tolerance 1e-10. */
+static int arc_converged(const static_config *c, int it, double rn,
+                         double rn_prev) {
+  return rn <= c->tolerance ||
+         (it > 0 && rn <= 1e3 * c->tolerance && rn > 0.5 * rn_prev);
+}
+
 /* Newton at a fixed load factor from u (landing on end_load_factor). */
 static int arc_land(arc_run *S, const static_config *c, double *u,
                     double lambda, double *du, int *iterations,
                     ancf_error *err) {
+  double rn_prev = INFINITY;
   for (int it = 0; it <= c->max_iterations; it++) {
     ANCF_CALL(arc_tangent(S, u, lambda, err));
-    if (arc_residual_norm(S) <= c->tolerance) {
+    double rn = arc_residual_norm(S);
+    if (arc_converged(c, it, rn, rn_prev)) {
       *iterations = it;
       return ANCF_OK;
     }
+    rn_prev = rn;
     if (it == c->max_iterations)
       break;
     ANCF_CALL(ancf_klu_factor(S->klu, S->K, err));
@@ -670,15 +688,32 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
       lam_try = lambda + Dl;
       const char *why = "Newton reached max_iterations";
       step_err.message[0] = '\0';
+      double rn_prev = INFINITY, rn_first = INFINITY;
       for (int it = 0;; it++) {
         if (arc_tangent(&S, u_try, lam_try, &step_err) != ANCF_OK) {
           why = step_err.message;
           break;
         }
         double rn = arc_residual_norm(&S);
-        if (rn <= c->tolerance) {
+        if (arc_converged(c, it, rn, rn_prev)) {
           converged = 1;
           iterations = it;
+          break;
+        }
+        if (it == 0)
+          rn_first = rn;
+        rn_prev = rn;
+        /* a corrector whose residual grows tenfold over the predictor's
+         * is leaving the branch: measured on the strip roll-up (end
+         * moment, psi = 0, first arc length 0.1), the load factor
+         * iterates swung 0.1 -> 158 -> -109 ... and converged to a
+         * spurious equilibrium off the path (tip 6% of L from the closed
+         * form); rejecting such an attempt (arc length halved) keeps
+         * it on the path */
+        if (it > 0 && rn > 10.0 * rn_first) {
+          why = "Newton diverged (the residual grew tenfold over the "
+                "predictor's; for large rotations try arc_load_weight 0.3 "
+                "... 1)";
           break;
         }
         if (it == c->max_iterations || !isfinite(rn)) {
@@ -737,7 +772,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
         st->failed_steps++;
         st->convergence_failures++;
         ds *= 0.5;
-        if (ds < c->arc_length_min || ++cutbacks > c->max_cutbacks) {
+        if (++cutbacks > c->max_cutbacks || ds < c->arc_length_min) {
           rc = ancf_fail(err, ANCF_ERR_SOLVE,
                          "arc length stopped at load factor %.6g (step %ld, "
                          "last converged): %s; the arc length was halved to "

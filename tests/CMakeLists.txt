@@ -222,3 +222,17 @@ add_test(NAME outputs_complete_and_readable_arc_length
                  ${CASES}/benchmarks/snapping_roof.yaml ${OUT}/outputs_check_arc_length
                  --set output.vtk=true --set parameters.n_circ=4 --set parameters.n_axial=4)
 set_tests_properties(outputs_complete_and_readable_arc_length PROPERTIES LABELS unit)
+# Arc length on load-controlled reference cases must reproduce their
+# tables: the strip rolled up by an edge moment (a follower load, large
+# rotations: without the corrector's divergence guard it converged to a
+# spurious equilibrium, 20x the tolerance off), the parallelogram plate and
+# the semicircular beam.
+ancf_reference_test(strip_roll_up_arc_length
+  ${CASES}/benchmarks/strip_roll_up.yaml ${REF}/strip_roll_up_closed_form.csv
+  --set solver.control=arc_length)
+ancf_reference_test(liu2012_table1_plate_10x3_arc_length
+  ${CASES}/paper/parallelogram_plate_10x3.yaml ${REF}/liu2012_table1_plate_10x3.csv
+  --set solver.control=arc_length --set output.vtk=false)
+ancf_reference_test(semicircle_beam_closed_form_arc_length
+  ${CASES}/paper/semicircle_beam.yaml ${REF}/semicircle_beam_closed_form.csv
+  --set solver.control=arc_length)
