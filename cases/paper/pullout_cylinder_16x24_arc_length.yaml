@@ -9,12 +9,12 @@
 # Arc length: cylindrical (displacements only, arc_load_weight 0), fixed at
 # 0.001 in units of the linear response to the whole load (docs/
 # continuation.md). Measured (16x24): 96 increments, 240 Newton iterations,
-# 0 rejected, ~30 s CPU; the load factor has a maximum 0.5162 at
+# 0 rejected, ~30-36 s; the load factor has a maximum 0.5162 at
 # -U_B = 3.76 and a minimum 0.5147 at -U_B = 3.91, then rises again: the
 # free edge snaps through a shallow limit point (the load drops by 0.15% of
 # Pmax over ~0.15 of -U_B) that load control jumps in one increment
-# (-U_B 3.76 -> 4.0). 6 increments lie inside the snap (max |d(-U_B)| per
-# increment 0.08, the reference jump 0.41). 8x12: maximum 0.5162, minimum
+# (-U_B 3.76 -> 4.0). 7 increments from t = 0.49 to 0.53 (max |d(-U_B)| per
+# increment 0.079, the reference jump 0.41). 8x12: maximum 0.5162, minimum
 # 0.5145, 96 increments, ~4 s.
 #
 # Comparison (tests/reference/sze2004_pullout_cylinder_arc_length.csv): the
