@@ -176,3 +176,93 @@ target_link_libraries(test_nonfinite PRIVATE ancf)
 add_test(NAME nonfinite_element_stops_run
          COMMAND test_nonfinite ${CASES}/benchmarks/flexible_pendulum.yaml ${OUT}/nonfinite)
 set_tests_properties(nonfinite_element_stops_run PROPERTIES LABELS "unit;dynamics")
+
+# Continuation (solver.control: arc_length, docs/continuation.md).
+# Pull-out cylinder through its snap (Sze et al. 2004 test 3.5): the stable
+# branches against the reference (first crossing of each load level), and
+# the path through the band 0.50-0.525 followed, with the load going down
+# (tests/check_arc_length_path.py); the same check on the load-controlled
+# run must fail (it jumps).
+ancf_reference_test(sze2004_pullout_8x12_arc_length
+  ${CASES}/paper/pullout_cylinder_16x24_arc_length.yaml
+  ${REF}/sze2004_pullout_cylinder_arc_length.csv
+  --set parameters.n_circ=12 --set parameters.n_axial=8)
+set_tests_properties(reference_sze2004_pullout_8x12_arc_length PROPERTIES
+                     FIXTURES_SETUP pullout_arc_8x12)
+add_test(NAME pullout_8x12_arc_length_follows_snap
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_arc_length_path.py
+                 ${OUT}/sze2004_pullout_8x12_arc_length/probes.csv -B.ux 0.50 0.525 0.1 4)
+set_tests_properties(pullout_8x12_arc_length_follows_snap PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED pullout_arc_8x12)
+set_tests_properties(reference_sze2004_pullout_8x12 PROPERTIES
+                     FIXTURES_SETUP pullout_load_8x12)
+add_test(NAME pullout_8x12_load_control_jumps_snap
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 1 python3
+                 ${PROJECT_SOURCE_DIR}/tests/check_arc_length_path.py
+                 ${OUT}/sze2004_pullout_8x12/probes.csv -B.ux 0.50 0.525 0.1 4)
+set_tests_properties(pullout_8x12_load_control_jumps_snap PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED pullout_load_8x12)
+ancf_reference_test(sze2004_pullout_16x24_arc_length
+  ${CASES}/paper/pullout_cylinder_16x24_arc_length.yaml
+  ${REF}/sze2004_pullout_cylinder_arc_length.csv)
+set_tests_properties(reference_sze2004_pullout_16x24_arc_length PROPERTIES
+                     LABELS "reference;slow" FIXTURES_SETUP pullout_arc_16x24)
+add_test(NAME pullout_16x24_arc_length_follows_snap
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_arc_length_path.py
+                 ${OUT}/sze2004_pullout_16x24_arc_length/probes.csv -B.ux 0.50 0.525 0.1 4)
+set_tests_properties(pullout_16x24_arc_length_follows_snap PROPERTIES
+                     LABELS "reference;slow" FIXTURES_REQUIRED pullout_arc_16x24)
+# Snapping hinged cylindrical roof (Sze et al. 2004 test 3.8, h = 12.7): the
+# load factor at the tabulated centre deflections, through both limit
+# points; E x 1.05 must fail (exit 3: out of tolerance).
+ancf_reference_test(sze2004_hinged_roof
+  ${CASES}/benchmarks/snapping_roof.yaml ${REF}/sze2004_hinged_roof_h12.7.csv)
+add_test(NAME reference_sze2004_hinged_roof_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3 ${ANCF} compare
+                 ${CASES}/benchmarks/snapping_roof.yaml ${REF}/sze2004_hinged_roof_h12.7.csv
+                 -o ${OUT}/hinged_roof_perturbed_E --set materials.mat.E=1.05*E
+                 --set solver.end_load_factor=1.2)
+set_tests_properties(reference_sze2004_hinged_roof_perturbed_E_fails PROPERTIES LABELS reference)
+# The thinner roof, h = 6.35: snap-through and snap-back (the deflection
+# turns back too), compared by distance to the computed path
+# (tests/check_path_distance.py); E x 1.05 must fail.
+add_test(NAME hinged_roof_h6.35_run
+         COMMAND ${ANCF} run ${CASES}/benchmarks/snapping_roof.yaml -o ${OUT}/hinged_roof_h6.35
+                 --quiet --set parameters.h=6.35)
+set_tests_properties(hinged_roof_h6.35_run PROPERTIES LABELS reference
+                     FIXTURES_SETUP hinged_roof_thin)
+add_test(NAME reference_sze2004_hinged_roof_h6.35_snap_back
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_path_distance.py
+                 ${OUT}/hinged_roof_h6.35/probes.csv ${REF}/sze2004_hinged_roof_h6.35.csv 0.01)
+set_tests_properties(reference_sze2004_hinged_roof_h6.35_snap_back PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED hinged_roof_thin)
+add_test(NAME hinged_roof_h6.35_perturbed_E_run
+         COMMAND ${ANCF} run ${CASES}/benchmarks/snapping_roof.yaml -o ${OUT}/hinged_roof_h6.35_E
+                 --quiet --set parameters.h=6.35 --set materials.mat.E=1.05*E)
+set_tests_properties(hinged_roof_h6.35_perturbed_E_run PROPERTIES LABELS reference
+                     FIXTURES_SETUP hinged_roof_thin_E)
+add_test(NAME reference_sze2004_hinged_roof_h6.35_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 1 python3
+                 ${PROJECT_SOURCE_DIR}/tests/check_path_distance.py
+                 ${OUT}/hinged_roof_h6.35_E/probes.csv ${REF}/sze2004_hinged_roof_h6.35.csv 0.01)
+set_tests_properties(reference_sze2004_hinged_roof_h6.35_perturbed_E_fails PROPERTIES
+                     LABELS reference FIXTURES_REQUIRED hinged_roof_thin_E)
+add_test(NAME outputs_complete_and_readable_arc_length
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_outputs.py ${ANCF}
+                 ${CASES}/benchmarks/snapping_roof.yaml ${OUT}/outputs_check_arc_length
+                 --set output.vtk=true --set parameters.n_circ=4 --set parameters.n_axial=4)
+set_tests_properties(outputs_complete_and_readable_arc_length PROPERTIES LABELS unit)
+# Arc length on load-controlled reference cases must reproduce their
+# tables: the strip rolled up by an edge moment (a follower load, large
+# rotations: without the corrector's divergence guard it converged to a
+# spurious equilibrium, 20x the tolerance off), the parallelogram plate and
+# the semicircular beam.
+ancf_reference_test(strip_roll_up_arc_length
+  ${CASES}/benchmarks/strip_roll_up.yaml ${REF}/strip_roll_up_closed_form.csv
+  --set solver.control=arc_length)
+ancf_reference_test(liu2012_table1_plate_10x3_arc_length
+  ${CASES}/paper/parallelogram_plate_10x3.yaml ${REF}/liu2012_table1_plate_10x3.csv
+  --set solver.control=arc_length --set output.vtk=false)
+ancf_reference_test(semicircle_beam_closed_form_arc_length
+  ${CASES}/paper/semicircle_beam.yaml ${REF}/semicircle_beam_closed_form.csv
+  --set solver.control=arc_length)
