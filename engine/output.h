@@ -41,7 +41,6 @@ typedef struct ancf_output {
    * after the step being written; NULL: never */
   const volatile sig_atomic_t *interrupt;
   ancf_monitors extreme_min, extreme_max; /* over the written steps          */
-<<<<<<< HEAD
   ancf_monitors first;     /* monitors of the first written step              */
   long nonfinite_steps;    /* written steps with a NaN or Inf anywhere        */
   double nonfinite_t;      /* the first of them                               */
@@ -57,10 +56,8 @@ typedef struct ancf_output {
   /* the checkpoint this run continues from (ancf_output_open_restart), or
    * NULL: the solver restores its state from restart->solver_state */
   const ancf_checkpoint *restart;
-=======
   int pvd_by_step;         /* PVD timestep = step number, not t (set by
                               arc-length statics, whose t is not monotone) */
->>>>>>> arc
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress

@@ -59,15 +59,10 @@ static int run(const ancf_model *m, const char *dir, int progress,
              out.last_checkpoint_t, out.directory);
   }
   ancf_error close_err;
-<<<<<<< HEAD
-  int rc2 = ancf_output_close(&out, stats, rc, rc == ANCF_OK ? "" : err->message,
-                              &close_err);
-  ancf_checkpoint_free(&ck);
-=======
   int rc2 = ancf_output_close(
       &out, stats, rc, rc == ANCF_OK ? stats->stop_reason : err->message,
       &close_err);
->>>>>>> arc
+  ancf_checkpoint_free(&ck);
   if (rc == ANCF_OK && rc2 != ANCF_OK) {
     *err = close_err;
     rc = rc2;
