@@ -12,7 +12,7 @@ and for every run checks what the case file's header says "stable" means:
     in summary.json "stability") passed;
   - where the case has a closed-form reference (tests/reference/), the run
     is within its tolerance (ancf compare);
-  - case-specific checks (e.g. the long run's energy has no secular growth).
+  - case-specific checks (the arch's far branch, the bent beam's stop).
 Prints one line of stability figures per run: exit, wall time, steps, step
 size min/max, rejected steps, energy growth and drift (relative to the
 largest kinetic energy), max |Phi|.
@@ -58,13 +58,17 @@ MATRIX = {
     "long_run_conservative": [
         ("generalized_alpha rho 0.5 h 5e-3 (no growth)",
          ga("0.5", "5e-3")[1] + ["stability.energy_growth=1e-3"]),
-        ("generalized_alpha rho 1 h 5e-3 (bounded)", ga("1", "5e-3")[1]),
+        ("generalized_alpha rho 0.9 h 5e-3 (no growth)",
+         ga("0.9", "5e-3")[1] + ["stability.energy_growth=1e-3"]),
+        # not energy-stable (see the case file): figures printed, finite
+        # and on the constraint checked
+        ("generalized_alpha rho 1 h 5e-3 (reported)", ga("1", "5e-3")[1]),
         # IDA needs 11.5 million steps (150 s) for the full 2000 s at rtol
         # 1e-4 and 46 million (990 s) at 1e-6 (measured; both lose 86-92%
         # of the largest kinetic energy to BDF dissipation, never gain):
         # the suite runs it over the first 100 periods (200 s).
-        ("ida ggl rtol 1e-4, 200 s (bounded)",
-         ida("1e-4")[1] + ["solver.t_end=200"]),
+        ("ida ggl rtol 1e-4, 200 s (no growth)",
+         ida("1e-4")[1] + ["solver.t_end=200", "stability.energy_growth=1e-3"]),
     ],
     "thin_shell_roll_up": [("static", [])],
     "shell_fold": [("static", [])],
@@ -87,17 +91,6 @@ def read_probes(path):
     bad = [(i, c) for i, r in enumerate(body) for c, v in zip(header, r)
            if not math.isfinite(float(v))]
     return header, body, bad
-
-
-def secular_growth(header, body, scale):
-    """Largest energy excess in the second half of the run minus that in
-    the first half, relative to scale: > 0 means still growing."""
-    it, ie = header.index("t"), header.index("energy.total")
-    e0 = float(body[0][ie])
-    t_end = float(body[-1][it])
-    first = max(float(r[ie]) - e0 for r in body if float(r[it]) <= t_end / 2)
-    second = max(float(r[ie]) - e0 for r in body if float(r[it]) > t_end / 2)
-    return (second - first) / scale
 
 
 fail = []
@@ -164,12 +157,6 @@ for i, (label, sets) in enumerate(MATRIX[case]):
         if not (0.499 <= s["t_reached"] <= 0.5) or bad_rows or len(ok_rows) < 27:
             why.append(f"expected a stop at load factor 1/2 on the closed form: "
                        f"reached {s['t_reached']}, {len(bad_rows)} rows out of tolerance")
-    if case == "long_run_conservative" and r.returncode == 0:
-        g = secular_growth(header, body, st["energy_scale"])
-        print(f"  secular energy growth (second half over first half): {g:.3g}")
-        if "rho 1" in label or "ida" in label:
-            if g > 0.01:
-                why.append(f"energy still growing: {g:.3g} of the largest kinetic energy")
     ss = s["step_size"]
     print(f"  {label:44s} {r.returncode:4d} {s['wall_seconds']:7.2f} {s['steps']:8d}"
           f"  {ss['min']:.3e}  {ss['max']:.3e} {ss['rejected']:8d}"

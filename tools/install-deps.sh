@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages ancf needs that are missing (and only
-# those). Uses sudo when not run as root. Idempotent: does nothing when all
+# those; with --test also the fuzzer's clang). Uses sudo when not run as root. Idempotent: does nothing when all
 # are present.
 set -eu
 packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev gnuplot-nox"
+# --test: also what the full test suite needs (tools/test-all.sh): clang
+# with its sanitizer and libFuzzer runtime for tests/fuzz/run.sh
+if [ "${1:-}" = "--test" ]; then
+  packages="$packages clang libclang-rt-14-dev"
+fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -10,24 +10,28 @@
 # Hamiltonian system with constraints: energy drift accumulates over 1e5 to
 # 1e6 steps.
 #
-# What "stable" means here (tests/check_extreme.py runs generalized-alpha
-# with rho_inf 0.5 and 1 at h = 5e-3, and IDA):
-#   - every output finite and t_end reached; |Phi| <= 1e-8 m (below);
-#   - rho_inf < 1: the energy must not grow: at most 1e-3 of the largest
-#     kinetic energy above its initial value (the test adds
-#     --set stability.energy_growth=1e-3; numerical dissipation removes
-#     energy, the margin covers the oscillation of the computed energy
-#     within a swing);
-#   - rho_inf = 1 and IDA: the energy stays bounded: no secular growth, the
-#     largest excess over the initial energy in the second half of the run
-#     at most 1% (of the largest kinetic energy) above that of the first
-#     half. Measured: generalized-alpha with rho_inf = 1 gains 13-16% in the
-#     first 5 s (the first swings, with Newton failures and step halvings at
-#     the bottom of the swing) and then stays within 8-16% for 2000 s: the
-#     trapezoidal limit of generalized-alpha conserves energy only for
-#     linear systems (Simo & Tarnow 1992, ZAMP 43:757-792; Kuhl & Crisfield
-#     1999, IJNME 45:569-599), so bounded is what it promises here, not
-#     conserved.
+# What "stable" means here (tests/check_extreme.py):
+#   - every run: every output finite, t_end reached, |Phi| <= 1e-8 m (below);
+#   - generalized-alpha with rho_inf 0.5 and 0.9 at h = 5e-3: the energy must
+#     not grow: at most 1e-3 of the largest kinetic energy above its initial
+#     value (the test adds --set stability.energy_growth=1e-3; numerical
+#     dissipation removes energy, the margin covers the oscillation of the
+#     computed energy within a swing);
+#   - IDA (GGL, rtol 1e-4, over the first 200 s: the full 2000 s take 11.5
+#     million steps, 150 s): bounded, no growth beyond 1e-3 either.
+# Measured and NOT bounded: generalized-alpha with rho_inf = 1 (and 0.99).
+# Its energy stays within 3% for the first 20 s, then grows: 1.2 times the
+# largest initial kinetic energy within 60 s at h = 1e-3, the kinetic
+# energy 19 times its initial maximum over 2000 s at h = 5e-3; 0.46 with
+# rho_inf = 0.99. The same happens with the pin as a boundary condition (no
+# multipliers), so it is not the index-3 constraint but the known energy
+# instability of the trapezoidal rule (the rho_inf = 1 limit) on
+# geometrically nonlinear elastodynamics with stiff axial modes (Simo &
+# Tarnow 1992, ZAMP 43:757-792; Crisfield & Shi 1994, IJNME 37:1897-1913;
+# Kuhl & Crisfield 1999, IJNME 45:569-599), which only energy-conserving or
+# energy-decaying schemes avoid. The suite runs rho_inf = 1 and prints its
+# figures, checking only that it stays finite and on the constraint; use
+# rho_inf <= 0.9 (or IDA) for long runs.
 case: long_run_conservative
 description: Undamped flexible pendulum for 2000 s (about 1000 swings)
 units: SI

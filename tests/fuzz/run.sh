@@ -3,7 +3,7 @@
 # runs it from a seed corpus of every case file of the project.
 # Usage: tests/fuzz/run.sh [RUNS] (default 100000). Needs clang and
 # libclang-rt-14-dev (Debian 12).
-set -eu
+set -euo pipefail
 cd "$(dirname "$0")/../.."
 runs=${1:-100000}
 out=${FUZZ_OUT:-build-fuzz}
@@ -17,5 +17,15 @@ clang -std=c11 -D_DEFAULT_SOURCE -g -O1 -fsanitize=fuzzer,address,undefined \
   tests/fuzz/fuzz_case_loader.c $src -o "$out/fuzz_case_loader" \
   -lsundials_kinsol -lsundials_ida -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
   -lsundials_nvecserial -lklu -lyaml -lm
-"$out/fuzz_case_loader" -runs="$runs" -max_len=8192 -timeout=20 \
-  -rss_limit_mb=6000 -malloc_limit_mb=6000 "$out/corpus" 2>&1 | tail -5
+# a crash, leak, timeout (20 s per input: a hang) or out-of-memory ends the
+# fuzzer with a non-zero status and the input in $out/crash-*; the run fails
+log="$out/fuzz.log"
+if ! "$out/fuzz_case_loader" -runs="$runs" -max_len=8192 -timeout=20 \
+  -rss_limit_mb=6000 -malloc_limit_mb=6000 -artifact_prefix="$out/" \
+  "$out/corpus" >"$log" 2>&1; then
+  tail -40 "$log"
+  echo "FUZZ FAIL: see $log and $out/crash-* / leak-* / timeout-*" >&2
+  exit 1
+fi
+tail -3 "$log"
+echo "fuzz: $runs inputs, no crash, leak or hang"
