@@ -11,12 +11,31 @@ mkdir -p "$out/corpus"
 cp cases/*/*.yaml tests/bad_input/*.yaml tests/cases/*.yaml "$out/corpus/" 2>/dev/null
 # the two large bad inputs are not useful seeds
 rm -f "$out/corpus/37_expression_minus_chain.yaml" "$out/corpus/38_deep_nesting.yaml"
-src=$(ls engine/*.c elements/*.c constraints/*.c | grep -v engine/main.c)
-clang -std=c11 -D_DEFAULT_SOURCE -g -O1 -fsanitize=fuzzer,address,undefined \
-  -fno-sanitize-recover=undefined -I. -Iengine -I/usr/include/suitesparse \
-  tests/fuzz/fuzz_case_loader.c $src -o "$out/fuzz_case_loader" \
+# nor the fine meshes: building their models (up to 70 ms each for the
+# 24x36 pull-out) would take most of the fuzzing time, and their text is
+# that of the coarse mesh of the same case, which stays in the corpus
+rm -f "$out"/corpus/*_24x36.yaml "$out"/corpus/*_16x24*.yaml "$out"/corpus/*_50x15.yaml \
+  "$out"/corpus/*_20x6.yaml "$out"/corpus/*_24x16.yaml "$out"/corpus/*_12x8.yaml
+# Coverage instrumentation only where the input is interpreted (the loader,
+# mesh and model building); the element kernels that initialise reference
+# data get ASan + UBSan but no coverage hooks: with them, comparison hooks
+# in the kernels took 30% of the time (perf).
+cflags="-std=c11 -D_DEFAULT_SOURCE -g -O2 -fsanitize=address,undefined -fno-sanitize-recover=undefined -I. -Iengine -I/usr/include/suitesparse"
+loader="engine/case.c engine/case_yaml.c engine/mesh.c engine/model.c engine/options.c"
+objs=""
+for f in $(ls engine/*.c elements/*.c constraints/*.c | grep -v engine/main.c); do
+  o="$out/$(echo "$f" | tr / _).o"
+  case " $loader " in
+    *" $f "*) clang $cflags -fsanitize=fuzzer-no-link -c "$f" -o "$o" ;;
+    *) clang $cflags -c "$f" -o "$o" ;;
+  esac
+  objs="$objs $o"
+done
+clang $cflags -fsanitize=fuzzer tests/fuzz/fuzz_case_loader.c $objs -o "$out/fuzz_case_loader" \
   -lsundials_kinsol -lsundials_ida -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
   -lsundials_nvecserial -lklu -lyaml -lm
+# short malloc stack traces: unwinding every allocation was 16% of the time
+export ASAN_OPTIONS="${ASAN_OPTIONS:-malloc_context_size=4:detect_leaks=1}"
 # a crash, leak, timeout (20 s per input: a hang) or out-of-memory ends the
 # fuzzer with a non-zero status and the input in $out/crash-*; the run fails
 log="$out/fuzz.log"
