@@ -29,9 +29,9 @@
 # geometrically nonlinear elastodynamics with stiff axial modes (Simo &
 # Tarnow 1992, ZAMP 43:757-792; Crisfield & Shi 1994, IJNME 37:1897-1913;
 # Kuhl & Crisfield 1999, IJNME 45:569-599), which only energy-conserving or
-# energy-decaying schemes avoid. The suite runs rho_inf = 1 and prints its
-# figures, checking only that it stays finite and on the constraint; use
-# rho_inf <= 0.9 (or IDA) for long runs.
+# energy-decaying schemes avoid. The suite runs rho_inf = 1 over 200 s and
+# prints its figures, checking only that it stays finite and on the
+# constraint; use rho_inf <= 0.9 (or IDA) for long runs.
 case: long_run_conservative
 description: Undamped flexible pendulum for 2000 s (about 1000 swings)
 units: SI
