@@ -49,3 +49,7 @@ output:
 probes:
   mid: [L/2, 0, 0]
 stability: {}
+# ancf bench: error against run time over the number of load increments
+bench:
+  reference: ../../tests/reference/slack_cable_elastic_catenary.csv
+  steps: [10, 20, 40]

@@ -52,3 +52,7 @@ probes:
   root: [0, 0, w/2]
   tip: [0, 2*R, w/2]
 stability: {}
+# ancf bench: error against run time over the number of load increments
+bench:
+  reference: ../../tests/reference/semicircle_shell_closed_form.csv
+  steps: [20, 40]
