@@ -14,6 +14,14 @@ int ancf_dynamic_times_read(ancf_options *o, ancf_dynamic_times *t,
                                     1e-12, t->t_end, &t->output_interval,
                                     err));
   double n = t->t_end / t->output_interval;
+  /* a limit, with a clear error, instead of a probes.csv that fills the
+   * disk: 1e8 rows of a single probe are ~10 GB */
+  if (n > 1e8 + 0.5)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: solver.t_end / output_interval = %.3g output rows, "
+                     "more than the limit of 1e8: use a larger "
+                     "output_interval",
+                     o->where, n);
   if (fabs(n - floor(n + 0.5)) > 1e-9 * n)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "%s: solver.t_end = %g is not a whole number of "

@@ -64,6 +64,12 @@ static int ga_configure(ancf_options *o, void **config, ancf_error *err) {
                                     1e-12, c->times.output_interval, &c->h,
                                     err));
   double n = c->times.output_interval / c->h;
+  if (c->times.t_end / c->h > 1e10)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: solver.t_end / h = %.3g steps, more than the limit "
+                     "of 1e10 (days of computing even for a tiny model): use "
+                     "a larger h or a shorter t_end",
+                     o->where, c->times.t_end / c->h);
   if (fabs(n - floor(n + 0.5)) > 1e-9 * n)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "%s: solver.output_interval = %g is not a whole number of "
