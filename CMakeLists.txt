@@ -47,6 +47,17 @@ add_library(ancf
 )
 target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                        ${CMAKE_CURRENT_SOURCE_DIR})
+# UMFPACK (SuiteSparse, GPL-2+): the multifrontal option of
+# solver.linear_solver. Linking it makes the binaries GPL (the sources stay
+# BSD-3, third_party_notes.md); -DANCF_WITH_UMFPACK=OFF builds KLU only.
+option(ANCF_WITH_UMFPACK "link SuiteSparse UMFPACK (GPL-2+)" ON)
+if(ANCF_WITH_UMFPACK)
+  find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+  find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+  target_compile_definitions(ancf PUBLIC ANCF_WITH_UMFPACK)
+  target_include_directories(ancf PRIVATE ${UMFPACK_INCLUDE_DIR})
+  target_link_libraries(ancf PUBLIC ${UMFPACK_LIBRARY})
+endif()
 target_link_libraries(ancf PUBLIC
   SUNDIALS::kinsol_shared
   SUNDIALS::ida_shared

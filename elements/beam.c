@@ -377,6 +377,17 @@ static int beam_check_params(const ancf_element_params *p, ancf_error *err) {
 static int beam_reference_length(const double *e0, const double *x,
                                  const double *w, int n, double *length,
                                  ancf_error *err) {
+  /* positions relative to the first node: the arc length is translation
+   * invariant, and far from the origin (x ~ 0.8 with l ~ 2e-3 on a 512-element
+   * cable) the absolute positions would cancel in S_xi e0 to ~1e-13
+   * relative, above the tolerance of the fixed point */
+  double e0s[12];
+  for (int k = 0; k < 12; ++k) e0s[k] = e0[k];
+  for (int k = 0; k < 3; ++k) {
+    e0s[k] = 0.0;
+    e0s[6 + k] = e0[6 + k] - e0[k];
+  }
+  e0 = e0s;
   double chord[3];
   for (int k = 0; k < 3; ++k) chord[k] = e0[6 + k] - e0[k];
   double l = sqrt(ancf_dot3(chord, chord));

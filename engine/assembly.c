@@ -70,9 +70,14 @@ int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
   a->e = malloc((size_t)nd * sizeof(double));
   a->f = malloc((size_t)nd * sizeof(double));
   a->K = malloc((size_t)nd * (size_t)nd * sizeof(double));
+  a->jacobian_finite_difference = m->jacobian_finite_difference;
+  a->fd_length = malloc(((size_t)m->nelements + 1) * sizeof(double));
+  a->fd_plus = malloc((size_t)nd * sizeof(double));
+  a->fd_minus = malloc((size_t)nd * sizeof(double));
   if (!dofs || !rows || !cols || !pos || !a->element_map_start ||
       !a->element_map || !a->node_diag_start || !a->node_diag_map || !a->q ||
-      !a->e || !a->f || !a->K) {
+      !a->e || !a->f || !a->K || !a->fd_length || !a->fd_plus ||
+      !a->fd_minus) {
     free(dofs);
     free(rows);
     free(cols);
@@ -97,6 +102,20 @@ int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
       }
   }
   a->element_map_start[m->nelements] = k_all;
+  /* element size (largest distance of a node from the first one in the
+   * reference state): the scale of the finite-difference steps of positions */
+  for (int k = 0; k < m->nelements; k++) {
+    int first = m->element_nodes[m->element_node_start[k]];
+    const double *r0 = m->q_ref + m->node_offset[first];
+    double size = 0.0;
+    for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
+         n++) {
+      const double *r = m->q_ref + m->node_offset[m->element_nodes[n]];
+      double dx = r[0] - r0[0], dy = r[1] - r0[1], dz = r[2] - r0[2];
+      size = fmax(size, sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    a->fd_length[k] = size > 0.0 ? size : 1.0;
+  }
   k_all = 0;
   for (int k = 0; k < m->nnodes; k++) {
     int nc = m->node_ncoord[k], off = m->node_offset[k];
@@ -178,6 +197,9 @@ void ancf_assembly_free(ancf_assembly *a) {
   free(a->e);
   free(a->f);
   free(a->K);
+  free(a->fd_length);
+  free(a->fd_plus);
+  free(a->fd_minus);
   free(a);
 }
 
@@ -283,33 +305,82 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
 int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
                                   double *R, ancf_error *err) {
   const ancf_model *m = a->model;
+  double t_call = ancf_clock();
   ancf_model_expand(m, u, a->q);
   memset(R, 0, (size_t)a->n * sizeof *R);
+  double t_elements = ancf_clock();
   for (int k = 0; k < m->nelements; k++) {
     const ancf_element_type *T = m->element_type[k];
     ancf_model_gather(m, k, a->q, a->e);
-    a->element_force_calls++;
     if (T->elastic_force(ancf_model_element_data(m, k), a->e, a->f) != 0)
       return element_failure(m, k, t, err);
     scatter_vector(m, k, a->f, R);
   }
-  return add_external_loads(a, t, R, NULL, err);
+  a->element_force_calls += m->nelements;
+  ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
+  int rc = add_external_loads(a, t, R, NULL, err);
+  ancf_timer_add(&a->timings.residual_assembly, t_call, 1);
+  return rc;
+}
+
+/* Element Jacobian K[ndof*ndof] (and force f if not NULL) of element k at
+ * its coordinates a->e, by central differences of its force op (O(h^2)):
+ *   K[:, j] = (f(e + h_j E_j) - f(e - h_j E_j)) / (2 h_j),
+ *   h_j = eps^(1/3) * (element size for a position, max(1, |e_j|) for a
+ *   gradient component),
+ * the step that balances truncation (h^2 times the third derivative)
+ * against round-off (eps f / h): about 1e-10 relative in K.
+ * 2 ndof force calls (+1 for f). Allocation-free (scratch in a). */
+static int element_jacobian_fd(ancf_assembly *a, int k, double *f, double *K) {
+  const ancf_model *m = a->model;
+  const ancf_element_type *T = m->element_type[k];
+  const void *data = ancf_model_element_data(m, k);
+  int ndof = T->ndof, pos = 0;
+  const double h_rel = 6.0554544523933395e-06; /* cbrt(DBL_EPSILON) */
+  if (f && T->elastic_force(data, a->e, f) != 0)
+    return -1;
+  for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
+       n++) {
+    int node = m->element_nodes[n];
+    for (int c = 0; c < m->node_ncoord[node]; c++, pos++) {
+      double e_j = a->e[pos];
+      double h = h_rel * (c < 3 ? a->fd_length[k] : fmax(1.0, fabs(e_j)));
+      /* the steps actually taken (e_j + h is rounded) */
+      a->e[pos] = e_j + h;
+      double hp = a->e[pos] - e_j;
+      if (T->elastic_force(data, a->e, a->fd_plus) != 0)
+        return -1;
+      a->e[pos] = e_j - h;
+      double hm = e_j - a->e[pos];
+      if (T->elastic_force(data, a->e, a->fd_minus) != 0)
+        return -1;
+      a->e[pos] = e_j;
+      double *col = K + (size_t)pos * (size_t)ndof;
+      for (int i = 0; i < ndof; i++)
+        col[i] = (a->fd_plus[i] - a->fd_minus[i]) / (hp + hm);
+    }
+  }
+  return 0;
 }
 
 int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
                                   double *values, double *R, ancf_error *err) {
   const ancf_model *m = a->model;
+  double t_call = ancf_clock();
   ancf_model_expand(m, u, a->q);
   memset(values, 0, (size_t)a->nnz * sizeof *values);
   if (R)
     memset(R, 0, (size_t)a->n * sizeof *R);
+  double t_elements = ancf_clock();
   for (int k = 0; k < m->nelements; k++) {
     const ancf_element_type *T = m->element_type[k];
     int ndof = T->ndof;
     ancf_model_gather(m, k, a->q, a->e);
-    a->element_jacobian_calls++;
-    if (T->elastic_jacobian(ancf_model_element_data(m, k), a->e,
-                            R ? a->f : NULL, a->K) != 0)
+    int bad = a->jacobian_finite_difference
+                  ? element_jacobian_fd(a, k, R ? a->f : NULL, a->K)
+                  : T->elastic_jacobian(ancf_model_element_data(m, k), a->e,
+                                        R ? a->f : NULL, a->K);
+    if (bad != 0)
       return element_failure(m, k, t, err);
     const int64_t *map = a->element_map + a->element_map_start[k];
     for (int i = 0; i < ndof * ndof; i++)
@@ -318,7 +389,11 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
     if (R)
       scatter_vector(m, k, a->f, R);
   }
-  return add_external_loads(a, t, R, values, err);
+  a->element_jacobian_calls += m->nelements;
+  ancf_timer_add(&a->timings.element_jacobians, t_elements, m->nelements);
+  int rc = add_external_loads(a, t, R, values, err);
+  ancf_timer_add(&a->timings.jacobian_assembly, t_call, 1);
+  return rc;
 }
 
 void ancf_assembly_mass(ancf_assembly *a, double *values) {

@@ -19,6 +19,7 @@
 
 #include "model.h"
 #include "status.h"
+#include "timing.h"
 
 typedef struct ancf_assembly {
   const ancf_model *model;
@@ -37,6 +38,14 @@ typedef struct ancf_assembly {
   double *q, *e, *f, *K;
   int mass_assembled;         /* for summary.json: 1 once a mass was built    */
   long element_force_calls, element_jacobian_calls;
+  /* summary.json "timings": assembly, element loops and (filled by the
+   * LU wrapper, sparse.h) factorizations and solves */
+  ancf_timings timings;
+  /* solver.jacobian: finite_difference: element Jacobians by central
+   * differences of the element forces (model->jacobian_finite_difference) */
+  int jacobian_finite_difference;
+  double *fd_length;          /* [nelements] element size, for the steps     */
+  double *fd_plus, *fd_minus; /* [max ndof] scratch                          */
 } ancf_assembly;
 
 int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,

@@ -15,6 +15,7 @@
 #include "case_yaml.h"
 #include "mesh.h"
 #include "solver.h"
+#include "sparse.h"
 
 #define ANCF_MAX_ELEMENTS_PER_BODY 1000000
 #define ANCF_MAX_NODES 4000000
@@ -1574,6 +1575,10 @@ static int options_from_map(loader *L, cnode *map, const char *prefix,
     cnode *v = map->items[i];
     if (strcmp(map->keys[i], "type") == 0 || v->kind == CN_MAP)
       continue;
+    /* read by load_linear_algebra for every solver */
+    if (solver && (strcmp(map->keys[i], "jacobian") == 0 ||
+                   strcmp(map->keys[i], "linear_solver") == 0))
+      continue;
     if (solver) {
       int mine = 0;
       for (int k = 0; solver->option_keys[k]; k++)
@@ -1641,6 +1646,57 @@ static int solver_options(loader *L, cnode *s,
   return ANCF_OK;
 }
 
+/* solver.jacobian (analytic | finite_difference) and solver.linear_solver
+ * (klu | umfpack): how the Jacobians and the linear systems are computed,
+ * the same for every solver, so read here and kept in the model
+ * (assembly.c, sparse.h). */
+static int load_linear_algebra(loader *L, cnode *s) {
+  ancf_model *m = L->m;
+  m->jacobian_finite_difference = 0;
+  m->linear_solver = ANCF_LINEAR_KLU;
+  for (int i = 0; s && i < s->n; i++) {
+    cnode *v = s->items[i];
+    if (strcmp(s->keys[i], "jacobian") == 0) {
+      s->used[i] = 1;
+      ANCF_CALL(expect_kind(L, v, CN_SCALAR, "solver.jacobian"));
+      if (strcmp(v->scalar, "analytic") == 0)
+        m->jacobian_finite_difference = 0;
+      else if (strcmp(v->scalar, "finite_difference") == 0)
+        m->jacobian_finite_difference = 1;
+      else
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: solver.jacobian must be analytic or "
+                         "finite_difference, not '%s'",
+                         where(L, v), v->scalar);
+    } else if (strcmp(s->keys[i], "linear_solver") == 0) {
+      s->used[i] = 1;
+      ANCF_CALL(expect_kind(L, v, CN_SCALAR, "solver.linear_solver"));
+      if (strcmp(v->scalar, "klu") == 0)
+        m->linear_solver = ANCF_LINEAR_KLU;
+      else if (strcmp(v->scalar, "umfpack") == 0)
+        m->linear_solver = ANCF_LINEAR_UMFPACK;
+      else
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: solver.linear_solver must be klu or umfpack, "
+                         "not '%s'",
+                         where(L, v), v->scalar);
+      if (!ancf_lu_available(m->linear_solver))
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: solver.linear_solver: %s is not in this build "
+                         "(configure with -DANCF_WITH_UMFPACK=ON)",
+                         where(L, v), v->scalar);
+      if (m->linear_solver != ANCF_LINEAR_KLU &&
+          strcmp(m->solver->name, "generalized_alpha") != 0)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: solver.linear_solver: %s is implemented for "
+                         "generalized_alpha only (%s factors with SUNDIALS' "
+                         "KLU); use klu",
+                         where(L, v), v->scalar, m->solver->name);
+    }
+  }
+  return ANCF_OK;
+}
+
 static int load_solver(loader *L, cnode *s) {
   ancf_model *m = L->m;
   const char *type = "static";
@@ -1683,6 +1739,7 @@ static int load_solver(loader *L, cnode *s) {
   }
   if (!m->solver)
     return ancf_fail(L->err, ANCF_ERR_INTERNAL, "no static solver compiled in");
+  ANCF_CALL(load_linear_algebra(L, s));
   ANCF_CALL(solver_options(L, s, m->solver, &m->solver_options));
   return m->solver->configure(&m->solver_options, &m->solver_config, L->err);
 }

@@ -210,7 +210,8 @@ int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
     s->phit_pos[e] = pos[a->nnz + 2 * e + 1];
   }
   free(pos);
-  rc = ancf_klu_create(&s->A, &s->klu, err);
+  rc = ancf_lu_create(&s->A, d->model->linear_solver, &d->a->timings, &s->lu,
+                      err);
   if (rc != ANCF_OK) {
     ancf_saddle_free(s);
     return rc;
@@ -228,7 +229,7 @@ int ancf_saddle_factor(ancf_saddle *s, const ancf_dynamics *d,
     s->values[s->phi_pos[e]] += phi_scale * d->phi_val[e];
     s->values[s->phit_pos[e]] += phi_scale * d->phi_val[e];
   }
-  return ancf_klu_factor(s->klu, s->values, err);
+  return ancf_lu_factor(s->lu, s->values, err);
 }
 
 void ancf_saddle_free(ancf_saddle *s) {
@@ -239,7 +240,7 @@ void ancf_saddle_free(ancf_saddle *s) {
   free(s->phi_pos);
   free(s->phit_pos);
   free(s->values);
-  ancf_klu_free(s->klu);
+  ancf_lu_free(s->lu);
   free(s);
 }
 
@@ -275,7 +276,7 @@ int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *shared, double t0,
     memset(x, 0, (size_t)n * sizeof *x);
     for (int r = 0; r < nm; r++)
       x[n + r] = -phi[r];
-    rc = ancf_klu_solve(s->klu, x, err);
+    rc = ancf_lu_solve(s->lu, x, err);
     for (int i = 0; rc == ANCF_OK && i < n; i++)
       u[i] += x[i];
   }
@@ -286,7 +287,7 @@ int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *shared, double t0,
     memset(x, 0, (size_t)n * sizeof *x);
     for (int r = 0; r < nm; r++)
       x[n + r] = -(phi[r] + d->phi_t[r]);
-    rc = ancf_klu_solve(s->klu, x, err);
+    rc = ancf_lu_solve(s->lu, x, err);
     for (int i = 0; rc == ANCF_OK && i < n; i++)
       w[i] += x[i];
   }
@@ -304,7 +305,7 @@ int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *shared, double t0,
     ancf_dynamics_constraints(d, u, t0, NULL, d->phi_t, d->phi_tt);
     for (int r = 0; r < nm; r++)
       x[n + r] = -d->phi_tt[r];
-    rc = ancf_klu_solve(s->klu, x, err);
+    rc = ancf_lu_solve(s->lu, x, err);
   }
   if (rc == ANCF_OK) {
     memcpy(acc, x, (size_t)n * sizeof *acc);

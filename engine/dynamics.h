@@ -50,7 +50,7 @@ void ancf_dynamics_pattern_times(const ancf_dynamics *d, const double *values,
                                  const double *x, double *y);
 
 /* The saddle-point matrix [B Phi_u^T; Phi_u 0] (B on the stiffness pattern),
- * its pattern built once and its KLU analysis kept: the iteration matrix of
+ * its pattern built once and its LU analysis kept: the iteration matrix of
  * generalized-alpha and the system of the consistent initial values. */
 typedef struct ancf_saddle {
   ancf_csc A;
@@ -58,7 +58,7 @@ typedef struct ancf_saddle {
   int64_t *phi_pos;       /* [nphi] rows n + r                                */
   int64_t *phit_pos;      /* [nphi] columns n + r                             */
   double *values;
-  ancf_klu *klu;
+  ancf_lu *lu;
 } ancf_saddle;
 int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
                        ancf_error *err);

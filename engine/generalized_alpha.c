@@ -238,7 +238,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         r[i] *= -bh2;
       for (int j = 0; j < nm; j++)
         r[n + j] = -phi[j];
-      if ((step_rc = ancf_klu_solve(S->klu, r, &step_err)) != ANCF_OK)
+      if ((step_rc = ancf_lu_solve(S->lu, r, &step_err)) != ANCF_OK)
         break;
       double du = 0.0;
       for (int i = 0; i < n; i++) {
@@ -318,6 +318,8 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     }
   }
 done:
+  st->timings = d->a->timings;
+  st->timings.linear_timed = 1;
   ga_free_state(&cur);
   ga_free_state(&nxt);
   free(K);

@@ -422,6 +422,7 @@ static int ida_run_model(const ancf_model *m, const void *config,
     st->factorizations = v;
     st->jacobian_evaluations = R.jacobians;
     st->failed_steps = st->error_test_failures + st->convergence_failures;
+    st->timings = R.d->a->timings;
   }
 done:
   if (mem)

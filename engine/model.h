@@ -133,6 +133,11 @@ typedef struct ancf_model {
   const struct ancf_solver_type *solver;
   void *solver_config;
   ancf_options solver_options;
+  /* solver.jacobian: 0 analytic element Jacobians, 1 central differences of
+   * the element forces (assembly.c); solver.linear_solver: an
+   * ancf_linear_solver (sparse.h) */
+  int jacobian_finite_difference;
+  int linear_solver;
 
   ancf_output_config output;
   ancf_bench_config bench;

@@ -5,9 +5,12 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+
+#include "sparse.h"
 
 double ancf_wall_seconds(void) {
   struct timespec ts;
@@ -289,6 +292,74 @@ static void json_number(FILE *f, double v) {
     fputs("null", f);
 }
 
+/* ---- summary.json "timings" (docs/performance.md) ---------------------- */
+static void json_timer(FILE *f, const char *name, const ancf_timer *t,
+                       int valid, const char *tail) {
+  fprintf(f, "    \"%s\": {\"seconds\": ", name);
+  json_number(f, valid ? t->seconds : NAN);
+  fprintf(f, ", \"calls\": ");
+  if (valid)
+    fprintf(f, "%ld", t->calls);
+  else
+    fputs("null", f);
+  fprintf(f, "}%s\n", tail);
+}
+
+/* Element loops per element call (us), per-step rates, the process's peak
+ * resident memory (getrusage ru_maxrss, kB on Linux), and the time not in
+ * assembly or our LU wrapper (SUNDIALS' own KLU for static and ida, vector
+ * updates, output). */
+static void json_timings(FILE *f, const ancf_model *m,
+                         const ancf_run_stats *st) {
+  const ancf_timings *T = &st->timings;
+  int lin = T->linear_timed;
+  struct rusage ru;
+  double peak_mb = getrusage(RUSAGE_SELF, &ru) == 0
+                       ? (double)ru.ru_maxrss / 1024.0
+                       : NAN;
+  double us_force = T->element_forces.calls
+                        ? 1e6 * T->element_forces.seconds /
+                              (double)T->element_forces.calls
+                        : NAN;
+  double us_jac = T->element_jacobians.calls
+                      ? 1e6 * T->element_jacobians.seconds /
+                            (double)T->element_jacobians.calls
+                      : NAN;
+  double accounted = T->residual_assembly.seconds +
+                     T->jacobian_assembly.seconds +
+                     (lin ? T->symbolic.seconds + T->numeric.seconds +
+                                T->solves.seconds
+                          : 0.0);
+  double steps = st->steps > 0 ? (double)st->steps : NAN;
+  fprintf(f, ",\n  \"timings\": {\n    \"clock\": \"CLOCK_MONOTONIC\",\n"
+             "    \"jacobian\": \"%s\",\n    \"linear_solver\": \"%s\",\n",
+          m->jacobian_finite_difference ? "finite_difference" : "analytic",
+          !lin ? "sundials_klu"
+               : m->linear_solver == ANCF_LINEAR_UMFPACK ? "umfpack" : "klu");
+  json_timer(f, "element_forces", &T->element_forces, 1, ",");
+  json_timer(f, "element_jacobians", &T->element_jacobians, 1, ",");
+  json_timer(f, "residual_assembly", &T->residual_assembly, 1, ",");
+  json_timer(f, "jacobian_assembly", &T->jacobian_assembly, 1, ",");
+  json_timer(f, "factorization_symbolic", &T->symbolic, lin, ",");
+  json_timer(f, "factorization_numeric", &T->numeric, lin, ",");
+  json_timer(f, "solves", &T->solves, lin, ",");
+  fprintf(f, "    \"other_seconds\": ");
+  json_number(f, st->wall_seconds - accounted);
+  fprintf(f, ",\n    \"us_per_element_force\": ");
+  json_number(f, us_force);
+  fprintf(f, ",\n    \"us_per_element_jacobian\": ");
+  json_number(f, us_jac);
+  fprintf(f, ",\n    \"ms_per_step\": ");
+  json_number(f, 1e3 * st->wall_seconds / steps);
+  fprintf(f, ",\n    \"newton_iterations_per_step\": ");
+  json_number(f, (double)st->newton_iterations / steps);
+  fprintf(f, ",\n    \"jacobians_per_step\": ");
+  json_number(f, (double)st->jacobian_evaluations / steps);
+  fprintf(f, ",\n    \"peak_resident_mb\": ");
+  json_number(f, peak_mb);
+  fprintf(f, "\n  }");
+}
+
 int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
                       const char *message, ancf_error *err) {
   const ancf_model *m = out->model;
@@ -390,6 +461,7 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
     json_number(f, hi[5]);
     fprintf(f, "}");
   }
+  json_timings(f, m, st);
   fprintf(f, ",\n  \"t\": ");
   json_number(f, out->last_t);
   fprintf(f, "\n}\n");

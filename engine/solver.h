@@ -11,6 +11,7 @@
 #include "model.h"
 #include "options.h"
 #include "status.h"
+#include "timing.h"
 
 struct ancf_output;
 
@@ -29,6 +30,9 @@ typedef struct ancf_run_stats {
   long factorizations;        /* LU factorizations of the iteration matrix    */
   int mass_matrix;            /* 1 if a mass matrix was assembled             */
   long multipliers;           /* Lagrange multipliers (constraint rows)        */
+  /* timers and counters of assembly and linear algebra (summary.json
+   * "timings", docs/performance.md) */
+  ancf_timings timings;
 } ancf_run_stats;
 
 typedef struct ancf_solver_type {

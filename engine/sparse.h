@@ -1,5 +1,6 @@
 /* sparse.h - building a fixed CSC pattern from (row, column) pairs, and a
- * KLU factorization that keeps its symbolic analysis for the whole run.
+ * sparse LU (KLU or UMFPACK) that keeps its symbolic analysis for the whole
+ * run.
  *
  * Solvers assemble their iteration matrices (saddle-point systems, IDA's
  * dG/dy + cj dG/dy') from blocks; each block entry gets its position in the
@@ -12,6 +13,7 @@
 #include <stdint.h>
 
 #include "status.h"
+#include "timing.h"
 
 typedef struct ancf_csc {
   int64_t n, nnz;
@@ -26,15 +28,28 @@ int ancf_csc_build(int64_t n, int64_t npairs, const int64_t *rows,
                    ancf_error *err);
 void ancf_csc_free(ancf_csc *A);
 
-/* KLU on a fixed pattern: analyze once, factor, then refactor. */
-typedef struct ancf_klu ancf_klu;
-int ancf_klu_create(const ancf_csc *A, ancf_klu **out, ancf_error *err);
-/* Factors A with values (first call: full factor; later: refactor with the
- * same pivot order, falling back to a full factor if that is unstable). */
-int ancf_klu_factor(ancf_klu *k, const double *values, ancf_error *err);
+/* Sparse LU on a fixed pattern: ordering and symbolic analysis once, then
+ * numeric factorizations with new values. Two back ends (case file
+ * `solver.linear_solver`, docs/case-format.md):
+ *   ANCF_LINEAR_KLU      KLU (left-looking, no BLAS; refactor reuses the
+ *                        pivot order)
+ *   ANCF_LINEAR_UMFPACK  UMFPACK (multifrontal, dense BLAS kernels on the
+ *                        frontal matrices); only in builds with
+ *                        ANCF_WITH_UMFPACK (GPL-2+, third_party_notes.md)
+ * Timers (symbolic, numeric, solves) go into *timings if not NULL. */
+enum ancf_linear_solver { ANCF_LINEAR_KLU = 0, ANCF_LINEAR_UMFPACK = 1 };
+/* 1 if the back end is compiled in. */
+int ancf_lu_available(int kind);
+typedef struct ancf_lu ancf_lu;
+int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
+                   ancf_lu **out, ancf_error *err);
+/* Factors A with values (KLU: first call a full factor, later a refactor
+ * with the same pivot order, falling back to a full factor if that is
+ * unstable; UMFPACK: a numeric factorization on the kept symbolic one). */
+int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err);
 /* Solves A x = b in place (b[n]). */
-int ancf_klu_solve(ancf_klu *k, double *b, ancf_error *err);
-void ancf_klu_free(ancf_klu *k);
-long ancf_klu_factorizations(const ancf_klu *k);
+int ancf_lu_solve(ancf_lu *k, double *b, ancf_error *err);
+void ancf_lu_free(ancf_lu *k);
+long ancf_lu_factorizations(const ancf_lu *k);
 
 #endif

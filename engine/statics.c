@@ -344,6 +344,8 @@ static int static_run_model(const ancf_model *m, const void *config,
     }
   }
 done:
+  if (a)
+    st->timings = a->timings;
   st->newton_iterations = newton_total;
   st->residual_evaluations = S.residuals;
   st->jacobian_evaluations = S.jacobians;
