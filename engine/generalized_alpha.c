@@ -194,7 +194,11 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     ancf_error step_err;
     step_err.message[0] = '\0';
     int step_rc = ANCF_OK;
-    if (he != h_factored)
+    /* a step that lands on an output time differs from h by round-off
+     * only (next_out - t): keep the factorization then (it was refactored
+     * twice per output time: 10 of the 11 factorizations of the 16x16
+     * plate of cases/peers) */
+    if (fabs(he - h_factored) > 1e-9 * he)
       jac_valid = 0;
     for (it = 1; it <= c->max_iterations; it++) {
       /* residual r = M acc + C w + F - Q + Phi_u^T lambda; phi = Phi */

@@ -125,6 +125,12 @@ int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
     /* no iterative refinement: KLU does none either, and Newton corrects
      * the increments (measured: the same iterations per step) */
     k->control[UMFPACK_IRSTEP] = 0;
+    /* the iteration matrices are structurally symmetric (element blocks,
+     * joint rows and their transposes) with a strong diagonal: the
+     * symmetric strategy (AMD on A + A', diagonal pivots preferred) gave
+     * 1.8e6 instead of 3.8e6 entries in L + U and 3.9x fewer flops than
+     * the automatic choice on the 32x32 plate (docs/performance.md) */
+    k->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
     size_t n = (size_t)A->n + 1;
     k->umf_wi = malloc(n * sizeof *k->umf_wi);
     k->umf_w = malloc(5 * n * sizeof *k->umf_w);

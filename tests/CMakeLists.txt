@@ -146,3 +146,20 @@ add_test(NAME sigint_ends_run_cleanly
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_sigint.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/sigint)
 set_tests_properties(sigint_ends_run_cleanly PROPERTIES LABELS unit)
+
+# solver.jacobian: finite_difference (engine/assembly.c): its assembled
+# Jacobian against a global difference quotient of the residual (beam and
+# shell), and the same generalized-alpha answer as the analytic Jacobian
+# within the Newton-tolerance bound derived in tests/check_jacobian_options.py
+add_test(NAME assembly_jacobian_fd_option_semicircle
+         COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_beam.yaml
+                 solver.jacobian=finite_difference)
+add_test(NAME assembly_jacobian_fd_option_plate
+         COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/parallelogram_plate_10x3.yaml
+                 solver.jacobian=finite_difference)
+add_test(NAME jacobian_options_same_answer
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_jacobian_options.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/jacobian_options)
+set_tests_properties(assembly_jacobian_fd_option_semicircle
+                     assembly_jacobian_fd_option_plate
+                     jacobian_options_same_answer PROPERTIES LABELS unit)
