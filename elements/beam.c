@@ -248,6 +248,7 @@ static int beam_check_finite(const double *v, int n) {
   return ANCF_OK;
 }
 
+ANCF_KERNEL_CLONES
 static int beam_elastic_force(const void *data, const double *e, double *f) {
   const beam_data *d = data;
   memset(f, 0, BEAM_NDOF * sizeof *f);
@@ -268,6 +269,7 @@ static int beam_elastic_force(const void *data, const double *e, double *f) {
  *   + beta X X^T + h Y Y^T - (g/R) W W^T                      (rank-one part)
  * with X_c = Theta_c a, Y_c = mu_c q, W_c = mu_c a + Theta_c q,
  * beta = EA w |r0_xi| / R0^2, h = 4 bending_weight phi'' (Eqs. (49), (55)). */
+ANCF_KERNEL_CLONES
 static int beam_elastic_jacobian(const void *data, const double *e, double *f,
                                  double *K) {
   const beam_data *d = data;

@@ -23,4 +23,19 @@ static inline void ancf_axpy3(double s, const double x[3], double y[3]) {
   y[2] += s * x[2];
 }
 
+/* Element kernels marked ANCF_KERNEL_CLONES are compiled twice, for
+ * x86-64 with AVX2 and for the baseline, and glibc's ifunc
+ * picks one at load time by CPU (GCC function multiversioning). The build
+ * is ISO C (-std=c11: no FMA contraction, no reassociation), so both clones
+ * give bit-identical results; the AVX2 one uses 4-wide vectors (callgrind,
+ * 16x16 plate: shell Jacobian 243k -> 152k instructions per call,
+ * docs/performance.md). -DANCF_NO_KERNEL_CLONES builds the baseline only. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    defined(__linux__) && !defined(ANCF_NO_KERNEL_CLONES)
+#define ANCF_KERNEL_CLONES \
+  __attribute__((target_clones("avx2", "default")))
+#else
+#define ANCF_KERNEL_CLONES
+#endif
+
 #endif

@@ -344,6 +344,7 @@ static inline double shell_point_force(const shell_point *pt,
   return kappa;
 }
 
+ANCF_KERNEL_CLONES
 static int shell_elastic_force(const void *data, const double *e, double *f) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
@@ -370,6 +371,7 @@ static inline void shell_column(double *col, const double *A, const double x[3],
 /* K (upper block triangle; the final mirror overwrites what falls below the
  * diagonal) += sum_r U_r W_r^T over R rank-one pairs; U, W are R rows of 36.
  * Register tiles of 4 x 4 entries of K (SSE2 pairs at -O2). */
+ANCF_KERNEL_CLONES
 static void shell_low_rank_product(int R, const double (*U)[SHELL_NDOF],
                                    const double (*W)[SHELL_NDOF], double *K) {
   for (int j0 = 0; j0 < SHELL_NDOF; j0 += 4)
@@ -431,6 +433,7 @@ static void shell_point_rank_vectors(const shell_shape *sh,
   shell_column(U[8], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
 }
 
+ANCF_KERNEL_CLONES
 static int shell_elastic_jacobian(const void *data, const double *e, double *f,
                                   double *K) {
   const shell_data *d = data;
