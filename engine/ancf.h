@@ -50,5 +50,10 @@ int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
  * writes out_dir/bench.csv, bench.md, bench.svg, bench.png. */
 int ancf_bench(const char *case_path, const char *const *sets, int nsets,
                const char *out_dir, ancf_error *err);
+/* `ancf bench --kernels CASE`: us per element call of the force, analytic
+ * Jacobian and finite-difference Jacobian loops, measured in one process;
+ * one JSON line on stdout (docs/performance.md). */
+int ancf_bench_kernels(const char *case_path, const char *const *sets,
+                       int nsets, ancf_error *err);
 
 #endif

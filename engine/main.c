@@ -4,6 +4,7 @@
  *   ancf check CASE [--set KEY=VALUE]...
  *   ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] [--set ...]
  *   ancf bench CASE [-o DIR] [--set ...]
+ *   ancf bench --kernels CASE [--set ...]
  *
  * Exit codes: 0 ok; 1 the solve stopped (outputs hold every converged step);
  * 2 bad input (nothing computed); 3 compare: a point out of tolerance;
@@ -35,7 +36,9 @@ static void usage(FILE *f) {
           "  ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] "
           "[--set KEY=VALUE]...\n"
           "  ancf bench CASE [-o DIR] [--set KEY=VALUE]...   error against "
-          "run time\n\n"
+          "run time\n"
+          "  ancf bench --kernels CASE [--set KEY=VALUE]...  us per element "
+          "call: force, Jacobian, finite-difference Jacobian\n\n"
           "  --set solver.steps=50   overrides any scalar of the case file\n"
           "  -o DIR                  output directory (default: the case's "
           "output.directory, else out/CASE)\n"
@@ -82,7 +85,7 @@ int main(int argc, char **argv) {
   }
   const char *case_path = NULL, *ref_path = NULL, *dir = NULL, *results = NULL;
   const char **sets = calloc((size_t)argc, sizeof *sets);
-  int nsets = 0, quiet = 0;
+  int nsets = 0, quiet = 0, kernels = 0;
   if (!sets)
     return 5;
   for (int i = 2; i < argc; i++) {
@@ -97,6 +100,8 @@ int main(int argc, char **argv) {
       results = argv[++i];
     else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
       quiet = 1;
+    else if (strcmp(a, "--kernels") == 0 && is_bench)
+      kernels = 1;
     else if (a[0] == '-') {
       fprintf(stderr, "ancf %s: unknown option '%s'\n", cmd, a);
       free(sets);
@@ -118,6 +123,13 @@ int main(int argc, char **argv) {
   }
   ancf_error err;
   err.message[0] = '\0';
+  if (is_bench && kernels) {
+    int krc = ancf_bench_kernels(case_path, sets, nsets, &err);
+    free(sets);
+    if (krc != ANCF_OK)
+      fprintf(stderr, "%s\n", err.message);
+    return exit_code(krc);
+  }
   if (is_bench) {
     char bdir[1100];
     if (dir)

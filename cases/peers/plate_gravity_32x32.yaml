@@ -10,9 +10,9 @@
 # 32x32 against our 9504) and thickness integration with EAS/ANS; the two
 # therefore converge to the same plate but not element by element.
 # HHT alpha = -0.2 is generalized-alpha with rho_inf = 2/3.
-# t_end = 0.05 s (50 steps) is a timing run (docs/performance.md); the
+# t_end = 0.1 s (100 steps) is a timing run (docs/performance.md); the
 # accuracy is compared with the converged reference of docs/performance.md
-# (corner deflection at t = 0.05 s from step and mesh refinement).
+# (corner deflection at t = 0.1 s from step and mesh refinement).
 case: plate_gravity_32x32
 description: Chrono's clamped ANCF plate under gravity, 32x32 thin shells (issue 7)
 units: SI
@@ -33,7 +33,7 @@ loads:
   - {type: gravity, value: [0, 0, -9.81], ramp: constant}
 solver:
   type: generalized_alpha
-  t_end: 0.05
+  t_end: 0.1
   output_interval: 0.01
   generalized_alpha: {h: 1e-3, rho_inf: 2/3}
 output:
