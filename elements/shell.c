@@ -117,6 +117,7 @@
 #include "element.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "dense.h"
@@ -680,8 +681,15 @@ static int shell_init_reference(void *data, const double *e0,
       return ancf_fail(err, ANCF_ERR_INPUT,
                        "shell: reference nodal coordinate %d is not finite", i);
   shell_data *d = data;
-  memset(d, 0, sizeof *d);
-  d->npoints = p->gauss_points ? p->gauss_points : SHELL_DEFAULT_GAUSS_POINTS;
+  /* zero only what is used: the header and npoints^2 points. The unused
+   * points (room for 6x6, ~22 kB of the 30 kB at the default 3x3) are then
+   * never touched, so their pages stay out of resident memory (the loader
+   * callocs the element data): 1024 shells, 20 MB less */
+  const int npoints =
+      p->gauss_points ? p->gauss_points : SHELL_DEFAULT_GAUSS_POINTS;
+  memset(d, 0, offsetof(shell_data, point) +
+                   (size_t)(npoints * npoints) * sizeof(shell_point));
+  d->npoints = npoints;
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
   const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
