@@ -1653,7 +1653,7 @@ static int solver_options(loader *L, cnode *s,
 static int load_linear_algebra(loader *L, cnode *s) {
   ancf_model *m = L->m;
   m->jacobian_finite_difference = 0;
-  m->linear_solver = ANCF_LINEAR_KLU;
+  m->linear_solver = ANCF_LINEAR_AUTO;
   for (int i = 0; s && i < s->n; i++) {
     cnode *v = s->items[i];
     if (strcmp(s->keys[i], "jacobian") == 0) {
@@ -1671,13 +1671,15 @@ static int load_linear_algebra(loader *L, cnode *s) {
     } else if (strcmp(s->keys[i], "linear_solver") == 0) {
       s->used[i] = 1;
       ANCF_CALL(expect_kind(L, v, CN_SCALAR, "solver.linear_solver"));
-      if (strcmp(v->scalar, "klu") == 0)
+      if (strcmp(v->scalar, "auto") == 0)
+        m->linear_solver = ANCF_LINEAR_AUTO;
+      else if (strcmp(v->scalar, "klu") == 0)
         m->linear_solver = ANCF_LINEAR_KLU;
       else if (strcmp(v->scalar, "umfpack") == 0)
         m->linear_solver = ANCF_LINEAR_UMFPACK;
       else
         return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: solver.linear_solver must be klu or umfpack, "
+                         "%s: solver.linear_solver must be auto, klu or umfpack, "
                          "not '%s'",
                          where(L, v), v->scalar);
       if (!ancf_lu_available(m->linear_solver))
@@ -1685,12 +1687,12 @@ static int load_linear_algebra(loader *L, cnode *s) {
                          "%s: solver.linear_solver: %s is not in this build "
                          "(configure with -DANCF_WITH_UMFPACK=ON)",
                          where(L, v), v->scalar);
-      if (m->linear_solver != ANCF_LINEAR_KLU &&
+      if (m->linear_solver == ANCF_LINEAR_UMFPACK &&
           strcmp(m->solver->name, "generalized_alpha") != 0)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: solver.linear_solver: %s is implemented for "
                          "generalized_alpha only (%s factors with SUNDIALS' "
-                         "KLU); use klu",
+                         "KLU); use klu or auto",
                          where(L, v), v->scalar, m->solver->name);
     }
   }

@@ -9,55 +9,74 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int cmp_key(const void *a, const void *b) {
-  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-  return (x > y) - (x < y);
-}
-
+/* Pattern by a counting sort on the columns (O(npairs)), then per column
+ * the distinct rows in ascending order by insertion sort (a column holds
+ * at most a few hundred rows: the nodes of the elements around it times
+ * their coordinates). Replaced a qsort of all pairs with a comparison
+ * callback, which took 12% of the instructions of a whole 0.05 s run of
+ * the 512-element cable and ~0.2 s of set-up on the 32x32 plate. */
 int ancf_csc_build(int64_t n, int64_t npairs, const int64_t *rows,
                    const int64_t *cols, ancf_csc *A, int64_t *pos,
                    ancf_error *err) {
   memset(A, 0, sizeof *A);
   A->n = n;
-  int64_t *keys = malloc((size_t)(npairs ? npairs : 1) * sizeof *keys);
-  A->colptr = calloc((size_t)n + 1, sizeof(int64_t));
-  if (!keys || !A->colptr) {
-    free(keys);
+  size_t np1 = (size_t)(npairs ? npairs : 1), n1 = (size_t)n + 1;
+  int64_t *start = calloc(n1 + 1, sizeof *start); /* pairs of column c   */
+  int64_t *order = malloc(np1 * sizeof *order);   /* pair ids by column   */
+  int64_t *mark = malloc(n1 * sizeof *mark);      /* last column of a row */
+  int64_t *slot = malloc(n1 * sizeof *slot);      /* row -> value index   */
+  int64_t *uniq = malloc(np1 * sizeof *uniq);     /* distinct rows        */
+  A->colptr = calloc(n1, sizeof(int64_t));
+  if (!start || !order || !mark || !slot || !uniq || !A->colptr) {
+    free(start);
+    free(order);
+    free(mark);
+    free(slot);
+    free(uniq);
     ancf_csc_free(A);
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory (sparse pattern)");
   }
   for (int64_t k = 0; k < npairs; k++)
-    keys[k] = cols[k] * n + rows[k];
-  qsort(keys, (size_t)npairs, sizeof *keys, cmp_key);
-  int64_t nu = 0;
-  for (int64_t k = 0; k < npairs; k++)
-    if (nu == 0 || keys[k] != keys[nu - 1])
-      keys[nu++] = keys[k];
-  A->nnz = nu;
-  A->rowind = malloc((size_t)(nu ? nu : 1) * sizeof(int64_t));
-  if (!A->rowind) {
-    free(keys);
-    ancf_csc_free(A);
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory (sparse pattern)");
-  }
-  for (int64_t k = 0; k < nu; k++) {
-    A->rowind[k] = keys[k] % n;
-    A->colptr[keys[k] / n + 1]++;
-  }
+    start[cols[k] + 2]++;
   for (int64_t c = 0; c < n; c++)
-    A->colptr[c + 1] += A->colptr[c];
-  for (int64_t k = 0; k < npairs; k++) {
-    int64_t key = cols[k] * n + rows[k], lo = 0, hi = nu - 1;
-    while (lo < hi) {
-      int64_t mid = (lo + hi) / 2;
-      if (keys[mid] < key)
-        lo = mid + 1;
-      else
-        hi = mid;
+    start[c + 2] += start[c + 1];
+  for (int64_t k = 0; k < npairs; k++)
+    order[start[cols[k] + 1]++] = k; /* start[c + 1] ends as column c's end */
+  for (int64_t r = 0; r < n; r++)
+    mark[r] = -1;
+  int64_t nu = 0;
+  for (int64_t c = 0; c < n; c++) {
+    int64_t first = nu;
+    for (int64_t q = start[c]; q < start[c + 1]; q++) {
+      int64_t r = rows[order[q]];
+      if (mark[r] != c) {
+        mark[r] = c;
+        /* insertion into the sorted distinct rows of this column */
+        int64_t i = nu++;
+        while (i > first && uniq[i - 1] > r) {
+          uniq[i] = uniq[i - 1];
+          i--;
+        }
+        uniq[i] = r;
+      }
     }
-    pos[k] = lo;
+    for (int64_t i = first; i < nu; i++)
+      slot[uniq[i]] = i;
+    for (int64_t q = start[c]; q < start[c + 1]; q++)
+      pos[order[q]] = slot[rows[order[q]]];
+    A->colptr[c + 1] = nu;
   }
-  free(keys);
+  free(start);
+  free(order);
+  free(mark);
+  free(slot);
+  A->nnz = nu;
+  A->rowind = realloc(uniq, (size_t)(nu ? nu : 1) * sizeof(int64_t));
+  if (!A->rowind) {
+    free(uniq);
+    ancf_csc_free(A);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory (sparse pattern)");
+  }
   return ANCF_OK;
 }
 
@@ -88,15 +107,27 @@ struct ancf_lu {
 
 int ancf_lu_available(int kind) {
 #ifdef ANCF_WITH_UMFPACK
-  return kind == ANCF_LINEAR_KLU || kind == ANCF_LINEAR_UMFPACK;
+  return kind == ANCF_LINEAR_KLU || kind == ANCF_LINEAR_UMFPACK ||
+         kind == ANCF_LINEAR_AUTO;
 #else
-  return kind == ANCF_LINEAR_KLU;
+  return kind == ANCF_LINEAR_KLU || kind == ANCF_LINEAR_AUTO;
 #endif
+}
+
+int ancf_lu_resolve(const ancf_csc *A, int kind) {
+  if (kind != ANCF_LINEAR_AUTO)
+    return kind;
+  int dense = A->n > 0 && A->nnz >= (int64_t)ANCF_LU_AUTO_DENSITY * A->n;
+  return dense && ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
+                                                          : ANCF_LINEAR_KLU;
 }
 
 int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
                    ancf_lu **out, ancf_error *err) {
   *out = NULL;
+  kind = ancf_lu_resolve(A, kind);
+  if (timings)
+    timings->linear_solver = kind;
   if (!ancf_lu_available(kind))
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "linear solver %d is not compiled in (build with "

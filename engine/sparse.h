@@ -37,7 +37,20 @@ void ancf_csc_free(ancf_csc *A);
  *                        frontal matrices); only in builds with
  *                        ANCF_WITH_UMFPACK (GPL-2+, third_party_notes.md)
  * Timers (symbolic, numeric, solves) go into *timings if not NULL. */
-enum ancf_linear_solver { ANCF_LINEAR_KLU = 0, ANCF_LINEAR_UMFPACK = 1 };
+enum ancf_linear_solver {
+  ANCF_LINEAR_KLU = 0,
+  ANCF_LINEAR_UMFPACK = 1,
+  /* UMFPACK for matrices with >= ANCF_LU_AUTO_DENSITY entries per column
+   * (2-D shell meshes), KLU otherwise and in KLU-only builds */
+  ANCF_LINEAR_AUTO = 2
+};
+/* Measured (docs/performance.md, tools/performance-notes.md): on shell
+ * meshes (~75 entries per column, 9 coordinates per node) UMFPACK's solves
+ * are 1.6-1.7x faster than KLU's, on beam chains (~18) KLU's factorization
+ * is 6x and its solves 1.3x faster. */
+#define ANCF_LU_AUTO_DENSITY 40
+/* The back end ANCF_LINEAR_AUTO picks for A (others: kind itself). */
+int ancf_lu_resolve(const ancf_csc *A, int kind);
 /* 1 if the back end is compiled in. */
 int ancf_lu_available(int kind);
 typedef struct ancf_lu ancf_lu;

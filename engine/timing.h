@@ -28,6 +28,7 @@ typedef struct ancf_timings {
   ancf_timer numeric;            /* numeric factorizations (and refactors)  */
   ancf_timer solves;             /* triangular solves                       */
   int linear_timed;              /* 0: the linear solver is SUNDIALS' own   */
+  int linear_solver;             /* the ancf_linear_solver in use (sparse.h) */
 } ancf_timings;
 
 static inline double ancf_clock(void) {
