@@ -135,7 +135,7 @@ for term, ext in (("svg size 720,480", "svg"), ("pngcairo size 720,480", "png"))
 set output '%s'
 set logscale xy
 set grid
-set key left top
+set key right bottom
 set xlabel 'elements'
 set ylabel 'ms per step (generalized-alpha, wall clock)'
 set title 'ancf per-step time (cases/peers)'
