@@ -117,6 +117,7 @@
 #include "element.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "dense.h"
@@ -344,6 +345,7 @@ static inline double shell_point_force(const shell_point *pt,
   return kappa;
 }
 
+ANCF_KERNEL_CLONES
 static int shell_elastic_force(const void *data, const double *e, double *f) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
@@ -370,6 +372,7 @@ static inline void shell_column(double *col, const double *A, const double x[3],
 /* K (upper block triangle; the final mirror overwrites what falls below the
  * diagonal) += sum_r U_r W_r^T over R rank-one pairs; U, W are R rows of 36.
  * Register tiles of 4 x 4 entries of K (SSE2 pairs at -O2). */
+ANCF_KERNEL_CLONES
 static void shell_low_rank_product(int R, const double (*U)[SHELL_NDOF],
                                    const double (*W)[SHELL_NDOF], double *K) {
   for (int j0 = 0; j0 < SHELL_NDOF; j0 += 4)
@@ -431,6 +434,7 @@ static void shell_point_rank_vectors(const shell_shape *sh,
   shell_column(U[8], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
 }
 
+ANCF_KERNEL_CLONES
 static int shell_elastic_jacobian(const void *data, const double *e, double *f,
                                   double *K) {
   const shell_data *d = data;
@@ -677,8 +681,15 @@ static int shell_init_reference(void *data, const double *e0,
       return ancf_fail(err, ANCF_ERR_INPUT,
                        "shell: reference nodal coordinate %d is not finite", i);
   shell_data *d = data;
-  memset(d, 0, sizeof *d);
-  d->npoints = p->gauss_points ? p->gauss_points : SHELL_DEFAULT_GAUSS_POINTS;
+  /* zero only what is used: the header and npoints^2 points. The unused
+   * points (room for 6x6, ~22 kB of the 30 kB at the default 3x3) are then
+   * never touched, so their pages stay out of resident memory (the loader
+   * callocs the element data): 1024 shells, 20 MB less */
+  const int npoints =
+      p->gauss_points ? p->gauss_points : SHELL_DEFAULT_GAUSS_POINTS;
+  memset(d, 0, offsetof(shell_data, point) +
+                   (size_t)(npoints * npoints) * sizeof(shell_point));
+  d->npoints = npoints;
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
   const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;

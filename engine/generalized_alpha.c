@@ -195,11 +195,11 @@ static int ga_restore(const ancf_checkpoint *c, ga_resume *r, ga_state *s,
   /* a fresh KLU factors values_full in full (the same pivots as in the
    * interrupted run), then refactors values_cur with them */
   memcpy(S->values, values_full, nz * sizeof(double));
-  ANCF_CALL(ancf_klu_factor(S->klu, S->values, err));
+  ANCF_CALL(ancf_lu_factor(S->lu, S->values, err));
   if (!r->last_full) {
     memcpy(S->values, values_cur, nz * sizeof(double));
-    ANCF_CALL(ancf_klu_factor(S->klu, S->values, err));
-    if (ancf_klu_last_was_full(S->klu))
+    ANCF_CALL(ancf_lu_factor(S->lu, S->values, err));
+    if (ancf_lu_last_was_full(S->lu))
       return ancf_fail(err, ANCF_ERR_INTERNAL,
                        "--restart: KLU did not reuse the restored pivots");
   }
@@ -212,7 +212,7 @@ static void ga_track_factor(const ancf_saddle *S, double *values_full,
   if (!values_full)
     return;
   size_t bytes = (size_t)S->A.nnz * sizeof(double);
-  *last_full = ancf_klu_last_was_full(S->klu);
+  *last_full = ancf_lu_last_was_full(S->lu);
   memcpy(values_cur, S->values, bytes);
   if (*last_full)
     memcpy(values_full, S->values, bytes);
@@ -325,7 +325,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     if ((rc = ancf_dynamics_initial(d, S, 0.0, cur.u, cur.w, cur.acc,
                                     cur.lambda, err)) != ANCF_OK) {
       char which[300];
-      ga_describe_column(m, ancf_klu_singular_column(S->klu), which,
+      ga_describe_column(m, ancf_lu_singular_column(S->lu), which,
                          sizeof which);
       ancf_error e = *err;
       rc = ancf_fail(err, rc, "generalized-alpha stopped at t = 0: %s%s",
@@ -391,7 +391,11 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     ancf_error step_err;
     step_err.message[0] = '\0';
     int step_rc = ANCF_OK;
-    if (he != h_factored)
+    /* a step that lands on an output time differs from h by round-off
+     * only (next_out - t): keep the factorization then (it was refactored
+     * twice per output time: 10 of the 11 factorizations of the 16x16
+     * plate of cases/peers) */
+    if (fabs(he - h_factored) > 1e-9 * he)
       jac_valid = 0;
     for (it = 1; it <= c->max_iterations; it++) {
       /* residual r = M acc + C w + F - Q + Phi_u^T lambda; phi = Phi */
@@ -410,7 +414,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         st->factorizations++;
         if (step_rc != ANCF_OK) {
           char which[300];
-          ga_describe_column(m, ancf_klu_singular_column(S->klu), which,
+          ga_describe_column(m, ancf_lu_singular_column(S->lu), which,
                              sizeof which);
           size_t len = strlen(step_err.message);
           snprintf(step_err.message + len, sizeof step_err.message - len,
@@ -447,7 +451,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         r[i] *= -bh2;
       for (int j = 0; j < nm; j++)
         r[n + j] = -phi[j];
-      if ((step_rc = ancf_klu_solve(S->klu, r, &step_err)) != ANCF_OK)
+      if ((step_rc = ancf_lu_solve(S->lu, r, &step_err)) != ANCF_OK)
         break;
       double du = 0.0;
       for (int i = 0; i < n; i++) {
@@ -588,6 +592,8 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
     }
   }
 done:
+  st->timings = d->a->timings;
+  st->timings.linear_timed = 1;
   ga_free_state(&cur);
   ga_free_state(&nxt);
   free(K);

@@ -542,6 +542,7 @@ static int ida_run_model(const ancf_model *m, const void *config,
       break;
   }
   ida_fill_stats(mem, &R, &base, st);
+  st->timings = R.d->a->timings;
 done:
   if (mem)
     IDAFree(&mem);

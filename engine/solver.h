@@ -11,6 +11,7 @@
 #include "model.h"
 #include "options.h"
 #include "status.h"
+#include "timing.h"
 
 struct ancf_output;
 
@@ -31,6 +32,9 @@ typedef struct ancf_run_stats {
   long multipliers;           /* Lagrange multipliers (constraint rows)        */
   char stop_reason[256];      /* why a successful run stopped ("" : it ran to
                                  its end), for summary.json's message       */
+  /* timers and counters of assembly and linear algebra (summary.json
+   * "timings", docs/performance.md) */
+  ancf_timings timings;
 } ancf_run_stats;
 
 typedef struct ancf_solver_type {

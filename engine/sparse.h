@@ -1,5 +1,6 @@
 /* sparse.h - building a fixed CSC pattern from (row, column) pairs, and a
- * KLU factorization that keeps its symbolic analysis for the whole run.
+ * sparse LU (KLU or UMFPACK) that keeps its symbolic analysis for the whole
+ * run.
  *
  * Solvers assemble their iteration matrices (saddle-point systems, IDA's
  * dG/dy + cj dG/dy') from blocks; each block entry gets its position in the
@@ -12,6 +13,7 @@
 #include <stdint.h>
 
 #include "status.h"
+#include "timing.h"
 
 typedef struct ancf_csc {
   int64_t n, nnz;
@@ -26,23 +28,49 @@ int ancf_csc_build(int64_t n, int64_t npairs, const int64_t *rows,
                    ancf_error *err);
 void ancf_csc_free(ancf_csc *A);
 
-/* KLU on a fixed pattern: analyze once, factor, then refactor. */
-typedef struct ancf_klu ancf_klu;
-int ancf_klu_create(const ancf_csc *A, ancf_klu **out, ancf_error *err);
-/* Factors A with values (first call: full factor; later: refactor with the
- * same pivot order, falling back to a full factor if that is unstable). */
-int ancf_klu_factor(ancf_klu *k, const double *values, ancf_error *err);
+/* Sparse LU on a fixed pattern: ordering and symbolic analysis once, then
+ * numeric factorizations with new values. Two back ends (case file
+ * `solver.linear_solver`, docs/case-format.md):
+ *   ANCF_LINEAR_KLU      KLU (left-looking, no BLAS; refactor reuses the
+ *                        pivot order)
+ *   ANCF_LINEAR_UMFPACK  UMFPACK (multifrontal, dense BLAS kernels on the
+ *                        frontal matrices); only in builds with
+ *                        ANCF_WITH_UMFPACK (GPL-2+, third_party_notes.md)
+ * Timers (symbolic, numeric, solves) go into *timings if not NULL. */
+enum ancf_linear_solver {
+  ANCF_LINEAR_KLU = 0,
+  ANCF_LINEAR_UMFPACK = 1,
+  /* UMFPACK for matrices with >= ANCF_LU_AUTO_DENSITY entries per column
+   * (2-D shell meshes), KLU otherwise and in KLU-only builds */
+  ANCF_LINEAR_AUTO = 2
+};
+/* Measured (docs/performance.md, tools/performance-notes.md): on shell
+ * meshes (~75 entries per column, 9 coordinates per node) UMFPACK's solves
+ * are 1.6-1.7x faster than KLU's, on beam chains (~18) KLU's factorization
+ * is 6x and its solves 1.3x faster. */
+#define ANCF_LU_AUTO_DENSITY 40
+/* The back end ANCF_LINEAR_AUTO picks for A (others: kind itself). */
+int ancf_lu_resolve(const ancf_csc *A, int kind);
+/* 1 if the back end is compiled in. */
+int ancf_lu_available(int kind);
+typedef struct ancf_lu ancf_lu;
+int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
+                   ancf_lu **out, ancf_error *err);
+/* Factors A with values (KLU: first call a full factor, later a refactor
+ * with the same pivot order, falling back to a full factor if that is
+ * unstable; UMFPACK: a numeric factorization on the kept symbolic one). */
+int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err);
 /* Solves A x = b in place (b[n]). */
-int ancf_klu_solve(ancf_klu *k, double *b, ancf_error *err);
-void ancf_klu_free(ancf_klu *k);
-long ancf_klu_factorizations(const ancf_klu *k);
-/* 1 if the last ancf_klu_factor chose its pivots (a full factorization), 0
- * if it reused the previous pivot order. What a restart needs to rebuild
- * the same factors: a full factorization of the matrix that chose the
- * pivots, then (if 0) ancf_klu_factor of the last matrix. */
-int ancf_klu_last_was_full(const ancf_klu *k);
-/* The column without a pivot if the last factorization failed as singular,
- * else -1 (for messages that name the coordinate or joint). */
-long ancf_klu_singular_column(const ancf_klu *k);
+int ancf_lu_solve(ancf_lu *k, double *b, ancf_error *err);
+void ancf_lu_free(ancf_lu *k);
+long ancf_lu_factorizations(const ancf_lu *k);
+/* 1 if the last ancf_lu_factor chose its pivots (a full factorization; always
+ * for UMFPACK), 0 if KLU reused the previous pivot order. What a restart
+ * needs to rebuild the same factors: a full factorization of the matrix that
+ * chose the pivots, then (if 0) ancf_lu_factor of the last matrix. */
+int ancf_lu_last_was_full(const ancf_lu *k);
+/* The column without a pivot if the last KLU factorization failed as
+ * singular, else -1 (for messages that name the coordinate or joint). */
+long ancf_lu_singular_column(const ancf_lu *k);
 
 #endif

@@ -406,6 +406,8 @@ static int static_run_model(const ancf_model *m, const void *config,
     }
   }
 done:
+  if (a)
+    st->timings = a->timings;
   st->newton_iterations = newton_total;
   st->residual_evaluations = S.residuals;
   st->jacobian_evaluations = S.jacobians;
@@ -474,7 +476,7 @@ done:
 typedef struct arc_run {
   const ancf_model *m;
   ancf_assembly *a;
-  ancf_klu *klu;
+  ancf_lu *klu; /* its own LU (KLU): the bordered arc-length solves */
   int n;
   double *K, *R, *Rp, *q, *w, *fs;
   long residuals, jacobians;
@@ -551,10 +553,10 @@ static int arc_land(arc_run *S, const static_config *c, double *u,
     rn_prev = rn;
     if (it == c->max_iterations)
       break;
-    ANCF_CALL(ancf_klu_factor(S->klu, S->K, err));
+    ANCF_CALL(ancf_lu_factor(S->klu, S->K, err));
     for (int i = 0; i < S->n; i++)
       du[i] = -S->R[i];
-    ANCF_CALL(ancf_klu_solve(S->klu, du, err));
+    ANCF_CALL(ancf_lu_solve(S->klu, du, err));
     for (int i = 0; i < S->n; i++)
       u[i] += du[i];
     if (!arc_all_finite(u, S->n))
@@ -611,7 +613,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
   csc.rowind = S.a->rowind;
   if ((rc = static_scales(m, S.a, c->tolerance, us, S.fs, u, err)) != ANCF_OK)
     goto done;
-  if ((rc = ancf_klu_create(&csc, &S.klu, err)) != ANCF_OK)
+  if ((rc = ancf_lu_create(&csc, ANCF_LINEAR_KLU, NULL, &S.klu, err)) != ANCF_OK)
     goto done;
 
   out->pvd_by_step = 1;
@@ -629,7 +631,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
   if ((rc = arc_tangent(&S, u, 0.0, err)) != ANCF_OK ||
       (rc = arc_load_vector(&S, u, 0.0, err)) != ANCF_OK)
     goto done;
-  if ((rc = ancf_klu_factor(S.klu, S.K, err)) != ANCF_OK) {
+  if ((rc = ancf_lu_factor(S.klu, S.K, err)) != ANCF_OK) {
     rc = ancf_fail(err, ANCF_ERR_SOLVE,
                    "arc length: the tangent at the reference state is "
                    "singular (%s): a zero-stiffness mode; fix it with "
@@ -638,7 +640,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
     goto done;
   }
   memcpy(du_t, S.q, (size_t)n * sizeof *du_t);
-  if ((rc = ancf_klu_solve(S.klu, du_t, err)) != ANCF_OK)
+  if ((rc = ancf_lu_solve(S.klu, du_t, err)) != ANCF_OK)
     goto done;
   double u_ref = 0.0;
   for (int i = 0; i < n; i++)
@@ -670,7 +672,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
     /* predictor: tangent du_t = K^-1 q at the converged state (S.K holds
      * K there: the converged iterate's tangent, assembled by its check) */
     if (!tangent_valid) {
-      if ((rc = ancf_klu_factor(S.klu, S.K, &step_err)) != ANCF_OK) {
+      if ((rc = ancf_lu_factor(S.klu, S.K, &step_err)) != ANCF_OK) {
         rc = ancf_fail(err, ANCF_ERR_SOLVE,
                        "arc length: the tangent at load factor %.6g is "
                        "singular (%s): the path meets a bifurcation or "
@@ -682,7 +684,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
       if ((rc = arc_load_vector(&S, u, lambda, err)) != ANCF_OK)
         goto done;
       memcpy(du_t, S.q, (size_t)n * sizeof *du_t);
-      if ((rc = ancf_klu_solve(S.klu, du_t, err)) != ANCF_OK)
+      if ((rc = ancf_lu_solve(S.klu, du_t, err)) != ANCF_OK)
         goto done;
       tangent_valid = 1;
     }
@@ -736,7 +738,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
             why = "the residual is not finite";
           break;
         }
-        if (ancf_klu_factor(S.klu, S.K, &step_err) != ANCF_OK ||
+        if (ancf_lu_factor(S.klu, S.K, &step_err) != ANCF_OK ||
             arc_load_vector(&S, u_try, lam_try, &step_err) != ANCF_OK) {
           why = step_err.message;
           break;
@@ -745,8 +747,8 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
           du_R[i] = -S.R[i];
           du_F[i] = S.q[i];
         }
-        if (ancf_klu_solve(S.klu, du_R, &step_err) != ANCF_OK ||
-            ancf_klu_solve(S.klu, du_F, &step_err) != ANCF_OK) {
+        if (ancf_lu_solve(S.klu, du_R, &step_err) != ANCF_OK ||
+            ancf_lu_solve(S.klu, du_F, &step_err) != ANCF_OK) {
           why = step_err.message;
           break;
         }
@@ -839,8 +841,8 @@ done:
   st->residual_evaluations = S.residuals;
   st->jacobian_evaluations = S.jacobians;
   if (S.klu)
-    st->factorizations = ancf_klu_factorizations(S.klu);
-  ancf_klu_free(S.klu);
+    st->factorizations = ancf_lu_factorizations(S.klu);
+  ancf_lu_free(S.klu);
   ancf_assembly_free(S.a);
   free(S.K);
   free(S.fs);
