@@ -56,15 +56,15 @@ MATRIX = {
     ],
     "hinge_stiffness_ratio": [ga("0.8", "5e-4"), ga("0.8", "5e-3")],
     "long_run_conservative": [
-        ("generalized_alpha rho 0.5 h 5e-3 (no growth)",
-         ga("0.5", "5e-3")[1] + ["stability.energy_growth=1e-3"]),
-        ("generalized_alpha rho 0.9 h 5e-3 (no growth)",
-         ga("0.9", "5e-3")[1] + ["stability.energy_growth=1e-3"]),
+        ("generalized_alpha rho 0.5 h 1e-3 (no growth)",
+         ga("0.5", "1e-3")[1] + ["stability.energy_growth=1e-3"]),
+        ("generalized_alpha rho 0.9 h 1e-3 (no growth)",
+         ga("0.9", "1e-3")[1] + ["stability.energy_growth=1e-3"]),
         # not energy-stable (see the case file): figures printed, finite
         # and on the constraint checked, over 200 s (its energy has left
-        # any bound by 60 s; the whole 2000 s take 2.7 million steps)
-        ("generalized_alpha rho 1 h 5e-3, 200 s (reported)",
-         ga("1", "5e-3")[1] + ["solver.t_end=200"]),
+        # any bound by 60 s)
+        ("generalized_alpha rho 1 h 1e-3, 200 s (reported)",
+         ga("1", "1e-3")[1] + ["solver.t_end=200"]),
         # IDA needs 11.5 million steps (150 s) for the full 2000 s at rtol
         # 1e-4 and 46 million (990 s) at 1e-6 (measured; both lose 86-92%
         # of the largest kinetic energy to BDF dissipation, never gain):
