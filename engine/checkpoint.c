@@ -67,6 +67,11 @@ uint64_t ancf_model_identity(const ancf_model *m) {
   }
   h = fnv_double(h, m->damping_alpha);
   h = fnv_double(h, m->damping_beta);
+  /* solver.jacobian and solver.linear_solver are taken out of the solver
+   * options by the loader; they change the iterates (and the restored
+   * factorization), so they are part of the identity too */
+  h = fnv_int(h, m->jacobian_finite_difference);
+  h = fnv_int(h, m->linear_solver);
   /* the solver's settings; t_end may change so that a restart extends a run */
   for (int i = 0; i < m->solver_options.n; i++) {
     const ancf_option *o = &m->solver_options.items[i];

@@ -557,7 +557,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
        * successes (a state the step cannot pass) must not shrink the step
        * without end */
       const double h_min = c->h * ldexp(1.0, -c->max_halvings);
-      if (++halvings > c->max_halvings || he / 2.0 < h_min * (1.0 - 1e-12)) {
+      if (++halvings > c->max_halvings || h / 2.0 < h_min * (1.0 - 1e-12)) {
         char where[600] = "";
         if (step_rc == ANCF_OK)
           ga_where(m, worst_dof, worst_du, worst_row, worst_phi, where,
@@ -575,7 +575,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
                        step_rc == ANCF_OK
                            ? "did not converge within max_iterations"
                            : "failed",
-                       c->max_halvings, he, step_err.message[0] ? ": " : "",
+                       halvings - 1, he, step_err.message[0] ? ": " : "",
                        step_err.message, where, c->max_iterations,
                        c->max_halvings);
         goto done;

@@ -541,11 +541,13 @@ static int ida_run_model(const ancf_model *m, const void *config,
     if (rc != ANCF_OK)
       break;
   }
-  ida_fill_stats(mem, &R, &base, st);
-  st->timings = R.d->a->timings;
 done:
-  if (mem)
+  if (mem) {
+    ida_fill_stats(mem, &R, &base, st);
+    if (R.d && R.d->a)
+      st->timings = R.d->a->timings;
     IDAFree(&mem);
+  }
   if (LS)
     SUNLinSolFree(LS);
   if (A)

@@ -253,7 +253,7 @@ int ancf_output_checkpoint(ancf_output *out, double t, long next_output,
   memcpy(c.first, &out->first.kinetic, sizeof c.first);
   c.nonfinite_steps = out->nonfinite_steps;
   c.nonfinite_t = out->nonfinite_t;
-  c.stats = *st;
+  memcpy(&c.stats, st, sizeof *st); /* padding too: checkpoints compare */
   c.last_q = out->last_q;
   c.solver_bytes = bytes;
   c.solver_state = (unsigned char *)state;

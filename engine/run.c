@@ -29,6 +29,11 @@ static int run(const ancf_model *m, const char *dir, int progress,
                        m->solver->name);
     ANCF_CALL(ancf_checkpoint_read(dir, m, &ck, NULL, 0, err));
     *stats = ck.stats;
+    /* from a file: counters only; nothing that is printed as text or that
+     * this invocation measures itself */
+    stats->stop_reason[0] = '\0';
+    memset(&stats->timings, 0, sizeof stats->timings);
+    stats->wall_seconds = 0.0;
   }
   ancf_output out;
   int rc = restart ? ancf_output_open_restart(&out, m, dir, progress,

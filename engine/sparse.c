@@ -239,7 +239,9 @@ int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err) {
     SuiteSparse_long st =
         umfpack_dl_numeric(k->A->colptr, k->A->rowind, v, k->umf_symbolic,
                            &k->umf_numeric, k->control, k->info);
-    if (st != UMFPACK_OK)
+    /* positive codes 2 and 3 are determinant under/overflow warnings of a
+     * good factorization; only 1 (singular) and errors (< 0) fail */
+    if (st < 0 || st == UMFPACK_WARNING_singular_matrix)
       rc = ancf_fail(err, ANCF_ERR_SOLVE,
                      "the iteration matrix is singular (UMFPACK status %ld): "
                      "a zero-stiffness mode - a body not held (missing "

@@ -613,7 +613,7 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
   csc.rowind = S.a->rowind;
   if ((rc = static_scales(m, S.a, c->tolerance, us, S.fs, u, err)) != ANCF_OK)
     goto done;
-  if ((rc = ancf_lu_create(&csc, ANCF_LINEAR_KLU, NULL, &S.klu, err)) != ANCF_OK)
+  if ((rc = ancf_lu_create(&csc, ANCF_LINEAR_KLU, &S.a->timings, &S.klu, err)) != ANCF_OK)
     goto done;
 
   out->pvd_by_step = 1;
@@ -632,11 +632,12 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
       (rc = arc_load_vector(&S, u, 0.0, err)) != ANCF_OK)
     goto done;
   if ((rc = ancf_lu_factor(S.klu, S.K, err)) != ANCF_OK) {
+    ancf_error why = *err; /* not err->message itself: it is overwritten */
     rc = ancf_fail(err, ANCF_ERR_SOLVE,
                    "arc length: the tangent at the reference state is "
                    "singular (%s): a zero-stiffness mode; fix it with "
                    "boundary conditions",
-                   err->message);
+                   why.message);
     goto done;
   }
   memcpy(du_t, S.q, (size_t)n * sizeof *du_t);
@@ -837,6 +838,10 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
     ds = fmin(c->arc_length_max, fmax(c->arc_length_min, ds * f));
   }
 done:
+  if (S.a) {
+    st->timings = S.a->timings;
+    st->timings.linear_timed = 1; /* its own LU, timed (not SUNDIALS') */
+  }
   st->newton_iterations = newton_total;
   st->residual_evaluations = S.residuals;
   st->jacobian_evaluations = S.jacobians;
