@@ -156,6 +156,9 @@ foreach(c inextensible_pendulum hinge_stiffness_ratio long_run_conservative
                    ${PROJECT_SOURCE_DIR} ${OUT}/extreme_${c} ${c})
   set_tests_properties(extreme_${c} PROPERTIES LABELS extreme TIMEOUT 1200)
 endforeach()
+# the two that take about a minute each (Release)
+set_tests_properties(extreme_inextensible_pendulum extreme_long_run_conservative
+                     PROPERTIES LABELS "extreme;slow")
 # Checkpoint/restart: generalized-alpha bit for bit, IDA within its
 # tolerance, backup fallback, refused mismatch (tests/check_restart.py)
 add_test(NAME restart_continues_dynamic_run
