@@ -157,6 +157,7 @@ static int output_open(ancf_output *out, const ancf_model *m, const char *dir,
     out->last_t = c->last_t;
     out->last_checkpoint_t = c->t;
     out->steps_written = c->steps_written;
+    out->steps_before = c->stats.steps;
     out->vtk_files = c->vtk_files;
     memcpy(&out->extreme_min.kinetic, c->extreme_min, sizeof c->extreme_min);
     memcpy(&out->extreme_max.kinetic, c->extreme_max, sizeof c->extreme_max);
@@ -567,7 +568,7 @@ static void json_timer(FILE *f, const char *name, const ancf_timer *t,
  * assembly or our LU wrapper (SUNDIALS' own KLU for static and ida, vector
  * updates, output). */
 static void json_timings(FILE *f, const ancf_model *m,
-                         const ancf_run_stats *st) {
+                         const ancf_run_stats *st, long steps_before) {
   const ancf_timings *T = &st->timings;
   int lin = T->linear_timed;
   struct rusage ru;
@@ -607,7 +608,11 @@ static void json_timings(FILE *f, const ancf_model *m,
   fprintf(f, ",\n    \"us_per_element_jacobian\": ");
   json_number(f, us_jac);
   fprintf(f, ",\n    \"ms_per_step\": ");
-  json_number(f, 1e3 * st->wall_seconds / steps);
+  /* this invocation's time over this invocation's steps (a restart's
+   * counters include the steps before it) */
+  json_number(f, st->steps > steps_before
+                     ? 1e3 * st->wall_seconds / (double)(st->steps - steps_before)
+                     : NAN);
   fprintf(f, ",\n    \"newton_iterations_per_step\": ");
   json_number(f, (double)st->newton_iterations / steps);
   fprintf(f, ",\n    \"jacobians_per_step\": ");
@@ -730,7 +735,7 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
     json_number(f, out->restart ? out->restart->t : NAN);
     fprintf(f, "}");
   }
-  json_timings(f, m, st);
+  json_timings(f, m, st, out->steps_before);
   fprintf(f, ",\n  \"t\": ");
   json_number(f, out->last_t);
   fprintf(f, "\n}\n");

@@ -56,6 +56,7 @@ typedef struct ancf_output {
   /* the checkpoint this run continues from (ancf_output_open_restart), or
    * NULL: the solver restores its state from restart->solver_state */
   const ancf_checkpoint *restart;
+  long steps_before;        /* solver steps of the run before the restart   */
   int pvd_by_step;         /* PVD timestep = step number, not t (set by
                               arc-length statics, whose t is not monotone) */
 } ancf_output;

@@ -156,6 +156,7 @@ for i, (label, sets) in enumerate(MATRIX[case]):
         bad_rows = [l for l in c.stdout.splitlines() if l.strip().endswith("NO")]
         print(f"  stopped at load factor {s['t_reached']:.6g}; "
               f"{len(ok_rows)} reference values up to it within tolerance, {len(bad_rows)} not")
+        # 27 = the table's rows t = 0.05 ... 0.45 (all below the stop) x 3 columns
         if not (0.499 <= s["t_reached"] <= 0.5) or bad_rows or len(ok_rows) < 27:
             why.append(f"expected a stop at load factor 1/2 on the closed form: "
                        f"reached {s['t_reached']}, {len(bad_rows)} rows out of tolerance")
