@@ -9,6 +9,7 @@ history is compared with generalized-alpha over the first TCMP seconds,
 where the error estimate of IDA at the case's rtol holds (printed).
 Usage: check_double_pendulum.py ANCF SOURCE_DIR OUT_DIR [meshes...]"""
 import csv, json, os, subprocess, sys
+from checklib import finish
 
 ancf, src, out = sys.argv[1:4]
 meshes = sys.argv[4:] or ["6x4", "12x8", "24x16"]
@@ -61,7 +62,4 @@ if "12x8" in res:
         d = max(abs(rows[t] - res["12x8"][t]) for t in rows if t <= tcmp + 1e-9)
         print(f"\n12x8 IDA ({s['steps']} steps, {s['wall_seconds']:.1f} s): "
               f"max |F.uz(IDA) - F.uz(GA)| over t <= {tcmp} s = {d:.3e} m")
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -18,6 +18,7 @@ both solvers stop at t = 0 saying the matrix is singular and why
 only, summary.json parses with status failed and 0 steps.
 Usage: check_dynamic_failure.py ANCF SOURCE_DIR OUT_DIR"""
 import json, os, subprocess, sys
+from checklib import finish
 
 ancf, src, out = sys.argv[1:4]
 case = os.path.join(src, "tests/cases/dynamic_failure_force_jump.yaml")
@@ -73,7 +74,4 @@ for name, extra, words in [("redundant_ga", [], ["'pin_again'"]),
     if s["status"] != "failed" or s["steps"] != 0 or len(lines) != 2 or not lines[0].startswith("step,t"):
         fail.append(f"{name}: summary {s['status']} steps {s['steps']}, probes.csv {len(lines) - 1} lines")
     print(r.stderr.strip())
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -19,6 +19,7 @@
 4. a joint-free dynamic scene reports multipliers 0 and a mass matrix.
 Usage: check_dynamics.py ANCF SOURCE_DIR OUT_DIR"""
 import csv, json, math, os, subprocess, sys
+from checklib import finish
 
 ancf, src, out = sys.argv[1:4]
 case = os.path.join(src, "cases/benchmarks/pendulum_conservative.yaml")
@@ -134,7 +135,4 @@ else:
     if s["multipliers"] != 0 or s["mass_matrix"] is not True:
         fail.append("joint-free scene summary")
 
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -23,6 +23,7 @@ import math
 import os
 import subprocess
 import sys
+from checklib import finish
 
 ancf, src, out_root, case = sys.argv[1:5]
 case_file = os.path.join(src, "cases/extreme", case + ".yaml")
@@ -167,7 +168,4 @@ for i, (label, sets) in enumerate(MATRIX[case]):
           f"  {s.get('constraint_violation', {}).get('position_max', float('nan')):.3e}")
     for w in why:
         fail.append(f"{label}: {w}")
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

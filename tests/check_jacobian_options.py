@@ -16,6 +16,7 @@ Also: summary.json names the option and counts the element Jacobians, and
 an unknown value is an input error (exit 2) naming the key.
 Usage: check_jacobian_options.py ANCF SOURCE_DIR OUT_DIR"""
 import csv, json, os, subprocess, sys
+from checklib import finish
 
 ancf, src, out = sys.argv[1:4]
 fail = []
@@ -65,7 +66,4 @@ r = subprocess.run([ancf, "check", case, "--set", "solver.jacobian=numerical"],
 if r.returncode != 2 or "solver.jacobian" not in r.stderr:
     fail.append(f"solver.jacobian=numerical: exit {r.returncode}, "
                 f"message '{r.stderr.strip()}' (want exit 2 naming the key)")
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -6,6 +6,7 @@ XML with the declared number of points and cells (beams as poly-lines).
 Usage: check_outputs.py ANCF CASE OUT_DIR [--set KEY=VALUE ...]"""
 import json, math, os, subprocess, sys
 import xml.etree.ElementTree as ET
+from checklib import finish
 
 ancf, case, out = sys.argv[1:4]
 r = subprocess.run([ancf, "run", case, "-o", out, "--quiet"] + sys.argv[4:])
@@ -40,7 +41,4 @@ else:
             fail.append(f"{d.get('file')}: {len(pts)} coordinates for {npts} points, {len(types)} types for {ncells} cells")
             break
 print(f"{case}: {len(data)} probe rows, {len(pvd) and len(sets)} VTU files checked")
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -28,7 +28,8 @@ allows for the global accumulation of the two runs' different step sequences
 over the 0.3 s after the restart (set before running; not tuned).
 
 Usage: check_restart.py ANCF SOURCE_DIR OUT_DIR"""
-import csv, filecmp, json, os, shutil, signal, subprocess, sys, time
+import csv, filecmp, json, os, shutil, subprocess, sys
+from checklib import finish, interrupt_after_rows
 
 ancf, src, out = sys.argv[1:4]
 case = os.path.join(src, "cases/benchmarks/flexible_pendulum.yaml")
@@ -117,16 +118,9 @@ full, cut = os.path.join(out, "shell_full"), os.path.join(out, "shell_sigint")
 for d in (full, cut):
     shutil.rmtree(d, ignore_errors=True)
 subprocess.run([ancf, "run", shell, "-o", full] + common, capture_output=True)
-p = subprocess.Popen([ancf, "run", shell, "-o", cut] + common, stderr=subprocess.PIPE, text=True)
 probes = os.path.join(cut, "probes.csv")
-deadline = time.time() + 60
-while time.time() < deadline:
-    time.sleep(0.02)
-    if os.path.exists(probes) and sum(1 for _ in open(probes)) > 4:
-        break
-p.send_signal(signal.SIGINT)
-_, err = p.communicate(timeout=120)
-if p.returncode == 1 and "--restart" in err:
+code, err = interrupt_after_rows([ancf, "run", shell, "-o", cut] + common, probes, 4, 0.02)
+if code == 1 and "--restart" in err:
     stop = float(rows(cut)[-1][1])
     r = subprocess.run([ancf, "run", shell, "--restart", cut] + common, capture_output=True, text=True)
     same = r.returncode == 0 and filecmp.cmp(os.path.join(full, "probes.csv"), probes, shallow=False) \
@@ -134,10 +128,10 @@ if p.returncode == 1 and "--restart" in err:
     print(f"SIGINT at t = {stop}, restarted: probes.csv and final state identical: {'yes' if same else 'no'}")
     if not same:
         fail.append(f"restart after SIGINT at {stop}: differs from the uninterrupted run ({r.stderr.strip()})")
-elif p.returncode == 0:
+elif code == 0:
     print("SIGINT came after the end of the run: restart after SIGINT not checked")
 else:
-    fail.append(f"SIGINT: exit {p.returncode}, message: {err.strip()}")
+    fail.append(f"SIGINT: exit {code}, message: {err.strip()}")
 
 # IDA: within the tolerance
 a, b = pair("ida", ["--set", "output.vtk=false"])
@@ -166,7 +160,4 @@ else:
     if any(r[1] != s[1] for r, s in zip(ra[:22], rb[:22])) or ra[:22] != rb[:22]:
         fail.append("ida: rows up to the checkpoint (0.2 s) changed")
     print(f"ida: largest difference / tolerance = {worst:.3f}")
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -4,6 +4,7 @@ naming the load factor reached, and complete, readable outputs holding every
 converged step (tests/cases/solve_failure_load_jump.yaml stops at 0.5).
 Usage: check_solve_failure.py ANCF SOURCE_DIR OUT_DIR"""
 import json, os, subprocess, sys
+from checklib import finish
 
 ancf, src, out = sys.argv[1:4]
 case = os.path.join(src, "tests/cases/solve_failure_load_jump.yaml")
@@ -21,7 +22,4 @@ ts = [float(r[1]) for r in rows]
 if ts != [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] or s["steps"] != 5:
     fail.append(f"probes.csv t = {ts}, summary steps = {s['steps']}")
 print(r.stderr.strip())
-for f in fail:
-    print("FAIL:", f)
-print("PASS" if not fail else "FAIL")
-sys.exit(1 if fail else 0)
+finish(fail)

@@ -1,0 +1,30 @@
+"""Shared pieces of the tests/check_*.py scripts (imported from the script's
+own folder, which python puts first on sys.path)."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+
+def interrupt_after_rows(cmd, probes, min_rows, poll, wait=60, finish=120):
+    """Starts cmd, sends it SIGINT once probes (its probes.csv) has more than
+    min_rows lines (header included) or after `wait` seconds, and returns
+    (exit code, stderr)."""
+    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + wait
+    while time.time() < deadline:
+        time.sleep(poll)
+        if os.path.exists(probes) and sum(1 for _ in open(probes)) > min_rows:
+            break
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=finish)
+    return p.returncode, err
+
+
+def finish(fail):
+    """Prints each failure and PASS or FAIL; exits 1 if anything failed."""
+    for f in fail:
+        print("FAIL:", f)
+    print("PASS" if not fail else "FAIL")
+    sys.exit(1 if fail else 0)
