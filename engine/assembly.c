@@ -377,7 +377,6 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
       return element_failure(m, k, t, err);
     scatter_vector(m, k, a->f, R);
   }
-  a->element_force_calls += m->nelements;
   ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, NULL, err);
   ancf_timer_add(&a->timings.residual_assembly, t_call, 1);
@@ -454,7 +453,6 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
     if (R)
       scatter_vector(m, k, a->f, R);
   }
-  a->element_jacobian_calls += m->nelements;
   ancf_timer_add(&a->timings.element_jacobians, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, values, err);
   ancf_timer_add(&a->timings.jacobian_assembly, t_call, 1);
@@ -476,7 +474,6 @@ void ancf_assembly_mass(ancf_assembly *a, double *values) {
       if (map[i] >= 0)
         values[map[i]] += a->K[i];
   }
-  a->mass_assembled = 1;
 }
 
 int ancf_assembly_strain_energy(ancf_assembly *a, const double *u, double *U,

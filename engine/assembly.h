@@ -36,8 +36,6 @@ typedef struct ancf_assembly {
   double **gravity_force;     /* [nloads]                                     */
   /* work space, sized for the largest element */
   double *q, *e, *f, *K;
-  int mass_assembled;         /* for summary.json: 1 once a mass was built    */
-  long element_force_calls, element_jacobian_calls;
   /* summary.json "timings": assembly, element loops and (filled by the
    * LU wrapper, sparse.h) factorizations and solves */
   ancf_timings timings;
@@ -61,7 +59,7 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
                                   double *values, double *R, ancf_error *err);
 
 /* values[nnz] = the constant consistent mass matrix over free coordinates
- * (on the stiffness pattern). Sets mass_assembled. */
+ * (on the stiffness pattern). */
 void ancf_assembly_mass(ancf_assembly *a, double *values);
 
 /* Size of the applied loads (largest over t = 0 and 1): point forces,
