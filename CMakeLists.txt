@@ -54,6 +54,12 @@ add_library(ancf
   constraints/prescribed.c
   constraints/constraint_registry.c
 )
+# Element kernels: let the compiler fuse a*b + c into FMA where the CPU has
+# it (the x86-64-v3 clone of elements/dense.h); ISO C mode turns it off.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(elements/beam.c elements/shell.c PROPERTIES
+                              COMPILE_OPTIONS "-ffp-contract=fast")
+endif()
 target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                        ${CMAKE_CURRENT_SOURCE_DIR})
 # UMFPACK (SuiteSparse, GPL-2+): the multifrontal option of

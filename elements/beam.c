@@ -162,7 +162,7 @@ static void beam_shape(double xi, double l, double S[4], double dS[4],
 }
 
 /* v = sum_c coef_c e_c over the four 3-blocks of e. */
-static inline void beam_interpolate(const double coef[4], const double *e,
+ANCF_INLINE void beam_interpolate(const double coef[4], const double *e,
                                     double v[3]) {
   for (int k = 0; k < 3; ++k)
     v[k] = coef[0] * e[k] + coef[1] * e[3 + k] + coef[2] * e[6 + k] +
@@ -171,7 +171,7 @@ static inline void beam_interpolate(const double coef[4], const double *e,
 
 /* Eq. (53): kbar^2 = b.b - (a.b)^2/(a.a) = q.q with q = b - (N/R) a.
  * Returns kbar^2; fills R, N/R and q (not finite if R = 0: callers check R). */
-static inline double beam_curvature_sq(const double a[3], const double b[3],
+ANCF_INLINE double beam_curvature_sq(const double a[3], const double b[3],
                                        double *metric, double *ratio,
                                        double q[3]) {
   double R = ancf_dot3(a, a);
@@ -184,7 +184,7 @@ static inline double beam_curvature_sq(const double a[3], const double b[3],
 
 /* Kinematics and bending density phi(kbar^2) at one point; order 0: phi,
  * 1: also phi', 2: also phi''. Returns non-zero if r_xi = 0 (or not finite). */
-static inline int beam_point_evaluate(const beam_point *pt, const double *e,
+ANCF_INLINE int beam_point_evaluate(const beam_point *pt, const double *e,
                                       int order, beam_point_state *s) {
   double b[3];
   beam_interpolate(pt->dshape, e, s->tangent);
@@ -231,7 +231,7 @@ static int beam_energy(const void *data, const double *e, double *U) {
 /* Adds the force of one point: f_c += alpha Theta_c a + g mu_c q, with
  * alpha = EA w |r0_xi| eps / R0 (from Eq. (8)) and g = 2 bending_weight phi'
  * (Eqs. (48), (51), (54)). Fills mu[4]. */
-static inline void beam_point_force(const beam_point *pt,
+ANCF_INLINE void beam_point_force(const beam_point *pt,
                                     const beam_point_state *s, double alpha,
                                     double g, double mu[4], double *f) {
   for (int c = 0; c < 4; ++c) {
@@ -268,51 +268,84 @@ static int beam_elastic_force(const void *data, const double *e, double *f) {
  *   [alpha Theta Theta^T + g mu mu^T] (x) I3                  (identity part)
  *   + beta X X^T + h Y Y^T - (g/R) W W^T                      (rank-one part)
  * with X_c = Theta_c a, Y_c = mu_c q, W_c = mu_c a + Theta_c q,
- * beta = EA w |r0_xi| / R0^2, h = 4 bending_weight phi'' (Eqs. (49), (55)). */
+ * beta = EA w |r0_xi| / R0^2, h = 4 bending_weight phi'' (Eqs. (49), (55)).
+ * The rank-one vectors are formed component-major (index 4k + c for
+ * component k of node block c: X = [a_0 Theta, a_1 Theta, a_2 Theta], so
+ * each is three scaled 4-vectors) and summed over all points in one
+ * 12 x 12 product (dense.h); Y is dropped where h = 0 (straight reference).
+ * The result is permuted to the node-major order of e at the end, with the
+ * identity part on the diagonal 3x3 of each block and the upper triangle
+ * mirrored (exactly symmetric K). */
 ANCF_KERNEL_CLONES
 static int beam_elastic_jacobian(const void *data, const double *e, double *f,
                                  double *K) {
   const beam_data *d = data;
   double force[BEAM_NDOF] = {0.0};
   double iso[16] = {0.0}; /* identity coefficients of block (c,d), [c+4d] */
-  memset(K, 0, BEAM_NDOF * BEAM_NDOF * sizeof *K);
+  double U[3 * BEAM_MAX_GAUSS_POINTS][BEAM_NDOF];
+  double W[3 * BEAM_MAX_GAUSS_POINTS][BEAM_NDOF];
+  int rows = 0;
   for (int p = 0; p < d->npoints; ++p) {
     const beam_point *pt = &d->point[p];
     beam_point_state s;
-    double mu[4], X[BEAM_NDOF], Y[BEAM_NDOF], W[BEAM_NDOF];
+    double mu[4];
     ANCF_CALL(beam_point_evaluate(pt, e, 2, &s));
-    double alpha = pt->axial_weight * s.strain * pt->inv_ref_metric;
-    double beta = pt->axial_weight * pt->inv_ref_metric * pt->inv_ref_metric;
-    double g = 2.0 * pt->bending_weight * s.dphi;
-    double h = 4.0 * pt->bending_weight * s.d2phi;
-    double g_over_R = g / s.metric;
+    const double alpha = pt->axial_weight * s.strain * pt->inv_ref_metric;
+    const double beta =
+        pt->axial_weight * pt->inv_ref_metric * pt->inv_ref_metric;
+    const double g = 2.0 * pt->bending_weight * s.dphi;
+    const double h = 4.0 * pt->bending_weight * s.d2phi;
+    const double mg_over_R = -g / s.metric;
     beam_point_force(pt, &s, alpha, g, mu, force);
-    for (int c = 0; c < 4; ++c) {
-      const double theta = pt->dshape[c];
-      for (int k = 0; k < 3; ++k) {
-        X[3 * c + k] = theta * s.tangent[k];
-        Y[3 * c + k] = mu[c] * s.normal[k];
-        W[3 * c + k] = mu[c] * s.tangent[k] + theta * s.normal[k];
+    const double *theta = pt->dshape;
+    double *X = U[rows], *Wv = U[rows + 1];
+    double *wX = W[rows], *wW = W[rows + 1];
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 4; ++c) {
+        const double x = s.tangent[k] * theta[c];
+        const double w = s.tangent[k] * mu[c] + s.normal[k] * theta[c];
+        X[4 * k + c] = x;
+        wX[4 * k + c] = beta * x;
+        Wv[4 * k + c] = w;
+        wW[4 * k + c] = mg_over_R * w;
       }
-      for (int dd = c; dd < 4; ++dd)
-        iso[c + 4 * dd] += alpha * theta * pt->dshape[dd] + g * mu[c] * mu[dd];
-    }
-    for (int j = 0; j < BEAM_NDOF; ++j) {
-      double *col = K + BEAM_NDOF * j;
-      const double bx = beta * X[j], hy = h * Y[j], gw = g_over_R * W[j];
-      for (int i = 0; i <= j; ++i) col[i] += bx * X[i] + hy * Y[i] - gw * W[i];
-    }
-  }
-  for (int c = 0; c < 4; ++c)
-    for (int dd = c; dd < 4; ++dd)
+    rows += 2;
+    if (h != 0.0) {
+      double *Y = U[rows], *wY = W[rows];
       for (int k = 0; k < 3; ++k)
-        K[(3 * c + k) + BEAM_NDOF * (3 * dd + k)] += iso[c + 4 * dd];
-  for (int j = 0; j < BEAM_NDOF; ++j)
-    for (int i = j + 1; i < BEAM_NDOF; ++i)
-      K[i + BEAM_NDOF * j] = K[j + BEAM_NDOF * i];
+        for (int c = 0; c < 4; ++c) {
+          Y[4 * k + c] = s.normal[k] * mu[c];
+          wY[4 * k + c] = h * Y[4 * k + c];
+        }
+      rows += 1;
+    }
+    for (int dd = 0; dd < 4; ++dd)
+      for (int c = 0; c < 4; ++c)
+        iso[c + 4 * dd] += alpha * theta[c] * theta[dd] + g * mu[c] * mu[dd];
+  }
+  double Kc[BEAM_NDOF * BEAM_NDOF]; /* component-major rank-one part */
+  memset(Kc, 0, sizeof Kc);
+  ancf_low_rank_update(BEAM_NDOF, BEAM_NDOF, rows, U[0], W[0], Kc, 1);
+  for (int dd = 0; dd < 4; ++dd)
+    for (int l = 0; l < 3; ++l) {
+      const int j = 3 * dd + l, cj = 4 * l + dd;
+      for (int c = 0; c <= dd; ++c)
+        for (int k = 0; k < 3; ++k) {
+          const int i = 3 * c + k, ci = 4 * k + c;
+          if (i > j) continue;
+          /* upper entry of the symmetric Kc: row min(ci, cj) */
+          double v = ci <= cj ? Kc[ci + BEAM_NDOF * cj]
+                              : Kc[cj + BEAM_NDOF * ci];
+          if (k == l) v += iso[c + 4 * dd];
+          K[i + BEAM_NDOF * j] = v;
+          K[j + BEAM_NDOF * i] = v;
+        }
+    }
   if (f) memcpy(f, force, sizeof force);
-  ANCF_CALL(beam_check_finite(force, BEAM_NDOF));
-  return beam_check_finite(K, BEAM_NDOF * BEAM_NDOF);
+  if (!ancf_all_finite(force, BEAM_NDOF) ||
+      !ancf_all_finite(K, BEAM_NDOF * BEAM_NDOF))
+    return ANCF_ERR_SOLVE;
+  return ANCF_OK;
 }
 
 static void beam_mass(const void *data, double *M) {

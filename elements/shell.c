@@ -134,6 +134,7 @@
 #define SHELL_LENGTH_MAX_ITERATIONS 100
 #define SHELL_MIN_AREA 1e-10          /* |g1 x g2| / (a b) below: degenerate */
 #define SHELL_NU 9                    /* columns of U in the Jacobian      */
+#define SHELL_ISOSKEW 48              /* rows of the identity/skew product */
 #define SHELL_EDGE_LOAD_POINTS 4      /* Gauss points per edge for edge loads:
                                          exact for the force (cubic S) */
 
@@ -237,7 +238,7 @@ static void shell_shape_eval(double x, double y, double a, double b,
 }
 
 /* v = sum_c coef_c e_c over the twelve 3-blocks of e. */
-static inline void shell_interpolate(const double coef[SHELL_NSHAPE],
+ANCF_INLINE void shell_interpolate(const double coef[SHELL_NSHAPE],
                                      const double *e, double v[3]) {
   double v0 = 0.0, v1 = 0.0, v2 = 0.0;
   for (int c = 0; c < SHELL_NSHAPE; ++c) {
@@ -250,14 +251,14 @@ static inline void shell_interpolate(const double coef[SHELL_NSHAPE],
   v[2] = v2;
 }
 
-static inline void shell_sym3_apply(const double A[9], const double x[3],
+ANCF_INLINE void shell_sym3_apply(const double A[9], const double x[3],
                                     double y[3]) {
   for (int i = 0; i < 3; ++i)
     y[i] = A[3 * i] * x[0] + A[3 * i + 1] * x[1] + A[3 * i + 2] * x[2];
 }
 
 /* Kinematics at one point; returns non-zero if r_xi x r_eta = 0. */
-static inline int shell_point_evaluate(const shell_point *pt, const double *e,
+ANCF_INLINE int shell_point_evaluate(const shell_point *pt, const double *e,
                                        shell_state *s) {
   const shell_shape *sh = &pt->sh;
   double t[3];
@@ -308,7 +309,7 @@ static int shell_energy(const void *data, const double *e, double *U) {
 /* Gradient of kappa(h) = h.n for h = sum H_c e_c (see header):
  * grad_c = H_c n + Sxi_c u1 + Seta_c u2, u1 = g2 x q, u2 = q x g1,
  * q = P h / |t|. Fills q, u1, u2 and returns h.n. */
-static inline double shell_curvature_vectors(const shell_state *s,
+ANCF_INLINE double shell_curvature_vectors(const shell_state *s,
                                              const double h[3], double q[3],
                                              double u1[3], double u2[3]) {
   const double kappa = ancf_dot3(h, s->n);
@@ -320,7 +321,7 @@ static inline double shell_curvature_vectors(const shell_state *s,
 
 /* Adds the force of one point to f; fills Nv, Mv and the bending vectors of
  * the combined h = Mv1 r11 + Mv2 r22 + 2 Mv3 r12 (H_c in Hc). */
-static inline double shell_point_force(const shell_point *pt,
+ANCF_INLINE double shell_point_force(const shell_point *pt,
                                        const shell_state *s, double Nv[3],
                                        double Mv[3], double Hc[SHELL_NSHAPE],
                                        double q[3], double *f) {
@@ -361,7 +362,7 @@ static int shell_elastic_force(const void *data, const double *e, double *f) {
 }
 
 /* Fills column col of U (36 rows): U_c = A_c x + B_c y + C_c z per block. */
-static inline void shell_column(double *col, const double *A, const double x[3],
+ANCF_INLINE void shell_column(double *col, const double *A, const double x[3],
                                 const double *B, const double y[3],
                                 const double *C, const double z[3]) {
   for (int c = 0; c < SHELL_NSHAPE; ++c)
@@ -369,36 +370,8 @@ static inline void shell_column(double *col, const double *A, const double x[3],
       col[3 * c + k] = A[c] * x[k] + B[c] * y[k] + (C ? C[c] * z[k] : 0.0);
 }
 
-/* K (upper block triangle; the final mirror overwrites what falls below the
- * diagonal) += sum_r U_r W_r^T over R rank-one pairs; U, W are R rows of 36.
- * Register tiles of 4 x 4 entries of K (SSE2 pairs at -O2). */
-ANCF_KERNEL_CLONES
-static void shell_low_rank_product(int R, const double (*U)[SHELL_NDOF],
-                                   const double (*W)[SHELL_NDOF], double *K) {
-  for (int j0 = 0; j0 < SHELL_NDOF; j0 += 4)
-    for (int i0 = 0; i0 <= j0; i0 += 4) {
-      double a0 = 0, a1 = 0, a2 = 0, a3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0;
-      double c0 = 0, c1 = 0, c2 = 0, c3 = 0, d0 = 0, d1 = 0, d2 = 0, d3 = 0;
-      for (int r = 0; r < R; ++r) {
-        const double *u = U[r] + i0, *w = W[r] + j0;
-        const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
-        const double w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
-        a0 += u0 * w0; a1 += u1 * w0; a2 += u2 * w0; a3 += u3 * w0;
-        b0 += u0 * w1; b1 += u1 * w1; b2 += u2 * w1; b3 += u3 * w1;
-        c0 += u0 * w2; c1 += u1 * w2; c2 += u2 * w2; c3 += u3 * w2;
-        d0 += u0 * w3; d1 += u1 * w3; d2 += u2 * w3; d3 += u3 * w3;
-      }
-      double *k0 = K + i0 + SHELL_NDOF * j0, *k1 = k0 + SHELL_NDOF,
-             *k2 = k1 + SHELL_NDOF, *k3 = k2 + SHELL_NDOF;
-      k0[0] += a0; k0[1] += a1; k0[2] += a2; k0[3] += a3;
-      k1[0] += b0; k1[1] += b1; k1[2] += b2; k1[3] += b3;
-      k2[0] += c0; k2[1] += c1; k2[2] += c2; k2[3] += c3;
-      k3[0] += d0; k3[1] += d1; k3[2] += d2; k3[3] += d3;
-    }
-}
-
 /* Rows of U for one point (see header): B1 B2 B3 V1 V2 V3 b p1 p2. */
-static void shell_point_rank_vectors(const shell_shape *sh,
+ANCF_INLINE void shell_point_rank_vectors(const shell_shape *sh,
                                      const shell_state *s,
                                      double (*U)[SHELL_NDOF]) {
   double qq[3], u1[3], u2[3], w1[3], w2[3], t1[3], t2[3], v1[3], v2[3];
@@ -434,20 +407,44 @@ static void shell_point_rank_vectors(const shell_shape *sh,
   shell_column(U[8], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
 }
 
+/* The identity part iso_cd (geometric membrane term) and the skew part
+ * z_cd of the 3x3 blocks (see header) summed over the points are bilinear
+ * in (Sxi, Seta): with Hi = H / |t| and y_d = Seta_d g1 - Sxi_d g2,
+ *   iso_cd = ix_c Sxi_d + iy_c Seta_d,  ix = Nv1 Sxi + Nv3 Seta,
+ *                                       iy = Nv2 Seta + Nv3 Sxi,
+ *   z_cd,k = M_k[c,d] - M_k[d,c],
+ *   M_k = sum (g1_k Hi) Seta^T + (q_k Seta - g2_k Hi) Sxi^T,
+ * so one 48 x 12 product Z = sum_p a1 Seta^T + a2 Sxi^T holds iso (rows
+ * 0-11) and M_x, M_y, M_z (rows 12-47). Fills a1, a2 for one point. */
+ANCF_INLINE void shell_isoskew_rows(const shell_shape *sh, const shell_state *s,
+                                    const double Nv[3],
+                                    const double Hc[SHELL_NSHAPE],
+                                    const double q[3], double *a1, double *a2) {
+  for (int c = 0; c < SHELL_NSHAPE; ++c) {
+    const double xc = sh->Sx[c], yc = sh->Sy[c], hi = Hc[c] * s->inv_t;
+    a1[c] = Nv[1] * yc + Nv[2] * xc;
+    a2[c] = Nv[0] * xc + Nv[2] * yc;
+    for (int k = 0; k < 3; ++k) {
+      a1[SHELL_NSHAPE * (k + 1) + c] = s->g1[k] * hi;
+      a2[SHELL_NSHAPE * (k + 1) + c] = q[k] * yc - s->g2[k] * hi;
+    }
+  }
+}
+
 ANCF_KERNEL_CLONES
 static int shell_elastic_jacobian(const void *data, const double *e, double *f,
                                   double *K) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
   double force[SHELL_NDOF] = {0.0};
-  double iso[SHELL_NSHAPE * SHELL_NSHAPE] = {0.0}; /* [c + 12 d], d >= c */
-  double skew[SHELL_NSHAPE * SHELL_NSHAPE][3];     /* z_cd, d > c        */
+  /* rows of the identity/skew product, two per point */
+  double A[2 * SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][SHELL_ISOSKEW];
+  double Bs[2 * SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][SHELL_NSHAPE];
   /* rank-one rows of all points: K_lowrank = sum_r U_r W_r^T (~2 x 23 kB
    * of stack at 3x3 points; sized for one batch of SHELL_BATCH points) */
   enum { SHELL_BATCH = 9 };
   double U[SHELL_BATCH * SHELL_NU][SHELL_NDOF], W[SHELL_BATCH * SHELL_NU][SHELL_NDOF];
   int rows = 0;
-  memset(skew, 0, sizeof skew);
   memset(K, 0, SHELL_NDOF * SHELL_NDOF * sizeof *K);
   for (int p = 0; p < np; ++p) {
     const shell_point *pt = &d->point[p];
@@ -478,39 +475,30 @@ static int shell_elastic_jacobian(const void *data, const double *e, double *f,
     }
     rows += SHELL_NU;
     if (rows == SHELL_BATCH * SHELL_NU || p == np - 1) {
-      shell_low_rank_product(rows, (const double (*)[SHELL_NDOF])U,
-                             (const double (*)[SHELL_NDOF])W, K);
+      ancf_low_rank_update(SHELL_NDOF, SHELL_NDOF, rows, U[0], W[0], K, 1);
       rows = 0;
     }
 
-    /* Identity and skew parts on the 12 x 12 blocks. */
-    for (int c = 0; c < SHELL_NSHAPE; ++c) {
-      const double xc = sh->Sx[c], yc = sh->Sy[c], hc = Hc[c];
-      const double ix = Nv[0] * xc + Nv[2] * yc, iy = Nv[1] * yc + Nv[2] * xc;
-      double *isoc = iso + c;
-      isoc[SHELL_NSHAPE * c] += ix * xc + iy * yc;
-      for (int dd = c + 1; dd < SHELL_NSHAPE; ++dd) {
-        const double xd = sh->Sx[dd], yd = sh->Sy[dd], hd = Hc[dd];
-        isoc[SHELL_NSHAPE * dd] += ix * xd + iy * yd;
-        /* z_cd = [(H_c Seta_d - H_d Seta_c) g1 - (H_c Sxi_d - H_d Sxi_c) g2]/|t|
-         *        - (Sxi_c Seta_d - Seta_c Sxi_d) q */
-        const double alpha = (hc * yd - hd * yc) * s.inv_t;
-        const double beta = -(hc * xd - hd * xc) * s.inv_t;
-        const double gamma = -(xc * yd - yc * xd);
-        double *z = skew[c + SHELL_NSHAPE * dd];
-        z[0] += alpha * s.g1[0] + beta * s.g2[0] + gamma * q[0];
-        z[1] += alpha * s.g1[1] + beta * s.g2[1] + gamma * q[1];
-        z[2] += alpha * s.g1[2] + beta * s.g2[2] + gamma * q[2];
-      }
-    }
+    /* Identity and skew parts of the 12 x 12 blocks, as the 48 x 12
+     * product Z = sum over points of a1 Seta^T + a2 Sxi^T (see
+     * shell_isoskew_rows), formed after the loop. */
+    shell_isoskew_rows(sh, &s, Nv, Hc, q, A[2 * p], A[2 * p + 1]);
+    memcpy(Bs[2 * p], sh->Sy, sizeof Bs[0]);
+    memcpy(Bs[2 * p + 1], sh->Sx, sizeof Bs[0]);
   }
-  for (int c = 0; c < SHELL_NSHAPE; ++c)
-    for (int dd = c; dd < SHELL_NSHAPE; ++dd) {
+  double Z[SHELL_ISOSKEW * SHELL_NSHAPE];
+  memset(Z, 0, sizeof Z);
+  ancf_low_rank_update(SHELL_ISOSKEW, SHELL_NSHAPE, 2 * np, A[0], Bs[0], Z, 0);
+  for (int dd = 0; dd < SHELL_NSHAPE; ++dd)
+    for (int c = 0; c <= dd; ++c) {
       double *blk = K + 3 * c + SHELL_NDOF * 3 * dd; /* block (c, dd) */
-      const double v = iso[c + SHELL_NSHAPE * dd];
+      const double v = Z[c + SHELL_ISOSKEW * dd];      /* iso_cd          */
       for (int k = 0; k < 3; ++k) blk[k + SHELL_NDOF * k] += v;
       if (dd == c) continue;
-      const double *z = skew[c + SHELL_NSHAPE * dd];
+      double z[3]; /* z_cd = M_k[c, dd] - M_k[dd, c] */
+      for (int k = 0; k < 3; ++k)
+        z[k] = Z[SHELL_NSHAPE * (k + 1) + c + SHELL_ISOSKEW * dd] -
+               Z[SHELL_NSHAPE * (k + 1) + dd + SHELL_ISOSKEW * c];
       /* [z]x: (0,1) = -z2, (0,2) = z1, (1,0) = z2, (1,2) = -z0, ... */
       blk[0 + SHELL_NDOF * 1] -= z[2];
       blk[0 + SHELL_NDOF * 2] += z[1];
@@ -523,8 +511,10 @@ static int shell_elastic_jacobian(const void *data, const double *e, double *f,
     for (int i = j + 1; i < SHELL_NDOF; ++i)
       K[i + SHELL_NDOF * j] = K[j + SHELL_NDOF * i];
   if (f) memcpy(f, force, sizeof force);
-  ANCF_CALL(shell_check_finite(force, SHELL_NDOF));
-  return shell_check_finite(K, SHELL_NDOF * SHELL_NDOF);
+  if (!ancf_all_finite(force, SHELL_NDOF) ||
+      !ancf_all_finite(K, SHELL_NDOF * SHELL_NDOF))
+    return ANCF_ERR_SOLVE;
+  return ANCF_OK;
 }
 
 static void shell_mass(const void *data, double *M) {

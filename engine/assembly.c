@@ -40,6 +40,62 @@ static void scatter_vector(const ancf_model *m, int k, const double *f,
   }
 }
 
+/* Run-length form of element_map (see assembly.h): two passes, count and
+ * fill. A run never crosses an entry without a position. */
+static int build_scatter_runs(ancf_assembly *a, ancf_error *err) {
+  const ancf_model *m = a->model;
+  int64_t nruns = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    int64_t r = 0;
+    for (int k = 0; k < m->nelements; k++) {
+      int nn = m->element_type[k]->ndof * m->element_type[k]->ndof;
+      const int64_t *map = a->element_map + a->element_map_start[k];
+      if (pass)
+        a->run_start[k] = r;
+      for (int i = 0; i < nn; i++) {
+        if (map[i] < 0)
+          continue;
+        if (i > 0 && map[i - 1] >= 0 && map[i] == map[i - 1] + 1) {
+          if (pass)
+            a->run_len[r - 1]++;
+          continue;
+        }
+        if (pass) {
+          a->run_k[r] = i;
+          a->run_len[r] = 1;
+          a->run_pos[r] = map[i];
+        }
+        r++;
+      }
+    }
+    if (pass) {
+      a->run_start[m->nelements] = r;
+    } else {
+      nruns = r;
+      a->run_start = malloc(((size_t)m->nelements + 1) * sizeof(int64_t));
+      a->run_pos = malloc(((size_t)nruns + 1) * sizeof(int64_t));
+      a->run_k = malloc(((size_t)nruns + 1) * sizeof(int32_t));
+      a->run_len = malloc(((size_t)nruns + 1) * sizeof(int32_t));
+      if (!a->run_start || !a->run_pos || !a->run_k || !a->run_len)
+        return ancf_fail(err, ANCF_ERR_MEMORY,
+                         "out of memory building the sparsity pattern");
+    }
+  }
+  return ANCF_OK;
+}
+
+/* values += sign * K of element k (its runs). */
+static void scatter_matrix(const ancf_assembly *a, int k, const double *K,
+                           double sign, double *values) {
+  for (int64_t r = a->run_start[k]; r < a->run_start[k + 1]; r++) {
+    double *v = values + a->run_pos[r];
+    const double *src = K + a->run_k[r];
+    const int len = a->run_len[r];
+    for (int t = 0; t < len; t++)
+      v[t] += sign * src[t];
+  }
+}
+
 int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
                          ancf_error *err) {
   *out = NULL;
@@ -152,6 +208,16 @@ int ancf_assembly_create(const ancf_model *m, ancf_assembly **out,
     if (a->node_diag_map[k] >= 0)
       a->node_diag_map[k] = pos[a->node_diag_map[k]];
   free(pos);
+  rc = build_scatter_runs(a, err);
+  if (rc != ANCF_OK) {
+    ancf_assembly_free(a);
+    return rc;
+  }
+  /* the runs replace the map (10.6 MB on the 32x32 plate) */
+  free(a->element_map);
+  free(a->element_map_start);
+  a->element_map = NULL;
+  a->element_map_start = NULL;
   a->gravity_force = calloc((size_t)m->nloads + 1, sizeof(double *));
   if (!a->gravity_force) {
     ancf_assembly_free(a);
@@ -190,6 +256,10 @@ void ancf_assembly_free(ancf_assembly *a) {
   free(a->colptr);
   free(a->rowind);
   free(a->element_map);
+  free(a->run_start);
+  free(a->run_pos);
+  free(a->run_k);
+  free(a->run_len);
   free(a->element_map_start);
   free(a->node_diag_map);
   free(a->node_diag_start);
@@ -347,10 +417,7 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
         scatter_vector(m, k, a->f, R);
       }
       if (vals && has_moment) {
-        const int64_t *map = a->element_map + a->element_map_start[k];
-        for (int i = 0; i < T->ndof * T->ndof; i++)
-          if (map[i] >= 0)
-            vals[map[i]] -= a->K[i];
+        scatter_matrix(a, k, a->K, -1.0, vals);
       }
     } else { /* gravity: precomputed at factor 1 in ancf_assembly_create */
       if (!R)
@@ -438,7 +505,6 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
   double t_elements = ancf_clock();
   for (int k = 0; k < m->nelements; k++) {
     const ancf_element_type *T = m->element_type[k];
-    int ndof = T->ndof;
     ancf_model_gather(m, k, a->q, a->e);
     int bad = a->jacobian_finite_difference
                   ? element_jacobian_fd(a, k, R ? a->f : NULL, a->K)
@@ -446,10 +512,7 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
                                         R ? a->f : NULL, a->K);
     if (bad != 0)
       return element_failure(m, k, t, err);
-    const int64_t *map = a->element_map + a->element_map_start[k];
-    for (int i = 0; i < ndof * ndof; i++)
-      if (map[i] >= 0)
-        values[map[i]] += a->K[i];
+    scatter_matrix(a, k, a->K, 1.0, values);
     if (R)
       scatter_vector(m, k, a->f, R);
   }
@@ -469,10 +532,7 @@ void ancf_assembly_mass(ancf_assembly *a, double *values) {
   for (int k = 0; k < m->nelements; k++) {
     const ancf_element_type *T = m->element_type[k];
     T->mass(ancf_model_element_data(m, k), a->K);
-    const int64_t *map = a->element_map + a->element_map_start[k];
-    for (int i = 0; i < T->ndof * T->ndof; i++)
-      if (map[i] >= 0)
-        values[map[i]] += a->K[i];
+    scatter_matrix(a, k, a->K, 1.0, values);
   }
 }
 

@@ -27,8 +27,17 @@ typedef struct ancf_assembly {
   int64_t nnz;
   int64_t *colptr;   /* [n+1]                                                */
   int64_t *rowind;   /* [nnz]                                                */
-  int64_t *element_map;       /* per element ndof*ndof positions or -1        */
+  /* per element ndof*ndof positions or -1; only while the pattern is
+   * built (NULL afterwards: the runs below replace it) */
+  int64_t *element_map;
   int64_t *element_map_start; /* [nelements]                                  */
+  /* the same map as runs of consecutive positions (a node's free
+   * coordinates are consecutive rows of a column), for the scatter of
+   * element matrices: run r adds K[run_k[r] .. + run_len[r]) to
+   * values[run_pos[r] ..); element k owns runs run_start[k] .. [k+1] */
+  int64_t *run_start;         /* [nelements + 1]                              */
+  int64_t *run_pos;
+  int32_t *run_k, *run_len;
   int64_t *node_diag_map;     /* per node, ncoord*ncoord positions or -1 (loads) */
   int64_t *node_diag_start;   /* [nnodes]                                     */
   /* generalized gravity force of each gravity load at factor 1, [n] each
