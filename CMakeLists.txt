@@ -73,6 +73,16 @@ if(ANCF_WITH_UMFPACK)
   target_include_directories(ancf PRIVATE ${UMFPACK_INCLUDE_DIR})
   target_link_libraries(ancf PUBLIC ${UMFPACK_LIBRARY})
 endif()
+# CHOLMOD (SuiteSparse; its Supernodal module is GPL-2+): the supernodal
+# Cholesky option of solver.linear_solver for symmetric iteration matrices.
+option(ANCF_WITH_CHOLMOD "link SuiteSparse CHOLMOD (GPL-2+ Supernodal module)" ON)
+if(ANCF_WITH_CHOLMOD)
+  find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+  target_compile_definitions(ancf PUBLIC ANCF_WITH_CHOLMOD)
+  target_include_directories(ancf PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(ancf PUBLIC ${CHOLMOD_LIBRARY})
+endif()
 target_link_libraries(ancf PUBLIC
   SUNDIALS::kinsol_shared
   SUNDIALS::ida_shared

@@ -1687,17 +1687,22 @@ static int load_linear_algebra(loader *L, cnode *s) {
         m->linear_solver = ANCF_LINEAR_KLU;
       else if (strcmp(v->scalar, "umfpack") == 0)
         m->linear_solver = ANCF_LINEAR_UMFPACK;
+      else if (strcmp(v->scalar, "cholmod") == 0)
+        m->linear_solver = ANCF_LINEAR_CHOLMOD;
       else
         return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: solver.linear_solver must be auto, klu or umfpack, "
-                         "not '%s'",
+                         "%s: solver.linear_solver must be auto, klu, umfpack "
+                         "or cholmod, not '%s'",
                          where(L, v), v->scalar);
       if (!ancf_lu_available(m->linear_solver))
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: solver.linear_solver: %s is not in this build "
-                         "(configure with -DANCF_WITH_UMFPACK=ON)",
-                         where(L, v), v->scalar);
-      if (m->linear_solver == ANCF_LINEAR_UMFPACK &&
+                         "(configure with -DANCF_WITH_%s=ON)",
+                         where(L, v), v->scalar,
+                         m->linear_solver == ANCF_LINEAR_CHOLMOD ? "CHOLMOD"
+                                                                 : "UMFPACK");
+      if ((m->linear_solver == ANCF_LINEAR_UMFPACK ||
+           m->linear_solver == ANCF_LINEAR_CHOLMOD) &&
           strcmp(m->solver->name, "generalized_alpha") != 0)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: solver.linear_solver: %s is implemented for "

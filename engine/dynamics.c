@@ -167,6 +167,23 @@ void ancf_dynamics_pattern_times(const ancf_dynamics *d, const double *values,
       y[a->rowind[p]] += values[p] * x[c];
 }
 
+/* The iteration matrix M/(beta h^2) + C gamma/(beta h) + K - dQ/dq is
+ * symmetric when no multipliers border it and no load depends on the
+ * state unsymmetrically (edge moments are follower loads); element
+ * Jacobians are exactly symmetric, mass and Rayleigh damping too. */
+static int iteration_matrix_symmetric(const ancf_dynamics *d) {
+  if (d->m > 0)
+    return 0;
+  const ancf_model *m = d->model;
+  for (int l = 0; l < m->nloads; l++) {
+    const ancf_load *ld = &m->loads[l];
+    if (ld->kind == ANCF_LOAD_EDGE &&
+        (ld->moment[0] != 0.0 || ld->moment[1] != 0.0 || ld->moment[2] != 0.0))
+      return 0;
+  }
+  return 1;
+}
+
 int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
                        ancf_error *err) {
   *out = NULL;
@@ -218,8 +235,18 @@ int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
     s->phit_pos[e] = pos[a->nnz + 2 * e + 1];
   }
   free(pos);
-  rc = ancf_lu_create(&s->A, d->model->linear_solver, &d->a->timings, &s->lu,
-                      err);
+  int kind = ancf_lu_resolve(&s->A, d->model->linear_solver,
+                             iteration_matrix_symmetric(d));
+  if (kind == ANCF_LINEAR_CHOLMOD && !iteration_matrix_symmetric(d)) {
+    ancf_saddle_free(s);
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "solver.linear_solver: cholmod needs a symmetric "
+                     "iteration matrix, and this scene has %s: use auto, "
+                     "umfpack or klu",
+                     d->m > 0 ? "joint multipliers (a saddle-point matrix)"
+                              : "an edge moment (a follower load)");
+  }
+  rc = ancf_lu_create(&s->A, kind, &d->a->timings, &s->lu, err);
   if (rc != ANCF_OK) {
     ancf_saddle_free(s);
     return rc;

@@ -593,7 +593,9 @@ static void json_timings(FILE *f, const ancf_model *m,
              "    \"jacobian\": \"%s\",\n    \"linear_solver\": \"%s\",\n",
           m->jacobian_finite_difference ? "finite_difference" : "analytic",
           !lin ? "sundials_klu"
-               : T->linear_solver == ANCF_LINEAR_UMFPACK ? "umfpack" : "klu");
+               : T->linear_solver == ANCF_LINEAR_UMFPACK ? "umfpack"
+               : T->linear_solver == ANCF_LINEAR_CHOLMOD ? "cholmod"
+                                                         : "klu");
   json_timer(f, "element_forces", &T->element_forces, 1, ",");
   json_timer(f, "element_jacobians", &T->element_jacobians, 1, ",");
   json_timer(f, "residual_assembly", &T->residual_assembly, 1, ",");

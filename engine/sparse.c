@@ -3,6 +3,9 @@
 #include "sparse.h"
 
 #include <klu.h>
+#ifdef ANCF_WITH_CHOLMOD
+#include <cholmod.h>
+#endif
 #ifdef ANCF_WITH_UMFPACK
 #include <umfpack.h>
 #endif
@@ -104,35 +107,134 @@ struct ancf_lu {
   double *umf_w;            /* [5n]                                      */
   double *umf_x;            /* [n]   solution (wsolve is not in place)   */
 #endif
+#ifdef ANCF_WITH_CHOLMOD
+  /* CHOLMOD: supernodal Cholesky of the upper triangle */
+  cholmod_common cc;
+  int cc_started;
+  cholmod_sparse chA;          /* the caller's arrays, stype = 1 (upper)  */
+  cholmod_factor *chL;
+  cholmod_dense *chX, *chY, *chE; /* reused by cholmod_l_solve2        */
+  /* after a matrix that is not positive definite: the LU that takes over
+   * for the rest of the run */
+  ancf_lu *fallback;
+#endif
 };
 
 int ancf_lu_available(int kind) {
+  switch (kind) {
+  case ANCF_LINEAR_KLU:
+  case ANCF_LINEAR_AUTO:
+    return 1;
 #ifdef ANCF_WITH_UMFPACK
-  return kind == ANCF_LINEAR_KLU || kind == ANCF_LINEAR_UMFPACK ||
-         kind == ANCF_LINEAR_AUTO;
-#else
-  return kind == ANCF_LINEAR_KLU || kind == ANCF_LINEAR_AUTO;
+  case ANCF_LINEAR_UMFPACK:
+    return 1;
 #endif
+#ifdef ANCF_WITH_CHOLMOD
+  case ANCF_LINEAR_CHOLMOD:
+    return 1;
+#endif
+  default:
+    return 0;
+  }
 }
 
-int ancf_lu_resolve(const ancf_csc *A, int kind) {
+int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric) {
   if (kind != ANCF_LINEAR_AUTO)
     return kind;
   int dense = A->n > 0 && A->nnz >= (int64_t)ANCF_LU_AUTO_DENSITY * A->n;
+  /* CHOLMOD is not chosen (symmetric is unused): with Debian's reference
+   * BLAS its supernodal factorization is slower than UMFPACK's on the
+   * 16x16 plate and within the noise on 32x32 (docs/performance.md) */
+  (void)symmetric;
   return dense && ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
                                                           : ANCF_LINEAR_KLU;
 }
 
+#ifdef ANCF_WITH_CHOLMOD
+static int cholmod_create(ancf_lu *k, ancf_error *err) {
+  const ancf_csc *A = k->A;
+  cholmod_l_start(&k->cc);
+  k->cc_started = 1;
+  k->cc.print = 0; /* failures are reported through ancf_error */
+  /* stop at the first non-positive pivot: the LU takes over then */
+  k->cc.quick_return_if_not_posdef = 1;
+  /* L L^T also where CHOLMOD factors simplicially (small or very sparse
+   * matrices): its default there is L D L^T without pivoting, which would
+   * factor an indefinite matrix without the stability of a pivoting LU */
+  k->cc.final_ll = 1;
+  cholmod_sparse *S = &k->chA;
+  S->nrow = S->ncol = (size_t)A->n;
+  S->nzmax = (size_t)A->nnz;
+  S->p = A->colptr;
+  S->i = A->rowind;
+  S->stype = 1; /* symmetric: only the upper triangle is read */
+  S->itype = CHOLMOD_LONG;
+  S->xtype = CHOLMOD_PATTERN;
+  S->dtype = CHOLMOD_DOUBLE;
+  S->sorted = 1;
+  S->packed = 1;
+  k->chL = cholmod_l_analyze(S, &k->cc);
+  if (!k->chL)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "CHOLMOD symbolic analysis failed (status %d)",
+                     k->cc.status);
+  return ANCF_OK;
+}
+
+/* Cholesky of the upper triangle; a matrix that is not positive definite
+ * (an unstable equilibrium, a compressed structure past buckling, a step
+ * too long for the mass term to dominate a negative stiffness) moves the
+ * run to the LU that `auto` would pick without symmetry, for good. */
+static int cholmod_factor_values(ancf_lu *k, double *v, ancf_error *err) {
+  k->chA.x = v;
+  k->chA.xtype = CHOLMOD_REAL;
+  int ok = cholmod_l_factorize(&k->chA, k->chL, &k->cc);
+  if (ok && k->cc.status == CHOLMOD_OK)
+    return ANCF_OK;
+  if (k->cc.status != CHOLMOD_NOT_POSDEF)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "the iteration matrix could not be factored (CHOLMOD "
+                     "status %d%s)",
+                     k->cc.status,
+                     k->cc.status == CHOLMOD_OUT_OF_MEMORY ? ": out of memory"
+                                                           : "");
+  cholmod_l_free_factor(&k->chL, &k->cc);
+  int kind = ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
+                                                    : ANCF_LINEAR_KLU;
+  ANCF_CALL(ancf_lu_create(k->A, kind, NULL, &k->fallback, err));
+  if (k->timings)
+    k->timings->linear_solver = kind;
+  return ancf_lu_factor(k->fallback, v, err);
+}
+
+static int cholmod_solve_in_place(ancf_lu *k, double *b, ancf_error *err) {
+  cholmod_dense B;
+  memset(&B, 0, sizeof B);
+  B.nrow = B.nzmax = B.d = (size_t)k->A->n;
+  B.ncol = 1;
+  B.x = b;
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  if (!cholmod_l_solve2(CHOLMOD_A, k->chL, &B, NULL, &k->chX, NULL, &k->chY,
+                        &k->chE, &k->cc))
+    return ancf_fail(err, ANCF_ERR_SOLVE, "CHOLMOD solve failed (status %d)",
+                     k->cc.status);
+  memcpy(b, k->chX->x, (size_t)k->A->n * sizeof *b);
+  return ANCF_OK;
+}
+#endif
+
 int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
                    ancf_lu **out, ancf_error *err) {
   *out = NULL;
-  kind = ancf_lu_resolve(A, kind);
+  kind = ancf_lu_resolve(A, kind, 0);
   if (timings)
     timings->linear_solver = kind;
   if (!ancf_lu_available(kind))
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "linear solver %d is not compiled in (build with "
-                     "-DANCF_WITH_UMFPACK=ON for umfpack)",
+                     "-DANCF_WITH_UMFPACK=ON for umfpack, "
+                     "-DANCF_WITH_CHOLMOD=ON for cholmod)",
                      kind);
   ancf_lu *k = calloc(1, sizeof *k);
   if (!k)
@@ -182,6 +284,15 @@ int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
     }
   }
 #endif
+#ifdef ANCF_WITH_CHOLMOD
+  if (kind == ANCF_LINEAR_CHOLMOD) {
+    int rc = cholmod_create(k, err);
+    if (rc != ANCF_OK) {
+      ancf_lu_free(k);
+      return rc;
+    }
+  }
+#endif
   if (timings)
     ancf_timer_add(&timings->symbolic, t0, 1);
   *out = k;
@@ -226,12 +337,17 @@ static int factor_klu(ancf_lu *k, double *v, ancf_error *err) {
 }
 
 int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err) {
-  double *v = (double *)values; /* neither KLU nor UMFPACK modifies A */
+  double *v = (double *)values; /* no back end modifies A */
   k->factorizations++;
   double t0 = ancf_clock();
   int rc = ANCF_OK;
   if (k->kind == ANCF_LINEAR_KLU)
     rc = factor_klu(k, v, err);
+#ifdef ANCF_WITH_CHOLMOD
+  if (k->kind == ANCF_LINEAR_CHOLMOD)
+    rc = k->fallback ? ancf_lu_factor(k->fallback, v, err)
+                     : cholmod_factor_values(k, v, err);
+#endif
 #ifdef ANCF_WITH_UMFPACK
   if (k->kind == ANCF_LINEAR_UMFPACK) {
     if (k->umf_numeric)
@@ -264,6 +380,11 @@ int ancf_lu_solve(ancf_lu *k, double *b, ancf_error *err) {
       !klu_l_solve(k->symbolic, k->numeric, k->A->n, 1, b, &k->common))
     rc = ancf_fail(err, ANCF_ERR_SOLVE, "KLU solve failed (status %ld)",
                    (long)k->common.status);
+#ifdef ANCF_WITH_CHOLMOD
+  if (k->kind == ANCF_LINEAR_CHOLMOD)
+    rc = k->fallback ? ancf_lu_solve(k->fallback, b, err)
+                     : cholmod_solve_in_place(k, b, err);
+#endif
 #ifdef ANCF_WITH_UMFPACK
   if (k->kind == ANCF_LINEAR_UMFPACK) {
     SuiteSparse_long st = umfpack_dl_wsolve(
@@ -297,16 +418,34 @@ void ancf_lu_free(ancf_lu *k) {
   free(k->umf_w);
   free(k->umf_x);
 #endif
+#ifdef ANCF_WITH_CHOLMOD
+  if (k->cc_started) {
+    cholmod_l_free_factor(&k->chL, &k->cc);
+    cholmod_l_free_dense(&k->chX, &k->cc);
+    cholmod_l_free_dense(&k->chY, &k->cc);
+    cholmod_l_free_dense(&k->chE, &k->cc);
+    cholmod_l_finish(&k->cc);
+  }
+  ancf_lu_free(k->fallback);
+#endif
   free(k);
 }
 
 long ancf_lu_factorizations(const ancf_lu *k) { return k->factorizations; }
 
 int ancf_lu_last_was_full(const ancf_lu *k) {
+#ifdef ANCF_WITH_CHOLMOD
+  if (k->kind == ANCF_LINEAR_CHOLMOD && k->fallback)
+    return ancf_lu_last_was_full(k->fallback);
+#endif
   return k->kind == ANCF_LINEAR_KLU ? k->last_full : 1;
 }
 
 long ancf_lu_singular_column(const ancf_lu *k) {
+#ifdef ANCF_WITH_CHOLMOD
+  if (k->kind == ANCF_LINEAR_CHOLMOD && k->fallback)
+    return ancf_lu_singular_column(k->fallback);
+#endif
   return k->kind == ANCF_LINEAR_KLU && k->numeric == NULL &&
                  k->common.status == KLU_SINGULAR
              ? (long)k->common.singular_col

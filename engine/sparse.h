@@ -41,19 +41,32 @@ enum ancf_linear_solver {
   ANCF_LINEAR_KLU = 0,
   ANCF_LINEAR_UMFPACK = 1,
   /* UMFPACK for matrices with >= ANCF_LU_AUTO_DENSITY entries per column
-   * (2-D shell meshes), KLU otherwise and in KLU-only builds */
-  ANCF_LINEAR_AUTO = 2
+   * (2-D shell meshes), KLU otherwise and in KLU-only builds (CHOLMOD only
+   * when asked for: measured, not faster with reference BLAS) */
+  ANCF_LINEAR_AUTO = 2,
+  /*   ANCF_LINEAR_CHOLMOD  CHOLMOD supernodal Cholesky (L L^T of the upper
+   *                        triangle, about half the entries of L + U); for
+   *                        symmetric iteration matrices only (no
+   *                        multipliers, no follower loads); a matrix that is
+   *                        not positive definite moves the run to LU
+   *                        (UMFPACK, else KLU). Builds with
+   *                        ANCF_WITH_CHOLMOD (its Supernodal module is
+   *                        GPL-2+, third_party_notes.md). */
+  ANCF_LINEAR_CHOLMOD = 3
 };
 /* Measured (docs/performance.md, tools/performance-notes.md): on shell
  * meshes (~75 entries per column, 9 coordinates per node) UMFPACK's solves
  * are 1.6-1.7x faster than KLU's, on beam chains (~18) KLU's factorization
  * is 6x and its solves 1.3x faster. */
 #define ANCF_LU_AUTO_DENSITY 40
-/* The back end ANCF_LINEAR_AUTO picks for A (others: kind itself). */
-int ancf_lu_resolve(const ancf_csc *A, int kind);
+/* The back end ANCF_LINEAR_AUTO picks for A (others: kind itself);
+ * symmetric: the caller knows that A's values are symmetric. */
+int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric);
 /* 1 if the back end is compiled in. */
 int ancf_lu_available(int kind);
 typedef struct ancf_lu ancf_lu;
+/* kind: a back end, or ANCF_LINEAR_AUTO resolved without symmetry (callers
+ * with a symmetric matrix resolve first, ancf_lu_resolve). */
 int ancf_lu_create(const ancf_csc *A, int kind, ancf_timings *timings,
                    ancf_lu **out, ancf_error *err);
 /* Factors A with values (KLU: first call a full factor, later a refactor

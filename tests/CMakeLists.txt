@@ -15,6 +15,11 @@ add_test(NAME assembly_jacobian_semicircle
          COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_beam.yaml)
 set_tests_properties(assembly_jacobian_semicircle PROPERTIES LABELS unit)
 
+add_executable(test_linear_solvers test_linear_solvers.c)
+target_link_libraries(test_linear_solvers PRIVATE ancf)
+add_test(NAME linear_solvers_known_solution COMMAND test_linear_solvers)
+set_tests_properties(linear_solvers_known_solution PROPERTIES LABELS unit)
+
 # Reference comparisons (published tables and closed forms in tests/reference/)
 set(ANCF $<TARGET_FILE:ancf_cli>)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)

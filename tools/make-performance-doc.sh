@@ -4,7 +4,7 @@
 # Regenerates docs/performance.md and docs/bench/performance_scaling.{svg,png}
 # (issue 7: the peer problems of Project Chrono's ANCF benchmarks): timing
 # runs of cases/peers/*.yaml, `ancf bench --kernels` for the per-element
-# costs, KLU against UMFPACK, the scaling series (per-step time against
+# costs, KLU, UMFPACK and CHOLMOD, the scaling series (per-step time against
 # elements, log-log, fitted exponents), and the converged references by
 # step and mesh refinement. Every run holds /tmp/ancf-heavy.lock (the
 # machine is shared; ANCF_HEAVY_LOCK overrides the path); timings are the
@@ -100,12 +100,16 @@ for nm in names[:4]:  # the 32x32 plate would refactor ~400 times (minutes)
     every[nm] = run(nm + ".yaml", nm + "_every", ["solver.jacobian_reuse=false"],
                     n=1)
 
-# ---- 2. KLU against UMFPACK -------------------------------------------------
+# ---- 2. KLU, UMFPACK and CHOLMOD --------------------------------------------
+# (CHOLMOD needs a symmetric iteration matrix: not the pinned cable, whose
+# spherical joint borders it with multipliers)
 lin = {}
 for nm in ["cable_pendulum_512", "plate_gravity_16x16", "plate_gravity_32x32"]:
+    kinds = ("klu", "umfpack") if nm.startswith("cable") else \
+        ("klu", "umfpack", "cholmod")
     lin[nm] = {ls: run(nm + ".yaml", nm + "_" + ls,
                        ["solver.linear_solver=" + ls], n=repeats)
-               for ls in ("klu", "umfpack")}
+               for ls in kinds}
 
 # ---- 3. scaling series ------------------------------------------------------
 shell_n = [4, 8, 16, 24, 32]
@@ -300,20 +304,23 @@ w("Plate mesh convergence: the corner of the 16x16 and 32x32 references lies"
       mesh_err16, mesh_err32, g(order_mesh, "%.2f"), stat[8][2], stat[16][2],
       stat[32][2], st_d[8], st_d[16], g(st_order, "%.2f")))
 w("")
-w("## KLU against UMFPACK")
+w("## KLU, UMFPACK and CHOLMOD")
 w("")
-w("`solver.linear_solver` (docs/case-format.md) on the same runs:")
+w("`solver.linear_solver` (docs/case-format.md) on the same runs (CHOLMOD:"
+  " supernodal Cholesky, for symmetric iteration matrices only, so not on"
+  " the jointed cable):")
 w("")
-w("| problem | KLU ms/step | UMFPACK ms/step | KLU numeric factorization s (count) | UMFPACK numeric s (count) | KLU solves s | UMFPACK solves s | peak MB KLU / UMFPACK |")
-w("| --- | --- | --- | --- | --- | --- | --- | --- |")
+w("| problem | solver | ms/step | numeric factorization s (count) | solves s (count) | peak MB |")
+w("| --- | --- | --- | --- | --- | --- |")
 for nm, d in lin.items():
-    k, u = d["klu"]["timings"], d["umfpack"]["timings"]
-    w("| %s | %.3g | %.3g | %.3g (%d) | %.3g (%d) | %.3g | %.3g | %.0f / %.0f |" % (
-        nm, k["ms_per_step"], u["ms_per_step"],
-        k["factorization_numeric"]["seconds"], k["factorization_numeric"]["calls"],
-        u["factorization_numeric"]["seconds"], u["factorization_numeric"]["calls"],
-        k["solves"]["seconds"], u["solves"]["seconds"],
-        k["peak_resident_mb"], u["peak_resident_mb"]))
+    for ls, r in d.items():
+        t = r["timings"]
+        w("| %s | %s | %.3g | %.3g (%d) | %.3g (%d) | %.0f |" % (
+            nm, ls, t["ms_per_step"],
+            t["factorization_numeric"]["seconds"],
+            t["factorization_numeric"]["calls"],
+            t["solves"]["seconds"], t["solves"]["calls"],
+            t["peak_resident_mb"]))
 w("")
 w("@@LINEAR_NOTES@@")
 w("")
