@@ -142,12 +142,15 @@ int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric) {
   if (kind != ANCF_LINEAR_AUTO)
     return kind;
   int dense = A->n > 0 && A->nnz >= (int64_t)ANCF_LU_AUTO_DENSITY * A->n;
-  /* CHOLMOD is not chosen (symmetric is unused): with Debian's reference
-   * BLAS its supernodal factorization is slower than UMFPACK's on the
-   * 16x16 plate and within the noise on 32x32 (docs/performance.md) */
-  (void)symmetric;
-  return dense && ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
-                                                          : ANCF_LINEAR_KLU;
+  if (!dense)
+    return ANCF_LINEAR_KLU;
+  /* symmetric: CHOLMOD (measured on the plates, docs/performance.md:
+   * solves 20-30% faster than UMFPACK's, factorizations alike, 25% less
+   * memory on 32x32) */
+  if (symmetric && ancf_lu_available(ANCF_LINEAR_CHOLMOD))
+    return ANCF_LINEAR_CHOLMOD;
+  return ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
+                                                : ANCF_LINEAR_KLU;
 }
 
 #ifdef ANCF_WITH_CHOLMOD

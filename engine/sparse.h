@@ -40,9 +40,9 @@ void ancf_csc_free(ancf_csc *A);
 enum ancf_linear_solver {
   ANCF_LINEAR_KLU = 0,
   ANCF_LINEAR_UMFPACK = 1,
-  /* UMFPACK for matrices with >= ANCF_LU_AUTO_DENSITY entries per column
-   * (2-D shell meshes), KLU otherwise and in KLU-only builds (CHOLMOD only
-   * when asked for: measured, not faster with reference BLAS) */
+  /* for matrices with >= ANCF_LU_AUTO_DENSITY entries per column (2-D
+   * shell meshes): CHOLMOD if the caller knows the matrix is symmetric,
+   * else UMFPACK; KLU otherwise and for back ends not compiled in */
   ANCF_LINEAR_AUTO = 2,
   /*   ANCF_LINEAR_CHOLMOD  CHOLMOD supernodal Cholesky (L L^T of the upper
    *                        triangle, about half the entries of L + U); for

@@ -288,6 +288,10 @@ add_test(NAME assembly_jacobian_fd_option_plate
 add_test(NAME jacobian_options_same_answer
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_jacobian_options.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/jacobian_options)
+add_test(NAME linear_solvers_same_answer
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_linear_solvers.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/linear_solvers)
 set_tests_properties(assembly_jacobian_fd_option_semicircle
                      assembly_jacobian_fd_option_plate
-                     jacobian_options_same_answer PROPERTIES LABELS unit)
+                     jacobian_options_same_answer
+                     linear_solvers_same_answer PROPERTIES LABELS unit)

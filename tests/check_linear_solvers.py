@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""solver.linear_solver: klu, umfpack, cholmod and auto give the same answer.
+
+The linear solver only computes Newton's increments; the converged state is
+fixed by the residual and the stopping test. As in check_jacobian_options.py
+(the bound is derived there): generalized-alpha stops when the position
+increment is <= tolerance x element size L_e, the remaining error of a step
+is below 2.4 tolerance L_e, and over N steps two runs may differ by at most
+2 x 2.4 N tolerance L_e. Different factorizations only change the
+increments by round-off, so this bound is generous.
+Scene: the clamped plate of cases/peers/ on 4x4 shells (symmetric
+iteration matrix: no multipliers), 20 steps of h = 1e-3.
+Also:
+  - auto picks cholmod for this plate (symmetric, >= 40 entries per
+    column) and summary.json's timings.linear_solver names each choice;
+  - cholmod on a scene with a joint (the pinned cable: a saddle-point
+    matrix) stops with exit 2 and a message naming cholmod;
+  - cholmod with the static solver is an input error (exit 2).
+Usage: check_linear_solvers.py ANCF SOURCE_DIR OUT_DIR"""
+import csv, json, os, subprocess, sys
+from checklib import finish
+
+ancf, src, out = sys.argv[1:4]
+fail = []
+plate = os.path.join(src, "cases/peers/plate_gravity_16x16.yaml")
+sets = ["parameters.n=4", "solver.t_end=0.02", "solver.output_interval=0.005"]
+N = 20               # steps of h = 1e-3
+tolerance = 1e-9     # generalized_alpha's default
+L_e = 1.0 / 4        # element size
+bound = 2 * 2.4 * N * tolerance * L_e
+
+
+def run(name, *extra):
+    d = os.path.join(out, name)
+    args = [ancf, "run", plate, "-o", d, "--quiet"]
+    for s in sets + list(extra):
+        args += ["--set", s]
+    r = subprocess.run(args, capture_output=True, text=True)
+    if r.returncode != 0:
+        fail.append(f"{name}: exit {r.returncode}: {r.stderr.strip()}")
+        return None, None
+    rows = list(csv.DictReader(open(os.path.join(d, "probes.csv"))))
+    return rows, json.load(open(os.path.join(d, "summary.json")))
+
+
+available = {"klu": True, "umfpack": True, "cholmod": True}
+results = {}
+for ls in ("klu", "umfpack", "cholmod", "auto"):
+    rows, summary = run(ls, "solver.linear_solver=" + ls)
+    if rows is None:
+        continue
+    results[ls] = (rows, summary)
+    named = summary["timings"]["linear_solver"]
+    want = "cholmod" if ls == "auto" else ls
+    if named != want:
+        fail.append(f"{ls}: timings.linear_solver is '{named}', want '{want}'")
+
+ref = results.get("klu")
+for ls, (rows, _) in results.items():
+    if ls == "klu" or ref is None:
+        continue
+    if len(rows) != len(ref[0]):
+        fail.append(f"{ls}: {len(rows)} output rows, klu {len(ref[0])}")
+        continue
+    diff = 0.0
+    for ra, rk in zip(rows, ref[0]):
+        for p in ("corner", "mid_edge"):
+            for c in "xyz":
+                diff = max(diff, abs(float(ra[f"{p}.{c}"]) - float(rk[f"{p}.{c}"])))
+    print(f"max probe difference {ls} vs klu: {diff:.3e} m (bound {bound:.3e} m)")
+    if not diff <= bound:
+        fail.append(f"{ls}: probe difference {diff:.3e} > {bound:.3e}")
+
+cable = os.path.join(src, "cases/peers/cable_pendulum_32.yaml")
+r = subprocess.run([ancf, "run", cable, "-o", os.path.join(out, "cable_cholmod"),
+                    "--quiet", "--set", "solver.t_end=0.001",
+                    "--set", "solver.output_interval=0.0005",
+                    "--set", "solver.linear_solver=cholmod"],
+                   capture_output=True, text=True)
+if r.returncode != 2 or "cholmod" not in r.stderr or "multipliers" not in r.stderr:
+    fail.append(f"cholmod with a joint: exit {r.returncode}, message "
+                f"'{r.stderr.strip()}' (want exit 2 naming cholmod and the "
+                f"multipliers)")
+static = os.path.join(src, "cases/paper/semicircle_beam.yaml")
+r = subprocess.run([ancf, "check", static, "--set", "solver.linear_solver=cholmod"],
+                   capture_output=True, text=True)
+if r.returncode != 2 or "generalized_alpha only" not in r.stderr:
+    fail.append(f"cholmod with the static solver: exit {r.returncode}, message "
+                f"'{r.stderr.strip()}' (want exit 2)")
+finish(fail)
