@@ -36,6 +36,11 @@ void ancf_dynamics_free(ancf_dynamics *d) {
   ancf_assembly_free(d->a);
   free(d->mass);
   free(d->damping);
+  free(d->ms_colptr);
+  free(d->ms_rowind);
+  free(d->ms_val);
+  free(d->xs);
+  free(d->ys);
   free(d->phi_row);
   free(d->phi_col);
   free(d->phi_val);
@@ -44,6 +49,118 @@ void ancf_dynamics_free(ancf_dynamics *d) {
   free(d->phi_t);
   free(d->phi_tt);
   free(d);
+}
+
+/* Builds Ms if every element mass is Ms_k (x) I3 exactly (entries of
+ * different components zero, equal ones per slot pair); else leaves ns = 0.
+ * Element coordinates come in slots of 3 consecutive global coordinates
+ * (element.h: node blocks r, r_x, r_y). */
+static int build_slot_mass(ancf_dynamics *d, ancf_error *err) {
+  const ancf_model *m = d->model;
+  double *Mk = d->a->K; /* scratch of the largest element */
+  if (m->ncoord % 3 != 0)
+    return ANCF_OK;
+  for (int k = 0; k < m->nnodes; k++)
+    if (m->node_ncoord[k] % 3 != 0 || m->node_offset[k] % 3 != 0)
+      return ANCF_OK;
+  int64_t npairs = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    const ancf_element_type *T = m->element_type[k];
+    int nd = T->ndof;
+    if (nd % 3 != 0)
+      return ANCF_OK;
+    T->mass(ancf_model_element_data(m, k), Mk);
+    for (int j = 0; j < nd; j++)
+      for (int i = 0; i < nd; i++) {
+        double want = i % 3 == j % 3 ? Mk[(i - i % 3) + (size_t)nd * (j - j % 3)]
+                                     : 0.0;
+        if (Mk[i + (size_t)nd * j] != want)
+          return ANCF_OK;
+      }
+    npairs += (int64_t)(nd / 3) * (nd / 3);
+  }
+  int64_t ns = m->ncoord / 3;
+  int64_t *rows = malloc((size_t)(npairs + 1) * sizeof *rows);
+  int64_t *cols = malloc((size_t)(npairs + 1) * sizeof *cols);
+  int64_t *pos = malloc((size_t)(npairs + 1) * sizeof *pos);
+  int *slot = malloc(((size_t)m->ncoord / 3 + 1) * sizeof *slot);
+  d->xs = calloc((size_t)m->ncoord + 1, sizeof *d->xs);
+  d->ys = calloc((size_t)m->ncoord + 1, sizeof *d->ys);
+  if (!rows || !cols || !pos || !slot || !d->xs || !d->ys) {
+    free(rows);
+    free(cols);
+    free(pos);
+    free(slot);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  int64_t p = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    int a = 0; /* the element's slots, in its local order */
+    for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
+         n++) {
+      int node = m->element_nodes[n];
+      for (int c = 0; c < m->node_ncoord[node]; c += 3)
+        slot[a++] = (m->node_offset[node] + c) / 3;
+    }
+    for (int j = 0; j < a; j++)
+      for (int i = 0; i < a; i++, p++) {
+        rows[p] = slot[i];
+        cols[p] = slot[j];
+      }
+  }
+  ancf_csc S;
+  int rc = ancf_csc_build(ns, npairs, rows, cols, &S, pos, err);
+  free(rows);
+  free(cols);
+  if (rc == ANCF_OK) {
+    d->ms_val = calloc((size_t)S.nnz + 1, sizeof *d->ms_val);
+    if (!d->ms_val) {
+      ancf_csc_free(&S);
+      rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    }
+  }
+  if (rc == ANCF_OK) {
+    p = 0;
+    for (int k = 0; k < m->nelements; k++) {
+      int nd = m->element_type[k]->ndof, a = nd / 3;
+      m->element_type[k]->mass(ancf_model_element_data(m, k), Mk);
+      for (int j = 0; j < a; j++)
+        for (int i = 0; i < a; i++, p++)
+          d->ms_val[pos[p]] += Mk[3 * i + (size_t)nd * 3 * j];
+    }
+    d->ns = ns;
+    d->ms_colptr = S.colptr;
+    d->ms_rowind = S.rowind;
+  }
+  free(pos);
+  free(slot);
+  return rc;
+}
+
+void ancf_dynamics_mass_times(const ancf_dynamics *d, const double *x,
+                              double *y) {
+  if (!d->ns) {
+    ancf_dynamics_pattern_times(d, d->mass, x, y);
+    return;
+  }
+  const ancf_model *m = d->model;
+  double *xs = d->xs, *ys = d->ys;
+  /* R^T x: free coordinates from x, fixed ones 0 (as on the pattern) */
+  for (int i = 0; i < d->n; i++)
+    xs[m->coord_of_dof[i]] = x[i];
+  memset(ys, 0, (size_t)m->ncoord * sizeof *ys);
+  for (int64_t J = 0; J < d->ns; J++) {
+    const double x0 = xs[3 * J], x1 = xs[3 * J + 1], x2 = xs[3 * J + 2];
+    for (int64_t q = d->ms_colptr[J]; q < d->ms_colptr[J + 1]; q++) {
+      double *yi = ys + 3 * d->ms_rowind[q];
+      const double v = d->ms_val[q];
+      yi[0] += v * x0;
+      yi[1] += v * x1;
+      yi[2] += v * x2;
+    }
+  }
+  for (int i = 0; i < d->n; i++)
+    y[i] = ys[m->coord_of_dof[i]];
 }
 
 int ancf_dynamics_create(const ancf_model *m, ancf_dynamics **out,
@@ -84,6 +201,14 @@ int ancf_dynamics_create(const ancf_model *m, ancf_dynamics **out,
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   }
   ancf_assembly_mass(d->a, d->mass);
+  rc = build_slot_mass(d, err);
+  if (rc != ANCF_OK) {
+    free(rows);
+    free(coords);
+    free(vals);
+    ancf_dynamics_free(d);
+    return rc;
+  }
   /* Phi_u: constraint Jacobian entries on free coordinates only (fixed
    * coordinates are constants of Phi) */
   int row0 = 0;
@@ -358,7 +483,7 @@ int ancf_dynamics_monitors(ancf_dynamics *d, const double *u, const double *w,
   const ancf_model *m = d->model;
   int n = d->n;
   double *y = d->work;
-  ancf_dynamics_pattern_times(d, d->mass, w, y);
+  ancf_dynamics_mass_times(d, w, y);
   double T = 0.0;
   for (int i = 0; i < n; i++)
     T += 0.5 * w[i] * y[i];

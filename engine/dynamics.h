@@ -22,6 +22,14 @@ typedef struct ancf_dynamics {
   int m;               /* multipliers                                       */
   double *mass;        /* [nnz] M on the stiffness pattern                   */
   double *damping;     /* [nnz] C, or NULL without damping                   */
+  /* M = Ms (x) I3 over coordinate slots (the 3 components of r, r_x or r_y
+   * of a node), when every element's mass has that form (beam and shell
+   * do): Ms has a ninth of M's entries, so M x moves a ninth of the memory
+   * (ancf_dynamics_mass_times). ns = 0: M x on the stiffness pattern. */
+  int64_t ns;
+  int64_t *ms_colptr, *ms_rowind;
+  double *ms_val;
+  double *xs, *ys;     /* [ncoord] scratch of the slot product               */
   /* Phi_u: entries with a free column */
   int nphi;
   int64_t *phi_row, *phi_col;
@@ -45,6 +53,9 @@ void ancf_dynamics_add_phi_transpose(const ancf_dynamics *d,
 /* y[m] = Phi_u x */
 void ancf_dynamics_phi_times(const ancf_dynamics *d, const double *x,
                              double *y);
+/* y[n] = M x (the slot form if there is one, else the pattern) */
+void ancf_dynamics_mass_times(const ancf_dynamics *d, const double *x,
+                              double *y);
 /* y[n] = A x for a matrix on the stiffness pattern (values[nnz]) */
 void ancf_dynamics_pattern_times(const ancf_dynamics *d, const double *values,
                                  const double *x, double *y);

@@ -429,7 +429,7 @@ static int ga_run(const ancf_model *m, const void *config, ancf_output *out,
         if (step_rc != ANCF_OK)
           break;
       }
-      ancf_dynamics_pattern_times(d, d->mass, nxt.acc, tmp);
+      ancf_dynamics_mass_times(d, nxt.acc, tmp);
       for (int i = 0; i < n; i++)
         r[i] += tmp[i];
       if (d->damping) {

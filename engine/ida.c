@@ -100,7 +100,7 @@ static int ida_residual(double t, N_Vector yy, N_Vector yp, N_Vector rr,
   }
   for (int i = 0; i < n; i++)
     r[i] = p[i] - w[i];
-  ancf_dynamics_pattern_times(d, d->mass, p + n, R->tmp);
+  ancf_dynamics_mass_times(d, p + n, R->tmp);
   for (int i = 0; i < n; i++)
     r[n + i] += R->tmp[i];
   if (d->damping) {

@@ -154,6 +154,30 @@ int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric) {
 }
 
 #ifdef ANCF_WITH_CHOLMOD
+/* Debian's CHOLMOD runs parts of its supernodal factorization in OpenMP
+ * regions of 4 threads (CHOLMOD_OMP_NUM_THREADS, fixed when it was built).
+ * On the 2-core machine of docs/performance.md that oversubscription
+ * doubled the numeric factorization of the 32x32 plate (2.5 s against
+ * 1.1-1.5 s single-threaded over the run). Every CHOLMOD call is therefore
+ * bracketed with max-active-levels 0 (no parallel region is active: each
+ * runs on the calling thread), and the caller's setting is restored after.
+ * Weak references: a CHOLMOD built without OpenMP brings no libgomp. */
+extern int omp_get_max_active_levels(void) __attribute__((weak));
+extern void omp_set_max_active_levels(int) __attribute__((weak));
+
+static int cholmod_serial_begin(void) {
+  if (!omp_get_max_active_levels || !omp_set_max_active_levels)
+    return -1;
+  int old = omp_get_max_active_levels();
+  omp_set_max_active_levels(0);
+  return old;
+}
+
+static void cholmod_serial_end(int old) {
+  if (old >= 0)
+    omp_set_max_active_levels(old);
+}
+
 static int cholmod_create(ancf_lu *k, ancf_error *err) {
   const ancf_csc *A = k->A;
   cholmod_l_start(&k->cc);
@@ -176,7 +200,9 @@ static int cholmod_create(ancf_lu *k, ancf_error *err) {
   S->dtype = CHOLMOD_DOUBLE;
   S->sorted = 1;
   S->packed = 1;
+  int omp = cholmod_serial_begin();
   k->chL = cholmod_l_analyze(S, &k->cc);
+  cholmod_serial_end(omp);
   if (!k->chL)
     return ancf_fail(err, ANCF_ERR_SOLVE,
                      "CHOLMOD symbolic analysis failed (status %d)",
@@ -191,7 +217,9 @@ static int cholmod_create(ancf_lu *k, ancf_error *err) {
 static int cholmod_factor_values(ancf_lu *k, double *v, ancf_error *err) {
   k->chA.x = v;
   k->chA.xtype = CHOLMOD_REAL;
+  int omp = cholmod_serial_begin();
   int ok = cholmod_l_factorize(&k->chA, k->chL, &k->cc);
+  cholmod_serial_end(omp);
   if (ok && k->cc.status == CHOLMOD_OK)
     return ANCF_OK;
   if (k->cc.status != CHOLMOD_NOT_POSDEF)
@@ -218,8 +246,11 @@ static int cholmod_solve_in_place(ancf_lu *k, double *b, ancf_error *err) {
   B.x = b;
   B.xtype = CHOLMOD_REAL;
   B.dtype = CHOLMOD_DOUBLE;
-  if (!cholmod_l_solve2(CHOLMOD_A, k->chL, &B, NULL, &k->chX, NULL, &k->chY,
-                        &k->chE, &k->cc))
+  int omp = cholmod_serial_begin();
+  int ok = cholmod_l_solve2(CHOLMOD_A, k->chL, &B, NULL, &k->chX, NULL,
+                            &k->chY, &k->chE, &k->cc);
+  cholmod_serial_end(omp);
+  if (!ok)
     return ancf_fail(err, ANCF_ERR_SOLVE, "CHOLMOD solve failed (status %d)",
                      k->cc.status);
   memcpy(b, k->chX->x, (size_t)k->A->n * sizeof *b);
