@@ -603,7 +603,9 @@ static void json_timings(FILE *f, const ancf_model *m,
   json_timer(f, "factorization_symbolic", &T->symbolic, lin, ",");
   json_timer(f, "factorization_numeric", &T->numeric, lin, ",");
   json_timer(f, "solves", &T->solves, lin, ",");
-  fprintf(f, "    \"other_seconds\": ");
+  fprintf(f, "    \"factor_entries\": ");
+  json_number(f, lin && T->factor_entries > 0.0 ? T->factor_entries : NAN);
+  fprintf(f, ",\n    \"other_seconds\": ");
   json_number(f, st->wall_seconds - accounted);
   fprintf(f, ",\n    \"us_per_element_force\": ");
   json_number(f, us_force);

@@ -370,6 +370,30 @@ static int factor_klu(ancf_lu *k, double *v, ancf_error *err) {
   return ANCF_OK;
 }
 
+/* Entries of the current factors (L + U; CHOLMOD: L). */
+static double lu_factor_entries(const ancf_lu *k) {
+#ifdef ANCF_WITH_CHOLMOD
+  if (k->kind == ANCF_LINEAR_CHOLMOD)
+    /* supernodal: the dense supernode blocks a solve reads */
+    return k->fallback ? lu_factor_entries(k->fallback)
+           : !k->chL   ? 0.0
+           : k->chL->is_super ? (double)k->chL->xsize
+                              : k->cc.lnz;
+#endif
+#ifdef ANCF_WITH_UMFPACK
+  if (k->kind == ANCF_LINEAR_UMFPACK && k->umf_numeric) {
+    SuiteSparse_long lnz, unz, nr, nc, nzud;
+    if (umfpack_dl_get_lunz(&lnz, &unz, &nr, &nc, &nzud, k->umf_numeric) ==
+        UMFPACK_OK)
+      return (double)lnz + (double)unz - (double)nr; /* unit diagonal of L */
+    return 0.0;
+  }
+#endif
+  if (k->kind == ANCF_LINEAR_KLU && k->numeric)
+    return (double)k->numeric->lnz + (double)k->numeric->unz;
+  return 0.0;
+}
+
 int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err) {
   double *v = (double *)values; /* no back end modifies A */
   k->factorizations++;
@@ -402,8 +426,11 @@ int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err) {
                      (long)st);
   }
 #endif
-  if (k->timings)
+  if (k->timings) {
     ancf_timer_add(&k->timings->numeric, t0, 1);
+    if (rc == ANCF_OK)
+      k->timings->factor_entries = lu_factor_entries(k);
+  }
   return rc;
 }
 

@@ -29,6 +29,9 @@ typedef struct ancf_timings {
   ancf_timer solves;             /* triangular solves                       */
   int linear_timed;              /* 0: the linear solver is SUNDIALS' own   */
   int linear_solver;             /* the ancf_linear_solver in use (sparse.h) */
+  /* entries of the last factorization (L + U; CHOLMOD: L), the memory a
+   * triangular solve reads; 0 if unknown */
+  double factor_entries;
 } ancf_timings;
 
 static inline double ancf_clock(void) {
