@@ -62,27 +62,24 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
 endif()
 target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                        ${CMAKE_CURRENT_SOURCE_DIR})
-# UMFPACK (SuiteSparse, GPL-2+): the multifrontal option of
-# solver.linear_solver. Linking it makes the binaries GPL (the sources stay
-# BSD-3, third_party_notes.md); -DANCF_WITH_UMFPACK=OFF builds KLU only.
+# Optional SuiteSparse back ends of solver.linear_solver (GPL-2+: linking
+# either makes the binaries GPL; the sources stay BSD-3,
+# third_party_notes.md): UMFPACK (multifrontal LU) and CHOLMOD (supernodal
+# Cholesky, whose Supernodal module is GPL-2+). -DANCF_WITH_UMFPACK=OFF
+# -DANCF_WITH_CHOLMOD=OFF builds with KLU only.
 option(ANCF_WITH_UMFPACK "link SuiteSparse UMFPACK (GPL-2+)" ON)
-if(ANCF_WITH_UMFPACK)
-  find_library(UMFPACK_LIBRARY umfpack REQUIRED)
-  find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
-  target_compile_definitions(ancf PUBLIC ANCF_WITH_UMFPACK)
-  target_include_directories(ancf PRIVATE ${UMFPACK_INCLUDE_DIR})
-  target_link_libraries(ancf PUBLIC ${UMFPACK_LIBRARY})
-endif()
-# CHOLMOD (SuiteSparse; its Supernodal module is GPL-2+): the supernodal
-# Cholesky option of solver.linear_solver for symmetric iteration matrices.
 option(ANCF_WITH_CHOLMOD "link SuiteSparse CHOLMOD (GPL-2+ Supernodal module)" ON)
-if(ANCF_WITH_CHOLMOD)
-  find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-  target_compile_definitions(ancf PUBLIC ANCF_WITH_CHOLMOD)
-  target_include_directories(ancf PRIVATE ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(ancf PUBLIC ${CHOLMOD_LIBRARY})
-endif()
+function(ancf_optional_suitesparse option library header)
+  if(${option})
+    find_library(${option}_LIBRARY ${library} REQUIRED)
+    find_path(${option}_INCLUDE_DIR ${header} PATH_SUFFIXES suitesparse REQUIRED)
+    target_compile_definitions(ancf PUBLIC ${option})
+    target_include_directories(ancf PRIVATE ${${option}_INCLUDE_DIR})
+    target_link_libraries(ancf PUBLIC ${${option}_LIBRARY})
+  endif()
+endfunction()
+ancf_optional_suitesparse(ANCF_WITH_UMFPACK umfpack umfpack.h)
+ancf_optional_suitesparse(ANCF_WITH_CHOLMOD cholmod cholmod.h)
 target_link_libraries(ancf PUBLIC
   SUNDIALS::kinsol_shared
   SUNDIALS::ida_shared

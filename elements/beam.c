@@ -29,8 +29,9 @@
  *   K = phi' H + phi'' g g^T (Eqs. (49), (52)); the axial part is
  *   Theta_c Theta_d [alpha I + beta a a^T]. So each 3x3 block of the 12x12 is a
  *   multiple of I3 plus three rank-one terms, and the Jacobian is assembled as
- *   (4x4 scalars) (x) I3 plus three symmetric rank-one updates of 12-vectors
- *   per quadrature point, on the upper triangle, mirrored at the end.
+ *   (4x4 scalars) (x) I3 plus the rank-one terms of all quadrature points in
+ *   one 12 x 12 product of vector tiles (elements/dense.h), mirrored at the
+ *   end (beam_elastic_jacobian).
  *
  * Choices (documented because the paper leaves them open)
  *   - Element length l. S2 and S4 need l, and l = Int_0^1 |S_xi(l) e0| dxi

@@ -58,8 +58,10 @@
  *   z_cd = [H_c y_d - H_d y_c]/|t| - (Sxi_c Seta_d - Seta_c Sxi_d) q,
  *   y_d = Seta_d g1 - Sxi_d g2 (the terms dh.dn and q.d2t of d2 kappa).
  *   The rows U_r and W_r = C U of all points are stacked and K = sum_r
- *   U_r W_r^T is formed once, in 4x4 register tiles of its upper block
- *   triangle, then mirrored (about 70% of the Jacobian's time at 3x3).
+ *   U_r W_r^T is formed once, in 12 x 4 vector tiles of its upper block
+ *   triangle (elements/dense.h), then mirrored; iso and z of all points are
+ *   one 48 x 12 product (shell_isoskew_rows). At 3x3 points the 36 x 36
+ *   product is ~45% of the Jacobian's time, at the FMA rate of the CPU.
  *
  * Choices (documented because the paper leaves them open)
  *   - Edge lengths a, b. They scale the gradient shape functions and the
@@ -83,7 +85,7 @@
  *     discretisation error of the element (pure bending onto a cylinder:
  *     2e-3 at a/rho = 0.2 on a parallelogram, the same for every n >= 2),
  *     constant-strain and rigid-motion patch tests are exact for any n, and
- *     3x3 keeps the Jacobian at ~16 us. Choose 4x4 for very coarse meshes
+ *     3x3 keeps the Jacobian at ~7 us. Choose 4x4 for very coarse meshes
  *     (rough nodal fields). Override with gauss_points in 1..6.
  *   - Mass rho t Int S^T S dA0 and gravity rho t Int S^T g dA0 are constant
  *     and integrated once with a 6x6 rule (exact for a flat element).

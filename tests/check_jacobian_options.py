@@ -15,8 +15,8 @@ difference quotient (tests/CMakeLists.txt).
 Also: summary.json names the option and counts the element Jacobians, and
 an unknown value is an input error (exit 2) naming the key.
 Usage: check_jacobian_options.py ANCF SOURCE_DIR OUT_DIR"""
-import csv, json, os, subprocess, sys
-from checklib import finish
+import os, subprocess, sys
+from checklib import finish, run_case
 
 ancf, src, out = sys.argv[1:4]
 fail = []
@@ -29,16 +29,7 @@ bound = 2 * 2.4 * N * tolerance * L_e
 
 
 def run(name, *extra):
-    d = os.path.join(out, name)
-    args = [ancf, "run", case, "-o", d, "--quiet"]
-    for s in sets + list(extra):
-        args += ["--set", s]
-    r = subprocess.run(args, capture_output=True, text=True)
-    if r.returncode != 0:
-        fail.append(f"{name}: exit {r.returncode}: {r.stderr.strip()}")
-        return None, None
-    rows = list(csv.DictReader(open(os.path.join(d, "probes.csv"))))
-    return rows, json.load(open(os.path.join(d, "summary.json")))
+    return run_case(ancf, case, out, name, sets + list(extra), fail)
 
 
 an, s_an = run("analytic", "solver.jacobian=analytic")

@@ -17,8 +17,8 @@ Also:
     matrix) stops with exit 2 and a message naming cholmod;
   - cholmod with the static solver is an input error (exit 2).
 Usage: check_linear_solvers.py ANCF SOURCE_DIR OUT_DIR"""
-import csv, json, os, subprocess, sys
-from checklib import finish
+import os, subprocess, sys
+from checklib import finish, run_case
 
 ancf, src, out = sys.argv[1:4]
 fail = []
@@ -31,16 +31,7 @@ bound = 2 * 2.4 * N * tolerance * L_e
 
 
 def run(name, *extra):
-    d = os.path.join(out, name)
-    args = [ancf, "run", plate, "-o", d, "--quiet"]
-    for s in sets + list(extra):
-        args += ["--set", s]
-    r = subprocess.run(args, capture_output=True, text=True)
-    if r.returncode != 0:
-        fail.append(f"{name}: exit {r.returncode}: {r.stderr.strip()}")
-        return None, None
-    rows = list(csv.DictReader(open(os.path.join(d, "probes.csv"))))
-    return rows, json.load(open(os.path.join(d, "summary.json")))
+    return run_case(ancf, plate, out, name, sets + list(extra), fail)
 
 
 available = {"klu": True, "umfpack": True, "cholmod": True}

@@ -1,5 +1,7 @@
 """Shared pieces of the tests/check_*.py scripts (imported from the script's
 own folder, which python puts first on sys.path)."""
+import csv
+import json
 import os
 import signal
 import subprocess
@@ -20,6 +22,22 @@ def interrupt_after_rows(cmd, probes, min_rows, poll, wait=60, finish=120):
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=finish)
     return p.returncode, err
+
+
+def run_case(ancf, case, out, name, sets, fail):
+    """`ancf run case -o out/name --quiet --set s ...`; returns (probes.csv
+    rows as dicts, summary.json), or (None, None) after appending the exit
+    code and stderr to fail."""
+    d = os.path.join(out, name)
+    args = [ancf, "run", case, "-o", d, "--quiet"]
+    for s in sets:
+        args += ["--set", s]
+    r = subprocess.run(args, capture_output=True, text=True)
+    if r.returncode != 0:
+        fail.append(f"{name}: exit {r.returncode}: {r.stderr.strip()}")
+        return None, None
+    rows = list(csv.DictReader(open(os.path.join(d, "probes.csv"))))
+    return rows, json.load(open(os.path.join(d, "summary.json")))
 
 
 def finish(fail):

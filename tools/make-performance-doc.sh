@@ -114,17 +114,21 @@ for nm in ["cable_pendulum_512", "plate_gravity_16x16", "plate_gravity_32x32"]:
 # ---- 3. scaling series ------------------------------------------------------
 shell_n = [4, 8, 16, 24, 32]
 beam_n = [32, 64, 128, 256, 512]
-shell_ms, beam_ms = [], []
+shell_ms, beam_ms, shell_fill, shell_solve = [], [], [], []
 for n in shell_n:
     s = run("plate_gravity_16x16.yaml", "scale_plate_%d" % n,
             ["parameters.n=%d" % n], n=repeats)
     shell_ms.append(s["timings"]["ms_per_step"])
+    shell_fill.append(s["timings"]["factor_entries"])
+    sv = s["timings"]["solves"]
+    shell_solve.append(1e3 * sv["seconds"] / max(1, sv["calls"]))
 for n in beam_n:
     s = run("cable_pendulum_32.yaml", "scale_cable_%d" % n,
             ["bodies.0.elements=%d" % n], n=repeats)
     beam_ms.append(s["timings"]["ms_per_step"])
 shell_el = [n * n for n in shell_n]
 p_shell, p_beam = fit(shell_el, shell_ms), fit(beam_n, beam_ms)
+p_fill, p_solve = fit(shell_el, shell_fill), fit(shell_el, shell_solve)
 dat = os.path.join(work, "scaling.dat")
 with open(dat, "w") as f:
     f.write("# elements ms_per_step (shell block, then beam block)\n")
@@ -231,7 +235,9 @@ w("Chrono: issue 7 (Chrono 10.0-dev, Release, -march=native, HHT alpha = -0.2,"
   " SparseLU with a locked pattern, Jacobian every step, 1 thread, a 2-core"
   " machine). ancf: generalized-alpha with its default Jacobian reuse (the"
   " factorization is kept across iterations and steps while Newton contracts"
-  " by at least 0.7 per iteration) and the default `solver.linear_solver: auto` (KLU for the cables, UMFPACK for the plates); the column 'every iteration' is the"
+  " by at least 0.7 per iteration) and the default `solver.linear_solver: auto`"
+  " (KLU for the cables, CHOLMOD for the plates: single-threaded, like every"
+  " part of ancf); the column 'every iteration' is the"
   " same run with `solver.jacobian_reuse: false` (a new Jacobian and"
   " factorization at every Newton iteration, more than Chrono's every step)."
   " Force / Jacobian us per element call: `ancf bench --kernels` (element"
@@ -339,6 +345,18 @@ w("")
 w("Fitted exponents (least squares of log ms/step against log elements):"
   " shells %d..%d: **%.2f**; beams %d..%d: **%.2f**." % (
       shell_el[0], shell_el[-1], p_shell, beam_n[0], beam_n[-1], p_beam))
+w("")
+w("What a plate step cannot avoid: every Newton iteration solves with the kept"
+  " factorization, which reads all its entries (summary.json"
+  " `timings.factor_entries`, the same runs):")
+w("")
+w("| shells (plate) | %s |" % " | ".join("%d" % e for e in shell_el))
+w("| --- |%s" % (" --- |" * len(shell_n)))
+w("| factor entries | %s |" % " | ".join("%.3g" % v for v in shell_fill))
+w("| ms per solve | %s |" % " | ".join("%.3g" % v for v in shell_solve))
+w("")
+w("Fitted exponents: factor entries **%.2f**, time per solve **%.2f**." % (
+    p_fill, p_solve))
 w("")
 w("## Targets of issue 7 (benchmarks, never tests)")
 w("")
