@@ -12,7 +12,8 @@ Scene: the clamped plate of cases/peers/ on 4x4 shells (symmetric
 iteration matrix: no multipliers), 20 steps of h = 1e-3.
 Also:
   - auto picks cholmod for this plate (symmetric, >= 40 entries per
-    column) and summary.json's timings.linear_solver names each choice;
+    column; umfpack, else klu, in builds without it) and summary.json's
+    timings.linear_solver names each choice;
   - cholmod on a scene with a joint (the pinned cable: a saddle-point
     matrix) stops with exit 2 and a message naming cholmod;
   - cholmod with the static solver is an input error (exit 2).
@@ -34,15 +35,28 @@ def run(name, *extra):
     return run_case(ancf, plate, out, name, sets + list(extra), fail)
 
 
-available = {"klu": True, "umfpack": True, "cholmod": True}
+def built_in(ls):
+    """False if this build leaves the back end out (-DANCF_WITH_...=OFF):
+    `ancf check` says so with exit 2."""
+    r = subprocess.run([ancf, "check", plate, "--set", "solver.linear_solver=" + ls],
+                       capture_output=True, text=True)
+    if r.returncode == 2 and "not in this build" in r.stderr:
+        print(f"{ls}: not in this build, skipped")
+        return False
+    return True
+
+
+available = [ls for ls in ("klu", "umfpack", "cholmod") if built_in(ls)]
+auto_choice = "cholmod" if "cholmod" in available else \
+    "umfpack" if "umfpack" in available else "klu"
 results = {}
-for ls in ("klu", "umfpack", "cholmod", "auto"):
+for ls in available + ["auto"]:
     rows, summary = run(ls, "solver.linear_solver=" + ls)
     if rows is None:
         continue
     results[ls] = (rows, summary)
     named = summary["timings"]["linear_solver"]
-    want = "cholmod" if ls == "auto" else ls
+    want = auto_choice if ls == "auto" else ls
     if named != want:
         fail.append(f"{ls}: timings.linear_solver is '{named}', want '{want}'")
 
@@ -63,19 +77,21 @@ for ls, (rows, _) in results.items():
         fail.append(f"{ls}: probe difference {diff:.3e} > {bound:.3e}")
 
 cable = os.path.join(src, "cases/peers/cable_pendulum_32.yaml")
-r = subprocess.run([ancf, "run", cable, "-o", os.path.join(out, "cable_cholmod"),
+r = None if "cholmod" not in available else subprocess.run([ancf, "run", cable, "-o", os.path.join(out, "cable_cholmod"),
                     "--quiet", "--set", "solver.t_end=0.001",
                     "--set", "solver.output_interval=0.0005",
                     "--set", "solver.linear_solver=cholmod"],
                    capture_output=True, text=True)
-if r.returncode != 2 or "cholmod" not in r.stderr or "multipliers" not in r.stderr:
+if r and (r.returncode != 2 or "cholmod" not in r.stderr or
+          "multipliers" not in r.stderr):
     fail.append(f"cholmod with a joint: exit {r.returncode}, message "
                 f"'{r.stderr.strip()}' (want exit 2 naming cholmod and the "
                 f"multipliers)")
 static = os.path.join(src, "cases/paper/semicircle_beam.yaml")
 r = subprocess.run([ancf, "check", static, "--set", "solver.linear_solver=cholmod"],
                    capture_output=True, text=True)
-if r.returncode != 2 or "generalized_alpha only" not in r.stderr:
+want = "generalized_alpha only" if "cholmod" in available else "not in this build"
+if r.returncode != 2 or want not in r.stderr:
     fail.append(f"cholmod with the static solver: exit {r.returncode}, message "
                 f"'{r.stderr.strip()}' (want exit 2)")
 finish(fail)
