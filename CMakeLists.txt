@@ -44,6 +44,7 @@ add_library(ancf
   engine/run.c
   engine/compare.c
   engine/bench.c
+  engine/sunlinsol_ancf.c
   elements/element_registry.c
   elements/beam.c
   elements/shell.c

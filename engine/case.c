@@ -1703,12 +1703,12 @@ static int load_linear_algebra(loader *L, cnode *s) {
                                                                  : "UMFPACK");
       if ((m->linear_solver == ANCF_LINEAR_UMFPACK ||
            m->linear_solver == ANCF_LINEAR_CHOLMOD) &&
-          strcmp(m->solver->name, "generalized_alpha") != 0)
+          strcmp(m->solver->name, "ida") == 0)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: solver.linear_solver: %s is implemented for "
-                         "generalized_alpha only (%s factors with SUNDIALS' "
-                         "KLU); use klu or auto",
-                         where(L, v), v->scalar, m->solver->name);
+                         "generalized_alpha and static (ida factors with "
+                         "SUNDIALS' KLU); use klu or auto",
+                         where(L, v), v->scalar);
     }
   }
   return ANCF_OK;

@@ -297,16 +297,7 @@ void ancf_dynamics_pattern_times(const ancf_dynamics *d, const double *values,
  * state unsymmetrically (edge moments are follower loads); element
  * Jacobians are exactly symmetric, mass and Rayleigh damping too. */
 static int iteration_matrix_symmetric(const ancf_dynamics *d) {
-  if (d->m > 0)
-    return 0;
-  const ancf_model *m = d->model;
-  for (int l = 0; l < m->nloads; l++) {
-    const ancf_load *ld = &m->loads[l];
-    if (ld->kind == ANCF_LOAD_EDGE &&
-        (ld->moment[0] != 0.0 || ld->moment[1] != 0.0 || ld->moment[2] != 0.0))
-      return 0;
-  }
-  return 1;
+  return d->m == 0 && !ancf_model_has_follower_loads(d->model);
 }
 
 int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,

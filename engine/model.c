@@ -25,6 +25,16 @@ double ancf_ramp_value(const ancf_ramp *r, double t) {
   }
 }
 
+int ancf_model_has_follower_loads(const ancf_model *m) {
+  for (int l = 0; l < m->nloads; l++) {
+    const ancf_load *ld = &m->loads[l];
+    if (ld->kind == ANCF_LOAD_EDGE &&
+        (ld->moment[0] != 0.0 || ld->moment[1] != 0.0 || ld->moment[2] != 0.0))
+      return 1;
+  }
+  return 0;
+}
+
 void ancf_model_gather(const ancf_model *m, int k, const double *q,
                        double *e) {
   int pos = 0;

@@ -173,6 +173,12 @@ static inline int ancf_model_is_position(const ancf_model *m, int coord) {
   return coord - m->node_offset[m->coord_node[coord]] < 3;
 }
 
+/* 1 if a load depends on the state so that its Jacobian is not symmetric
+ * (edge moments: follower loads). Element Jacobians, mass and dead loads
+ * are symmetric, so without such loads (and without multipliers) the
+ * iteration matrices are too (sparse.h: CHOLMOD). */
+int ancf_model_has_follower_loads(const ancf_model *m);
+
 /* Gathers e (the element's nodal coordinates, size ndof) from q. */
 void ancf_model_gather(const ancf_model *m, int k, const double *q, double *e);
 

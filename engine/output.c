@@ -605,6 +605,11 @@ static void json_timings(FILE *f, const ancf_model *m,
   json_timer(f, "solves", &T->solves, lin, ",");
   fprintf(f, "    \"factor_entries\": ");
   json_number(f, lin && T->factor_entries > 0.0 ? T->factor_entries : NAN);
+  fprintf(f, ",\n    \"fallback_factorizations\": ");
+  if (lin && T->linear_solver == ANCF_LINEAR_CHOLMOD)
+    fprintf(f, "%ld", T->fallback_factorizations);
+  else
+    fputs("null", f);
   fprintf(f, ",\n    \"other_seconds\": ");
   json_number(f, st->wall_seconds - accounted);
   fprintf(f, ",\n    \"us_per_element_force\": ");

@@ -115,8 +115,12 @@ struct ancf_lu {
   cholmod_factor *chL;
   cholmod_dense *chX, *chY, *chE; /* reused by cholmod_l_solve2        */
   /* after a matrix that is not positive definite: the LU that takes over
-   * for the rest of the run */
+   * (on_lu), and Cholesky is tried again after retry_gap LU factorizations
+   * (the gap doubles after each failed try, so a long indefinite stretch,
+   * e.g. past a snap, costs few wasted partial factorizations) */
   ancf_lu *fallback;
+  int on_lu;
+  long lu_since_try, retry_gap;
 #endif
 };
 
@@ -210,11 +214,9 @@ static int cholmod_create(ancf_lu *k, ancf_error *err) {
   return ANCF_OK;
 }
 
-/* Cholesky of the upper triangle; a matrix that is not positive definite
- * (an unstable equilibrium, a compressed structure past buckling, a step
- * too long for the mass term to dominate a negative stiffness) moves the
- * run to the LU that `auto` would pick without symmetry, for good. */
-static int cholmod_factor_values(ancf_lu *k, double *v, ancf_error *err) {
+/* Cholesky of the upper triangle: ANCF_OK, 1 if the matrix is not positive
+ * definite, or a failure. */
+static int cholmod_try(ancf_lu *k, double *v, ancf_error *err) {
   k->chA.x = v;
   k->chA.xtype = CHOLMOD_REAL;
   int omp = cholmod_serial_begin();
@@ -222,19 +224,47 @@ static int cholmod_factor_values(ancf_lu *k, double *v, ancf_error *err) {
   cholmod_serial_end(omp);
   if (ok && k->cc.status == CHOLMOD_OK)
     return ANCF_OK;
-  if (k->cc.status != CHOLMOD_NOT_POSDEF)
-    return ancf_fail(err, ANCF_ERR_SOLVE,
-                     "the iteration matrix could not be factored (CHOLMOD "
-                     "status %d%s)",
-                     k->cc.status,
-                     k->cc.status == CHOLMOD_OUT_OF_MEMORY ? ": out of memory"
-                                                           : "");
-  cholmod_l_free_factor(&k->chL, &k->cc);
-  int kind = ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
-                                                    : ANCF_LINEAR_KLU;
-  ANCF_CALL(ancf_lu_create(k->A, kind, NULL, &k->fallback, err));
+  if (k->cc.status == CHOLMOD_NOT_POSDEF)
+    return 1;
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "the iteration matrix could not be factored (CHOLMOD "
+                   "status %d%s)",
+                   k->cc.status,
+                   k->cc.status == CHOLMOD_OUT_OF_MEMORY ? ": out of memory"
+                                                         : "");
+}
+
+#define CHOLMOD_RETRY_GAP 8 /* LU factorizations before Cholesky again */
+
+/* A matrix that is not positive definite (an unstable equilibrium, a
+ * compressed structure past buckling, a step too long for the mass term to
+ * dominate a negative stiffness) is factored by the LU that `auto` would
+ * pick without symmetry; Cholesky is tried again later (see on_lu). */
+static int cholmod_factor_values(ancf_lu *k, double *v, ancf_error *err) {
+  if (k->on_lu && ++k->lu_since_try < k->retry_gap) {
+    if (k->timings)
+      k->timings->fallback_factorizations++;
+    return ancf_lu_factor(k->fallback, v, err);
+  }
+  int rc = cholmod_try(k, v, err);
+  if (rc == ANCF_OK) {
+    k->on_lu = 0;
+    return ANCF_OK;
+  }
+  if (rc != 1)
+    return rc;
+  if (k->on_lu) {
+    k->retry_gap *= 2; /* the try failed: wait longer next time */
+  } else if (!k->fallback) {
+    int kind = ancf_lu_available(ANCF_LINEAR_UMFPACK) ? ANCF_LINEAR_UMFPACK
+                                                      : ANCF_LINEAR_KLU;
+    ANCF_CALL(ancf_lu_create(k->A, kind, NULL, &k->fallback, err));
+    k->retry_gap = CHOLMOD_RETRY_GAP;
+  }
+  k->on_lu = 1;
+  k->lu_since_try = 0;
   if (k->timings)
-    k->timings->linear_solver = kind;
+    k->timings->fallback_factorizations++;
   return ancf_lu_factor(k->fallback, v, err);
 }
 
@@ -375,7 +405,7 @@ static double lu_factor_entries(const ancf_lu *k) {
 #ifdef ANCF_WITH_CHOLMOD
   if (k->kind == ANCF_LINEAR_CHOLMOD)
     /* supernodal: the dense supernode blocks a solve reads */
-    return k->fallback ? lu_factor_entries(k->fallback)
+    return k->on_lu ? lu_factor_entries(k->fallback)
            : !k->chL   ? 0.0
            : k->chL->is_super ? (double)k->chL->xsize
                               : k->cc.lnz;
@@ -403,8 +433,7 @@ int ancf_lu_factor(ancf_lu *k, const double *values, ancf_error *err) {
     rc = factor_klu(k, v, err);
 #ifdef ANCF_WITH_CHOLMOD
   if (k->kind == ANCF_LINEAR_CHOLMOD)
-    rc = k->fallback ? ancf_lu_factor(k->fallback, v, err)
-                     : cholmod_factor_values(k, v, err);
+    rc = cholmod_factor_values(k, v, err);
 #endif
 #ifdef ANCF_WITH_UMFPACK
   if (k->kind == ANCF_LINEAR_UMFPACK) {
@@ -443,7 +472,7 @@ int ancf_lu_solve(ancf_lu *k, double *b, ancf_error *err) {
                    (long)k->common.status);
 #ifdef ANCF_WITH_CHOLMOD
   if (k->kind == ANCF_LINEAR_CHOLMOD)
-    rc = k->fallback ? ancf_lu_solve(k->fallback, b, err)
+    rc = k->on_lu ? ancf_lu_solve(k->fallback, b, err)
                      : cholmod_solve_in_place(k, b, err);
 #endif
 #ifdef ANCF_WITH_UMFPACK
@@ -496,7 +525,7 @@ long ancf_lu_factorizations(const ancf_lu *k) { return k->factorizations; }
 
 int ancf_lu_last_was_full(const ancf_lu *k) {
 #ifdef ANCF_WITH_CHOLMOD
-  if (k->kind == ANCF_LINEAR_CHOLMOD && k->fallback)
+  if (k->kind == ANCF_LINEAR_CHOLMOD && k->on_lu)
     return ancf_lu_last_was_full(k->fallback);
 #endif
   return k->kind == ANCF_LINEAR_KLU ? k->last_full : 1;
@@ -504,7 +533,7 @@ int ancf_lu_last_was_full(const ancf_lu *k) {
 
 long ancf_lu_singular_column(const ancf_lu *k) {
 #ifdef ANCF_WITH_CHOLMOD
-  if (k->kind == ANCF_LINEAR_CHOLMOD && k->fallback)
+  if (k->kind == ANCF_LINEAR_CHOLMOD && k->on_lu)
     return ancf_lu_singular_column(k->fallback);
 #endif
   return k->kind == ANCF_LINEAR_KLU && k->numeric == NULL &&

@@ -45,11 +45,12 @@ enum ancf_linear_solver {
    * else UMFPACK; KLU otherwise and for back ends not compiled in */
   ANCF_LINEAR_AUTO = 2,
   /*   ANCF_LINEAR_CHOLMOD  CHOLMOD supernodal Cholesky (L L^T of the upper
-   *                        triangle, about half the entries of L + U); for
+   *                        triangle, ~60% of the entries of L + U); for
    *                        symmetric iteration matrices only (no
    *                        multipliers, no follower loads); a matrix that is
-   *                        not positive definite moves the run to LU
-   *                        (UMFPACK, else KLU). Builds with
+   *                        not positive definite is factored by an LU
+   *                        (UMFPACK, else KLU), Cholesky tried again after
+   *                        8, 16, 32, ... LU factorizations. Builds with
    *                        ANCF_WITH_CHOLMOD (its Supernodal module is
    *                        GPL-2+, third_party_notes.md). */
   ANCF_LINEAR_CHOLMOD = 3

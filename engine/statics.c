@@ -4,13 +4,15 @@
  * Solves R(u, lambda) = F(q) - Q(q, lambda) = 0 for lambda stepped from 0 to 1
  * in `steps` equal increments. Each KINSOL call is a full Newton method with
  * a fresh analytic Jacobian every iteration (KINSetMaxSetupCalls = 1) factored
- * by KLU; the pattern is fixed, so KLU's symbolic analysis is done once.
+ * by the back end of `solver.linear_solver` (sunlinsol_ancf.h: KLU, UMFPACK
+ * or CHOLMOD; `auto` takes CHOLMOD for shell meshes without follower loads);
+ * the pattern is fixed, so the symbolic analysis is done once.
  * A failed increment is halved and retried (at most `max_cutbacks` times in a
  * row); after a success the increment grows back (doubling) towards the
  * nominal one. KINSOL has no continuation: load control (`control: load`,
  * the default) stops at a limit point of the load or jumps it (the message
  * says so); `control: arc_length` (static_run_arc_length below, its own
- * bordered Newton on the project's KLU wrapper) follows the path through
+ * bordered Newton on the project's sparse solvers) follows the path through
  * limit points.
  *
  * Globalization (`line_search`): `auto` (default) runs plain Newton and
@@ -36,8 +38,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
+
+#include "sunlinsol_ancf.h"
 
 #include "assembly.h"
 #include "output.h"
@@ -170,6 +173,34 @@ static void static_kinsol_message(int code, const char *module,
   (void)user; /* KINSOL's own messages are replaced by the engine's */
 }
 
+/* The back end for the static tangent (n x n, no multipliers): symmetric
+ * unless a follower load makes it otherwise; `cholmod` asked for on such a
+ * scene is an input error. */
+static int static_resolve_solver(const ancf_model *m, const ancf_csc *A,
+                                 int *kind, ancf_error *err) {
+  int symmetric = !ancf_model_has_follower_loads(m);
+  *kind = ancf_lu_resolve(A, m->linear_solver, symmetric);
+  if (*kind == ANCF_LINEAR_CHOLMOD && !symmetric)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "solver.linear_solver: cholmod needs a symmetric "
+                     "tangent, and this scene has an edge moment (a follower "
+                     "load): use auto, umfpack or klu");
+  return ANCF_OK;
+}
+
+static int static_linear_solver(const ancf_model *m, ancf_assembly *a,
+                                ancf_csc *A, SUNContext ctx,
+                                SUNLinearSolver *LS, ancf_error *err) {
+  A->n = a->n;
+  A->nnz = a->nnz;
+  A->colptr = a->colptr;
+  A->rowind = a->rowind;
+  int kind;
+  ANCF_CALL(static_resolve_solver(m, A, &kind, err));
+  *LS = ancf_sunlinsol_create(A, kind, 0, &a->timings, ctx, err);
+  return *LS ? ANCF_OK : ANCF_ERR_MEMORY;
+}
+
 static const char *kinsol_reason(int flag) {
   switch (flag) {
   case KIN_LINESEARCH_NONCONV:
@@ -255,6 +286,7 @@ static int static_run_model(const ancf_model *m, const void *config,
   N_Vector u = NULL, u_try = NULL, u_prev = NULL, uscale = NULL, fscale = NULL;
   SUNMatrix J = NULL;
   SUNLinearSolver LS = NULL;
+  ancf_csc csc; /* a view of the assembly's pattern, for LS */
   ancf_assembly *a = NULL;
   double *q = malloc((size_t)m->ncoord * sizeof *q);
   long newton_total = 0;
@@ -283,16 +315,17 @@ static int static_run_model(const ancf_model *m, const void *config,
     rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for the solver");
     goto done;
   }
-  LS = SUNLinSol_KLU(u, J, ctx);
-  /* AMD, as our own KLU wrapper uses: SUNDIALS' default COLAMD gave 1.6x
-   * the run time on the 16x24 pull-out (42 s -> 27 s, same iterates). */
-  if (LS) SUNLinSol_KLUSetOrdering(LS, 0);
+  /* the project's sparse solvers behind SUNDIALS' interface (KLU with AMD:
+   * SUNDIALS' own KLU module with its default COLAMD had taken 1.6x the
+   * time on the 16x24 pull-out) */
+  if ((rc = static_linear_solver(m, a, &csc, ctx, &LS, err)) != ANCF_OK)
+    goto done;
   kin = KINCreate(ctx);
   if (!LS || !kin || KINInit(kin, static_residual, u) != KIN_SUCCESS ||
       KINSetUserData(kin, &S) != KIN_SUCCESS ||
       KINSetLinearSolver(kin, LS, J) != KIN_SUCCESS ||
       KINSetJacFn(kin, static_jacobian) != KIN_SUCCESS) {
-    rc = ancf_fail(err, ANCF_ERR_INTERNAL, "setting up KINSOL/KLU failed");
+    rc = ancf_fail(err, ANCF_ERR_INTERNAL, "setting up KINSOL failed");
     goto done;
   }
   KINSetErrHandlerFn(kin, static_kinsol_message, NULL);
@@ -376,6 +409,13 @@ static int static_run_model(const ancf_model *m, const void *config,
       retry_ls = 0;
       if (++cutbacks > c->max_cutbacks) {
         const char *why = S.failed ? cb_err.message : kinsol_reason(flag);
+        char lin_why[ANCF_ERROR_MESSAGE_SIZE + 32];
+        if (!S.failed && (flag == KIN_LSETUP_FAIL || flag == KIN_LSOLVE_FAIL) &&
+            ancf_sunlinsol_message(LS)[0]) {
+          snprintf(lin_why, sizeof lin_why, "%s; %s", why,
+                   ancf_sunlinsol_message(LS));
+          why = lin_why;
+        }
         /* A residual that stalls far below the load but above the tolerance
          * is a round-off floor of an ill-conditioned tangent, not a limit
          * point: measured on the semicircular shell at t/R = 1e-4, which
@@ -406,8 +446,12 @@ static int static_run_model(const ancf_model *m, const void *config,
     }
   }
 done:
-  if (a)
+  if (a) {
     st->timings = a->timings;
+    st->timings.linear_timed = LS != NULL; /* the project's LU, timed */
+  }
+  if (LS)
+    st->factorizations = ancf_sunlinsol_factorizations(LS);
   st->newton_iterations = newton_total;
   st->residual_evaluations = S.residuals;
   st->jacobian_evaluations = S.jacobians;
@@ -476,7 +520,7 @@ done:
 typedef struct arc_run {
   const ancf_model *m;
   ancf_assembly *a;
-  ancf_lu *klu; /* its own LU (KLU): the bordered arc-length solves */
+  ancf_lu *klu; /* its own LU (solver.linear_solver): the bordered solves */
   int n;
   double *K, *R, *Rp, *q, *w, *fs;
   long residuals, jacobians;
@@ -606,14 +650,16 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
     rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
     goto done;
   }
-  /* a view of the assembly's fixed pattern for the KLU wrapper */
+  /* a view of the assembly's fixed pattern for the sparse solver */
   csc.n = S.a->n;
   csc.nnz = S.a->nnz;
   csc.colptr = S.a->colptr;
   csc.rowind = S.a->rowind;
   if ((rc = static_scales(m, S.a, c->tolerance, us, S.fs, u, err)) != ANCF_OK)
     goto done;
-  if ((rc = ancf_lu_create(&csc, ANCF_LINEAR_KLU, &S.a->timings, &S.klu, err)) != ANCF_OK)
+  int kind;
+  if ((rc = static_resolve_solver(m, &csc, &kind, err)) != ANCF_OK ||
+      (rc = ancf_lu_create(&csc, kind, &S.a->timings, &S.klu, err)) != ANCF_OK)
     goto done;
 
   out->pvd_by_step = 1;

@@ -32,6 +32,9 @@ typedef struct ancf_timings {
   /* entries of the last factorization (L + U; CHOLMOD: L), the memory a
    * triangular solve reads; 0 if unknown */
   double factor_entries;
+  /* CHOLMOD: factorizations done by its LU fallback (matrices that were
+   * not positive definite, and those until Cholesky is tried again) */
+  long fallback_factorizations;
 } ancf_timings;
 
 static inline double ancf_clock(void) {

@@ -16,7 +16,9 @@ Also:
     timings.linear_solver names each choice;
   - cholmod on a scene with a joint (the pinned cable: a saddle-point
     matrix) stops with exit 2 and a message naming cholmod;
-  - cholmod with the static solver is an input error (exit 2).
+  - cholmod with ida (which factors with SUNDIALS' KLU) is an input error
+    (exit 2). The static solver's back ends are checked by the reference
+    tests run with each of them (tests/CMakeLists.txt).
 Usage: check_linear_solvers.py ANCF SOURCE_DIR OUT_DIR"""
 import os, subprocess, sys
 from checklib import finish, run_case
@@ -87,11 +89,13 @@ if r and (r.returncode != 2 or "cholmod" not in r.stderr or
     fail.append(f"cholmod with a joint: exit {r.returncode}, message "
                 f"'{r.stderr.strip()}' (want exit 2 naming cholmod and the "
                 f"multipliers)")
-static = os.path.join(src, "cases/paper/semicircle_beam.yaml")
-r = subprocess.run([ancf, "check", static, "--set", "solver.linear_solver=cholmod"],
+pend = os.path.join(src, "cases/benchmarks/flexible_pendulum.yaml")
+r = subprocess.run([ancf, "check", pend, "--set", "solver.type=ida",
+                    "--set", "solver.linear_solver=cholmod"],
                    capture_output=True, text=True)
-want = "generalized_alpha only" if "cholmod" in available else "not in this build"
+want = "generalized_alpha and static" if "cholmod" in available else \
+    "not in this build"
 if r.returncode != 2 or want not in r.stderr:
-    fail.append(f"cholmod with the static solver: exit {r.returncode}, message "
+    fail.append(f"cholmod with ida: exit {r.returncode}, message "
                 f"'{r.stderr.strip()}' (want exit 2)")
 finish(fail)

@@ -5,9 +5,13 @@
  *   1. symmetric positive definite tridiagonal A = tridiag(-1, 2.5, -1);
  *   2. symmetric indefinite A = tridiag(1, +-4, 1) (diagonally dominant,
  *      so regular; Cholesky meets a negative pivot): CHOLMOD must hand the
- *      run to an LU and say so in timings.linear_solver;
+ *      matrix to an LU and count it in timings.fallback_factorizations;
  *   3. a second factorization with new values on the same pattern (what
- *      Newton does) after each of the above.
+ *      Newton does) after each of the above;
+ *   4. CHOLMOD only: 20 factorizations alternating runs of indefinite and
+ *      positive definite matrices; every solve exact, Cholesky back in use
+ *      after the positive definite run (it is tried again after 8 LU
+ *      factorizations, then after 16, ...).
  * Each solve must give x* to 1e-12 relative (the matrices are well
  * conditioned: cond(A) < 10). */
 #include <math.h>
@@ -107,14 +111,46 @@ int main(void) {
                timings.linear_solver);
         check(e < 1e-12, "solution x* to 1e-12", kind);
       }
-      if (kind == ANCF_LINEAR_CHOLMOD)
-        check(indefinite ? timings.linear_solver != ANCF_LINEAR_CHOLMOD
-                         : timings.linear_solver == ANCF_LINEAR_CHOLMOD,
-              indefinite ? "an indefinite matrix moves CHOLMOD to an LU"
+      if (kind == ANCF_LINEAR_CHOLMOD) {
+        check(timings.linear_solver == ANCF_LINEAR_CHOLMOD,
+              "timings.linear_solver stays cholmod", kind);
+        check(indefinite ? timings.fallback_factorizations == 2
+                         : timings.fallback_factorizations == 0,
+              indefinite ? "an indefinite matrix goes to the LU"
                          : "an SPD matrix stays with CHOLMOD",
               kind);
+      }
       check(ancf_lu_factorizations(lu) == 2, "two factorizations counted",
             kind);
+      if (kind == ANCF_LINEAR_CHOLMOD && indefinite && rc == ANCF_OK) {
+        /* 4: indefinite x 6 (LU), SPD x 12 (LU until the try after 8 LU
+         * factorizations, then Cholesky), indefinite, SPD */
+        long before = timings.fallback_factorizations;
+        int seq[20], nseq = 0;
+        for (int i = 0; i < 6; i++) seq[nseq++] = 1;
+        for (int i = 0; i < 12; i++) seq[nseq++] = 0;
+        seq[nseq++] = 1;
+        seq[nseq++] = 0;
+        for (int i = 0; i < nseq && rc == ANCF_OK; i++) {
+          fill(&A, -1.0 + 0.01 * i, seq[i], 1.0 + 0.1 * i, values, b, x);
+          rc = ancf_lu_factor(lu, values, &err);
+          if (rc == ANCF_OK)
+            rc = ancf_lu_solve(lu, b, &err);
+          check(rc == ANCF_OK && rel_error(b, x) < 1e-12,
+                "alternating sequence: solution x* to 1e-12", kind);
+        }
+        long on_lu = timings.fallback_factorizations - before;
+        printf("solver %d alternating: %ld of %d factorizations by the LU\n",
+               kind, on_lu, nseq);
+        /* the LU took the 2 indefinite matrices of 2 and 3; in the
+         * sequence: the 6 indefinite ones (LU factorizations 3-8 since the
+         * fallback), then the first SPD one is the 8th since it: Cholesky
+         * is tried, succeeds and keeps the 12 SPD ones; the next
+         * indefinite one fails Cholesky (LU) and the SPD one after it waits
+         * for the next try (LU): 6 + 1 + 1 = 8 */
+        check(on_lu == 8, "the LU takes exactly the 8 matrices it should",
+              kind);
+      }
       ancf_lu_free(lu);
       ancf_csc_free(&A);
     }
