@@ -1701,14 +1701,14 @@ static int load_linear_algebra(loader *L, cnode *s) {
                          where(L, v), v->scalar,
                          m->linear_solver == ANCF_LINEAR_CHOLMOD ? "CHOLMOD"
                                                                  : "UMFPACK");
-      if ((m->linear_solver == ANCF_LINEAR_UMFPACK ||
-           m->linear_solver == ANCF_LINEAR_CHOLMOD) &&
+      if (m->linear_solver == ANCF_LINEAR_CHOLMOD &&
           strcmp(m->solver->name, "ida") == 0)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: solver.linear_solver: %s is implemented for "
-                         "generalized_alpha and static (ida factors with "
-                         "SUNDIALS' KLU); use klu or auto",
-                         where(L, v), v->scalar);
+                         "%s: solver.linear_solver: cholmod needs a "
+                         "symmetric matrix, and ida's (dG/dy + cj dG/dy' of "
+                         "the first-order system) is not; use auto, umfpack "
+                         "or klu",
+                         where(L, v));
     }
   }
   return ANCF_OK;

@@ -26,11 +26,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "dynamics.h"
 #include "solver.h"
+#include "sunlinsol_ancf.h"
 
 typedef struct ida_config {
   ancf_dynamic_times times;
@@ -397,6 +397,7 @@ static int ida_run_model(const ancf_model *m, const void *config,
   N_Vector y = NULL, yp = NULL, id = NULL, atol = NULL;
   SUNMatrix A = NULL;
   SUNLinearSolver LS = NULL;
+  int lin_timed = 0; /* LS is the project's LU (timed), not SUNDIALS' KLU */
   R.K = malloc((size_t)(d->a->nnz + 1) * sizeof(double));
   R.tmp = malloc((size_t)(n + 1) * sizeof(double));
   if (!R.K || !R.tmp) {
@@ -474,11 +475,21 @@ static int ida_run_model(const ancf_model *m, const void *config,
     }
   }
   mem = IDACreate(ctx);
-  LS = SUNLinSol_KLU(y, A, ctx);
-  /* AMD, as our own KLU wrapper uses: SUNDIALS' default COLAMD gives more
-   * fill on these symmetric-pattern finite-element matrices. */
-  if (LS) SUNLinSol_KLUSetOrdering(LS, 0);
-  if (!mem || !LS || IDAInit(mem, ida_residual, t_start, y, yp) != IDA_SUCCESS ||
+  /* SUNDIALS' KLU (with AMD: its default COLAMD gave more fill on these
+   * finite-element matrices), or UMFPACK behind SUNDIALS' interface
+   * (sunlinsol_ancf.h); the matrix dG/dy + cj dG/dy' is not symmetric, so
+   * never CHOLMOD. `auto` is KLU here: IDA refactors often (20 factorizations
+   * for 191 solves on the 12x8 double shell pendulum over 0.2 s), and
+   * UMFPACK's factorization took 0.86 s against KLU's 0.43 s there (the
+   * run 1.26 s against 0.88 s) */
+  int kind = m->linear_solver == ANCF_LINEAR_AUTO ? ANCF_LINEAR_KLU
+                                                  : m->linear_solver;
+  if (!(LS = ancf_sunlinsol_create(&R.J, kind, y, A, &d->a->timings,
+                                   &lin_timed, ctx, err))) {
+    rc = err->code ? err->code : ANCF_ERR_MEMORY;
+    goto done;
+  }
+  if (!mem || IDAInit(mem, ida_residual, t_start, y, yp) != IDA_SUCCESS ||
       IDASVtolerances(mem, c->rtol, atol) != IDA_SUCCESS ||
       IDASetUserData(mem, &R) != IDA_SUCCESS ||
       IDASetId(mem, id) != IDA_SUCCESS ||
@@ -519,7 +530,9 @@ static int ida_run_model(const ancf_model *m, const void *config,
                      "IDA stopped at t = %.9g (flag %d; the last output row "
                      "is t = %.9g): %s; %s",
                      tret, flag, st->t_reached,
-                     R.cb_err.message[0] ? R.cb_err.message : "no message",
+                     R.cb_err.message[0]                ? R.cb_err.message
+                     : ancf_sunlinsol_message(LS)[0] ? ancf_sunlinsol_message(LS)
+                                                     : "no message",
                      ida_reason(flag));
       break;
     }
@@ -544,8 +557,10 @@ static int ida_run_model(const ancf_model *m, const void *config,
 done:
   if (mem) {
     ida_fill_stats(mem, &R, &base, st);
-    if (R.d && R.d->a)
+    if (R.d && R.d->a) {
       st->timings = R.d->a->timings;
+      st->timings.linear_timed = lin_timed;
+    }
     IDAFree(&mem);
   }
   if (LS)

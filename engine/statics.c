@@ -4,8 +4,9 @@
  * Solves R(u, lambda) = F(q) - Q(q, lambda) = 0 for lambda stepped from 0 to 1
  * in `steps` equal increments. Each KINSOL call is a full Newton method with
  * a fresh analytic Jacobian every iteration (KINSetMaxSetupCalls = 1) factored
- * by the back end of `solver.linear_solver` (sunlinsol_ancf.h: KLU, UMFPACK
- * or CHOLMOD; `auto` takes CHOLMOD for shell meshes without follower loads);
+ * by the back end of `solver.linear_solver` (sunlinsol_ancf.h: SUNDIALS'
+ * KLU, or UMFPACK or CHOLMOD; `auto` takes CHOLMOD for shell meshes without
+ * follower loads);
  * the pattern is fixed, so the symbolic analysis is done once.
  * A failed increment is halved and retried (at most `max_cutbacks` times in a
  * row); after a success the increment grows back (doubling) towards the
@@ -189,16 +190,17 @@ static int static_resolve_solver(const ancf_model *m, const ancf_csc *A,
 }
 
 static int static_linear_solver(const ancf_model *m, ancf_assembly *a,
-                                ancf_csc *A, SUNContext ctx,
-                                SUNLinearSolver *LS, ancf_error *err) {
+                                ancf_csc *A, N_Vector u, SUNMatrix J,
+                                SUNContext ctx, SUNLinearSolver *LS,
+                                int *timed, ancf_error *err) {
   A->n = a->n;
   A->nnz = a->nnz;
   A->colptr = a->colptr;
   A->rowind = a->rowind;
   int kind;
   ANCF_CALL(static_resolve_solver(m, A, &kind, err));
-  *LS = ancf_sunlinsol_create(A, kind, 0, &a->timings, ctx, err);
-  return *LS ? ANCF_OK : ANCF_ERR_MEMORY;
+  *LS = ancf_sunlinsol_create(A, kind, u, J, &a->timings, timed, ctx, err);
+  return *LS ? ANCF_OK : err->code;
 }
 
 static const char *kinsol_reason(int flag) {
@@ -287,6 +289,7 @@ static int static_run_model(const ancf_model *m, const void *config,
   SUNMatrix J = NULL;
   SUNLinearSolver LS = NULL;
   ancf_csc csc; /* a view of the assembly's pattern, for LS */
+  int lin_timed = 0; /* LS is the project's LU (timed), not SUNDIALS' KLU */
   ancf_assembly *a = NULL;
   double *q = malloc((size_t)m->ncoord * sizeof *q);
   long newton_total = 0;
@@ -315,10 +318,10 @@ static int static_run_model(const ancf_model *m, const void *config,
     rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for the solver");
     goto done;
   }
-  /* the project's sparse solvers behind SUNDIALS' interface (KLU with AMD:
-   * SUNDIALS' own KLU module with its default COLAMD had taken 1.6x the
-   * time on the 16x24 pull-out) */
-  if ((rc = static_linear_solver(m, a, &csc, ctx, &LS, err)) != ANCF_OK)
+  /* SUNDIALS' KLU, or UMFPACK / CHOLMOD behind its interface
+   * (sunlinsol_ancf.h) */
+  if ((rc = static_linear_solver(m, a, &csc, u, J, ctx, &LS, &lin_timed,
+                                 err)) != ANCF_OK)
     goto done;
   kin = KINCreate(ctx);
   if (!LS || !kin || KINInit(kin, static_residual, u) != KIN_SUCCESS ||
@@ -448,10 +451,10 @@ static int static_run_model(const ancf_model *m, const void *config,
 done:
   if (a) {
     st->timings = a->timings;
-    st->timings.linear_timed = LS != NULL; /* the project's LU, timed */
+    st->timings.linear_timed = lin_timed;
   }
-  if (LS)
-    st->factorizations = ancf_sunlinsol_factorizations(LS);
+  /* full Newton (KINSetMaxSetupCalls = 1): one factorization per Jacobian */
+  st->factorizations = S.jacobians;
   st->newton_iterations = newton_total;
   st->residual_evaluations = S.residuals;
   st->jacobian_evaluations = S.jacobians;

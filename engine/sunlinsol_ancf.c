@@ -4,6 +4,7 @@
 #include <nvector/nvector_serial.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 typedef struct sunlinsol_ancf_content {
@@ -68,9 +69,9 @@ static int sunlinsol_ancf_free(SUNLinearSolver S) {
   return SUNLS_SUCCESS;
 }
 
-SUNLinearSolver ancf_sunlinsol_create(const ancf_csc *A, int kind,
-                                      int symmetric, ancf_timings *timings,
-                                      SUNContext ctx, ancf_error *err) {
+static SUNLinearSolver adapter_create(const ancf_csc *A, int kind,
+                                      ancf_timings *timings, SUNContext ctx,
+                                      ancf_error *err) {
   SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
   sunlinsol_ancf_content *c = calloc(1, sizeof *c);
   if (!S || !c) {
@@ -88,18 +89,33 @@ SUNLinearSolver ancf_sunlinsol_create(const ancf_csc *A, int kind,
   S->ops->solve = sunlinsol_ancf_solve;
   S->ops->lastflag = sunlinsol_ancf_lastflag;
   S->ops->free = sunlinsol_ancf_free;
-  if (ancf_lu_create(A, ancf_lu_resolve(A, kind, symmetric), timings, &c->lu,
-                     err) != ANCF_OK) {
+  if (ancf_lu_create(A, kind, timings, &c->lu, err) != ANCF_OK) {
     sunlinsol_ancf_free(S);
     return NULL;
   }
   return S;
 }
 
-const char *ancf_sunlinsol_message(SUNLinearSolver S) {
-  return content(S)->err.message;
+SUNLinearSolver ancf_sunlinsol_create(const ancf_csc *A, int kind,
+                                      N_Vector y, SUNMatrix J,
+                                      ancf_timings *timings, int *timed,
+                                      SUNContext ctx, ancf_error *err) {
+  *timed = kind != ANCF_LINEAR_KLU;
+  if (kind != ANCF_LINEAR_KLU)
+    return adapter_create(A, kind, timings, ctx, err);
+  SUNLinearSolver S = SUNLinSol_KLU(y, J, ctx);
+  if (!S) {
+    ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for SUNDIALS' KLU");
+    return NULL;
+  }
+  SUNLinSol_KLUSetOrdering(S, 0); /* AMD */
+  if (timings)
+    timings->linear_solver = ANCF_LINEAR_KLU;
+  return S;
 }
 
-long ancf_sunlinsol_factorizations(SUNLinearSolver S) {
-  return ancf_lu_factorizations(content(S)->lu);
+const char *ancf_sunlinsol_message(SUNLinearSolver S) {
+  return S && SUNLinSolGetID(S) == SUNLINEARSOLVER_CUSTOM
+             ? content(S)->err.message
+             : "";
 }

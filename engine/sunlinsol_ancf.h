@@ -9,18 +9,24 @@
 #define ANCF_SUNLINSOL_ANCF_H
 
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+#include <sundials/sundials_nvector.h>
 
 #include "sparse.h"
 
-/* A: the pattern every matrix handed to setup has (kept by reference);
- * kind: a back end or ANCF_LINEAR_AUTO (resolved with `symmetric`). NULL
- * with err filled on failure. */
+/* The linear solver for the SUNDIALS integrators: for KLU, SUNDIALS' own
+ * SUNLinSol_KLU (with AMD: its default COLAMD gave 1.6x the run time on
+ * the 16x24 pull-out), timed by SUNDIALS only; for UMFPACK and CHOLMOD, the
+ * adapter over ancf_lu (timed into *timings; *timed = 1). A: the pattern
+ * every matrix handed to setup has (kept by reference); kind: a back end,
+ * not ANCF_LINEAR_AUTO (resolve it first, sparse.h). NULL with err filled
+ * on failure. */
 SUNLinearSolver ancf_sunlinsol_create(const ancf_csc *A, int kind,
-                                      int symmetric, ancf_timings *timings,
+                                      N_Vector y, SUNMatrix J,
+                                      ancf_timings *timings, int *timed,
                                       SUNContext ctx, ancf_error *err);
-/* The message of the last failed setup or solve ("" if none). */
+/* The message of the adapter's last failed setup or solve ("" if none, and
+ * for SUNDIALS' KLU). */
 const char *ancf_sunlinsol_message(SUNLinearSolver S);
-/* The factorizations done so far. */
-long ancf_sunlinsol_factorizations(SUNLinearSolver S);
 
 #endif

@@ -16,8 +16,8 @@ Also:
     timings.linear_solver names each choice;
   - cholmod on a scene with a joint (the pinned cable: a saddle-point
     matrix) stops with exit 2 and a message naming cholmod;
-  - cholmod with ida (which factors with SUNDIALS' KLU) is an input error
-    (exit 2). The static solver's back ends are checked by the reference
+  - cholmod with ida (whose matrix dG/dy + cj dG/dy' is not symmetric) is
+    an input error (exit 2). The static solver's back ends are checked by the reference
     tests run with each of them (tests/CMakeLists.txt).
 Usage: check_linear_solvers.py ANCF SOURCE_DIR OUT_DIR"""
 import os, subprocess, sys
@@ -93,8 +93,7 @@ pend = os.path.join(src, "cases/benchmarks/flexible_pendulum.yaml")
 r = subprocess.run([ancf, "check", pend, "--set", "solver.type=ida",
                     "--set", "solver.linear_solver=cholmod"],
                    capture_output=True, text=True)
-want = "generalized_alpha and static" if "cholmod" in available else \
-    "not in this build"
+want = "symmetric" if "cholmod" in available else "not in this build"
 if r.returncode != 2 or want not in r.stderr:
     fail.append(f"cholmod with ida: exit {r.returncode}, message "
                 f"'{r.stderr.strip()}' (want exit 2)")
