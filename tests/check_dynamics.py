@@ -14,7 +14,8 @@
 3. energy and constraints: relative drift of the total energy (max |E - E0|
    over the run / max kinetic energy, the energy exchanged) below 1e-3 for
    generalized-alpha with rho_inf = 1 and for IDA index-3 at rtol 1e-6; the
-   position-level constraint violation below 1e-8 at every output (index 3).
+   position-level constraint violation below 1e-8 at every output (index 3);
+   the IDA run also with solver.linear_solver: umfpack where it is built.
    With Rayleigh damping (alpha = 2/s) the total energy falls.
 4. a joint-free dynamic scene reports multipliers 0 and a mass matrix.
 Usage: check_dynamics.py ANCF SOURCE_DIR OUT_DIR"""
@@ -94,6 +95,14 @@ if ga and ga2 and ida and ida2:
 # 3. energy and constraints
 checks = [("ga_rho1", [GA, "solver.generalized_alpha.rho_inf=1"]),
           ("ida_index3_1e-6", [IDA, "solver.ida.formulation=index3", "solver.ida.rtol=1e-6"])]
+# the same IDA run on UMFPACK (behind SUNDIALS' interface, sunlinsol_ancf.c)
+# where the build has it
+if subprocess.run([ancf, "check", case, "--set", IDA, "--set",
+                   "solver.linear_solver=umfpack"],
+                  capture_output=True).returncode == 0:
+    checks.append(("ida_index3_umfpack", [IDA, "solver.ida.formulation=index3",
+                                          "solver.ida.rtol=1e-6",
+                                          "solver.linear_solver=umfpack"]))
 print("3. energy drift and constraint violation")
 for name, sets in checks:
     rows = run(name, *sets)
