@@ -8,8 +8,8 @@ runs with IDA (both integrators in CI): the run must finish and its F.uz
 history is compared with generalized-alpha over the first TCMP seconds,
 where the error estimate of IDA at the case's rtol holds (printed).
 Usage: check_double_pendulum.py ANCF SOURCE_DIR OUT_DIR [meshes...]"""
-import csv, json, os, subprocess, sys
-from checklib import finish
+import os, sys
+from checklib import finish, run_case
 
 ancf, src, out = sys.argv[1:4]
 meshes = sys.argv[4:] or ["6x4", "12x8", "24x16"]
@@ -18,18 +18,11 @@ fail = []
 
 def run(mesh, name, *sets):
     case = os.path.join(src, f"cases/paper/double_shell_pendulum_{mesh}.yaml")
-    d = os.path.join(out, name)
-    args = [ancf, "run", case, "-o", d, "--quiet", "--set", "output.vtk=false"]
-    for s in sets:
-        args += ["--set", s]
-    r = subprocess.run(args, capture_output=True, text=True)
-    if r.returncode != 0:
-        fail.append(f"{name}: exit {r.returncode}: {r.stderr.strip()}")
+    rows, s = run_case(ancf, case, out, name, ["output.vtk=false"] + list(sets),
+                       fail)
+    if rows is None:
         return None, None
-    s = json.load(open(os.path.join(d, "summary.json")))
-    rows = {round(float(x["t"]), 6): float(x["F.uz"])
-            for x in csv.DictReader(open(os.path.join(d, "probes.csv")))}
-    return rows, s
+    return {round(float(x["t"]), 6): float(x["F.uz"]) for x in rows}, s
 
 
 res = {}

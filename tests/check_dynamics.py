@@ -19,8 +19,8 @@
    With Rayleigh damping (alpha = 2/s) the total energy falls.
 4. a joint-free dynamic scene reports multipliers 0 and a mass matrix.
 Usage: check_dynamics.py ANCF SOURCE_DIR OUT_DIR"""
-import csv, json, math, os, subprocess, sys
-from checklib import finish
+import json, math, os, subprocess, sys
+from checklib import finish, run_case
 
 ancf, src, out = sys.argv[1:4]
 case = os.path.join(src, "cases/benchmarks/pendulum_conservative.yaml")
@@ -28,15 +28,7 @@ fail = []
 
 
 def run(name, *sets):
-    d = os.path.join(out, name)
-    args = [ancf, "run", case, "-o", d, "--quiet"]
-    for s in sets:
-        args += ["--set", s]
-    r = subprocess.run(args, capture_output=True, text=True)
-    if r.returncode != 0:
-        fail.append(f"{name}: exit {r.returncode}: {r.stderr.strip()}")
-        return None
-    return list(csv.DictReader(open(os.path.join(d, "probes.csv"))))
+    return run_case(ancf, case, out, name, list(sets), fail)[0]
 
 
 def tip_diff(a, b):
