@@ -351,16 +351,15 @@ int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
     s->phit_pos[e] = pos[a->nnz + 2 * e + 1];
   }
   free(pos);
-  int kind = ancf_lu_resolve(&s->A, d->model->linear_solver,
-                             iteration_matrix_symmetric(d));
-  if (kind == ANCF_LINEAR_CHOLMOD && !iteration_matrix_symmetric(d)) {
+  int kind;
+  rc = ancf_lu_choose(&s->A, d->model->linear_solver,
+                      iteration_matrix_symmetric(d),
+                      d->m > 0 ? "joint multipliers (a saddle-point matrix)"
+                               : "an edge moment (a follower load)",
+                      &kind, err);
+  if (rc != ANCF_OK) {
     ancf_saddle_free(s);
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "solver.linear_solver: cholmod needs a symmetric "
-                     "iteration matrix, and this scene has %s: use auto, "
-                     "umfpack or klu",
-                     d->m > 0 ? "joint multipliers (a saddle-point matrix)"
-                              : "an edge moment (a follower load)");
+    return rc;
   }
   rc = ancf_lu_create(&s->A, kind, &d->a->timings, &s->lu, err);
   if (rc != ANCF_OK) {

@@ -157,6 +157,17 @@ int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric) {
                                                 : ANCF_LINEAR_KLU;
 }
 
+int ancf_lu_choose(const ancf_csc *A, int kind, int symmetric,
+                   const char *why_unsymmetric, int *out, ancf_error *err) {
+  *out = ancf_lu_resolve(A, kind, symmetric);
+  if (*out == ANCF_LINEAR_CHOLMOD && !symmetric)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "solver.linear_solver: cholmod needs a symmetric matrix, "
+                     "and this scene has %s: use auto, umfpack or klu",
+                     why_unsymmetric);
+  return ANCF_OK;
+}
+
 #ifdef ANCF_WITH_CHOLMOD
 /* Debian's CHOLMOD runs parts of its supernodal factorization in OpenMP
  * regions of 4 threads (CHOLMOD_OMP_NUM_THREADS, fixed when it was built).

@@ -175,18 +175,12 @@ static void static_kinsol_message(int code, const char *module,
 }
 
 /* The back end for the static tangent (n x n, no multipliers): symmetric
- * unless a follower load makes it otherwise; `cholmod` asked for on such a
- * scene is an input error. */
+ * unless a follower load makes it otherwise. */
 static int static_resolve_solver(const ancf_model *m, const ancf_csc *A,
                                  int *kind, ancf_error *err) {
-  int symmetric = !ancf_model_has_follower_loads(m);
-  *kind = ancf_lu_resolve(A, m->linear_solver, symmetric);
-  if (*kind == ANCF_LINEAR_CHOLMOD && !symmetric)
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "solver.linear_solver: cholmod needs a symmetric "
-                     "tangent, and this scene has an edge moment (a follower "
-                     "load): use auto, umfpack or klu");
-  return ANCF_OK;
+  return ancf_lu_choose(A, m->linear_solver,
+                        !ancf_model_has_follower_loads(m),
+                        "an edge moment (a follower load)", kind, err);
 }
 
 static int static_linear_solver(const ancf_model *m, ancf_assembly *a,
