@@ -1694,13 +1694,6 @@ static int load_linear_algebra(loader *L, cnode *s) {
                          "%s: solver.linear_solver must be auto, klu, umfpack "
                          "or cholmod, not '%s'",
                          where(L, v), v->scalar);
-      if (!ancf_lu_available(m->linear_solver))
-        return ancf_fail(L->err, ANCF_ERR_INPUT,
-                         "%s: solver.linear_solver: %s is not in this build "
-                         "(configure with -DANCF_WITH_%s=ON)",
-                         where(L, v), v->scalar,
-                         m->linear_solver == ANCF_LINEAR_CHOLMOD ? "CHOLMOD"
-                                                                 : "UMFPACK");
       /* joints and loads are loaded before the solver block: a scene
        * whose matrix cannot be symmetric is refused here, with its place */
       if (m->linear_solver == ANCF_LINEAR_CHOLMOD &&
@@ -1715,6 +1708,13 @@ static int load_linear_algebra(loader *L, cnode *s) {
                          ancf_model_has_follower_loads(m)
                              ? "an edge moment (a follower load)"
                              : "joint multipliers (a saddle-point matrix)");
+      if (!ancf_lu_available(m->linear_solver))
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: solver.linear_solver: %s is not in this build "
+                         "(configure with -DANCF_WITH_%s=ON)",
+                         where(L, v), v->scalar,
+                         m->linear_solver == ANCF_LINEAR_CHOLMOD ? "CHOLMOD"
+                                                                 : "UMFPACK");
       if (m->linear_solver == ANCF_LINEAR_CHOLMOD &&
           strcmp(m->solver->name, "ida") == 0)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
