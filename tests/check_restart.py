@@ -14,7 +14,8 @@ equal, the PVD series and every VTU file equal, summary.json counters equal.
 The same after Ctrl-C: a SIGINT writes a checkpoint at the row it stops
 after, and --restart from it matches the uninterrupted run (the double shell
 pendulum 6x4, joints and shells, t_end 0.6 s).
-A damaged checkpoint.bin falls back to checkpoint.prev.bin (restart from
+The same (stop, restart) on the clamped plate of cases/peers, whose matrix
+CHOLMOD factors. A damaged checkpoint.bin falls back to checkpoint.prev.bin (restart from
 0.1 s, still equal); a checkpoint of other settings is refused (exit 2)
 without touching the outputs.
 
@@ -132,6 +133,29 @@ elif code == 0:
     print("SIGINT came after the end of the run: restart after SIGINT not checked")
 else:
     fail.append(f"SIGINT: exit {code}, message: {err.strip()}")
+
+# generalized-alpha on a scene factored by CHOLMOD where the build has it
+# (the joint-free clamped plate of cases/peers on 4x4 shells: auto picks it),
+# stopped at 0.025 s and restarted to 0.05 s: bit for bit as well
+plate = os.path.join(src, "cases/peers/plate_gravity_16x16.yaml")
+pc = ["--quiet", "--set", "parameters.n=4", "--set", "output.checkpoint_every=0.01",
+      "--set", "output.vtk=false", "--set", "solver.output_interval=0.005"]
+pf, ps = os.path.join(out, "plate_full"), os.path.join(out, "plate_stopped")
+for d in (pf, ps):
+    shutil.rmtree(d, ignore_errors=True)
+for args in (["-o", pf, "--set", "solver.t_end=0.05"], ["-o", ps, "--set", "solver.t_end=0.025"],
+             ["--restart", ps, "--set", "solver.t_end=0.05"]):
+    r = subprocess.run([ancf, "run", plate] + args + pc, capture_output=True, text=True)
+    if r.returncode != 0:
+        fail.append(f"plate {' '.join(args)}: exit {r.returncode}: {r.stderr.strip()}")
+if os.path.exists(os.path.join(ps, "summary.json")):
+    ls = json.load(open(os.path.join(ps, "summary.json")))["timings"]["linear_solver"]
+    same = filecmp.cmp(os.path.join(pf, "probes.csv"), os.path.join(ps, "probes.csv"), shallow=False) \
+        and filecmp.cmp(os.path.join(pf, "checkpoint.bin"), os.path.join(ps, "checkpoint.bin"), shallow=False)
+    print(f"plate ({ls}): stopped at 0.025 s, restarted: probes.csv and final state identical: "
+          f"{'yes' if same else 'no'}")
+    if not same:
+        fail.append(f"plate ({ls}): the restarted run differs from the uninterrupted one")
 
 # IDA: within the tolerance
 a, b = pair("ida", ["--set", "output.vtk=false"])
