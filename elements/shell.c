@@ -114,7 +114,8 @@
  *     2-3 and 3-4 are scaled by the same a and b, so a quadrilateral that is
  *     not a parallelogram is interpolated with the wrong edge scale on its
  *     far edges (exact for parallelograms and the cylindrical patches).
- *   - data_size holds room for 6x6 points (~30 kB per element).
+ *   - data_size holds room for 6x6 points (~26 kB per element; 600 B per
+ *     point, ~5.4 kB at the default 3x3, which is all a kernel reads).
  */
 #include "element.h"
 
@@ -164,14 +165,20 @@ typedef struct shell_shape {
   double Sxx[SHELL_NSHAPE], Sxy[SHELL_NSHAPE], Syy[SHELL_NSHAPE];
 } shell_shape;
 
-/* Reference data at one quadrature point of the stiffness rule. */
+/* The derivatives of the shape functions, what the stiffness kernels read
+ * (S itself is not needed there: 25% less reference data per point). */
+typedef struct shell_derivs {
+  double Sx[SHELL_NSHAPE], Sy[SHELL_NSHAPE];
+  double Sxx[SHELL_NSHAPE], Sxy[SHELL_NSHAPE], Syy[SHELL_NSHAPE];
+} shell_derivs;
+
+/* Reference data at one quadrature point of the stiffness rule. The
+ * bending matrix is Db = t^2/12 Dm (shell_data.bending_scale). */
 typedef struct shell_point {
-  shell_shape sh;
+  shell_derivs sh;
   double Dm[9];       /* t w |t0| P_T^T D P_T, 3x3 symmetric (row-major)   */
-  double Db[9];       /* t^3/12 w |t0| P_T^T D P_T                         */
   double G0[3];       /* [G0_11, G0_22, G0_12]                             */
   double kappa0[3];   /* [k0_11, k0_22, k0_12], Eq. (43) with n0           */
-  double T[4];        /* T row-major, [T11, T12, T21, T22], T_ai = dxi_a/dx_i */
 } shell_point;
 
 /* Reference data at one Gauss point of an edge, for edge loads. */
@@ -185,6 +192,7 @@ typedef struct shell_edge_point {
 typedef struct shell_data {
   shell_edge_point edge[4][SHELL_EDGE_LOAD_POINTS];
   int npoints;                                    /* points per direction */
+  double bending_scale;                           /* t^2/12: Db = that Dm  */
   double a, b;                                    /* edge lengths          */
   double mass_coef[SHELL_NSHAPE * SHELL_NSHAPE];  /* rho t Int S_c S_d dA0 */
   double gravity_coef[SHELL_NSHAPE];              /* rho t Int S_c dA0     */
@@ -262,7 +270,7 @@ ANCF_INLINE void shell_sym3_apply(const double A[9], const double x[3],
 /* Kinematics at one point; returns non-zero if r_xi x r_eta = 0. */
 ANCF_INLINE int shell_point_evaluate(const shell_point *pt, const double *e,
                                        shell_state *s) {
-  const shell_shape *sh = &pt->sh;
+  const shell_derivs *sh = &pt->sh;
   double t[3];
   shell_interpolate(sh->Sx, e, s->g1);
   shell_interpolate(sh->Sy, e, s->g2);
@@ -301,7 +309,8 @@ static int shell_energy(const void *data, const double *e, double *U) {
     double Nv[3], Mv[3];
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
     shell_sym3_apply(pt->Dm, s.Ev, Nv);
-    shell_sym3_apply(pt->Db, s.Kv, Mv);
+    shell_sym3_apply(pt->Dm, s.Kv, Mv);
+    for (int k = 0; k < 3; ++k) Mv[k] *= d->bending_scale; /* Db Kv */
     energy += 0.5 * (ancf_dot3(Nv, s.Ev) + ancf_dot3(Mv, s.Kv));
   }
   *U = energy;
@@ -323,14 +332,15 @@ ANCF_INLINE double shell_curvature_vectors(const shell_state *s,
 
 /* Adds the force of one point to f; fills Nv, Mv and the bending vectors of
  * the combined h = Mv1 r11 + Mv2 r22 + 2 Mv3 r12 (H_c in Hc). */
-ANCF_INLINE double shell_point_force(const shell_point *pt,
+ANCF_INLINE double shell_point_force(const shell_point *pt, double bend,
                                        const shell_state *s, double Nv[3],
                                        double Mv[3], double Hc[SHELL_NSHAPE],
                                        double q[3], double *f) {
-  const shell_shape *sh = &pt->sh;
+  const shell_derivs *sh = &pt->sh;
   double h[3], u1[3], u2[3], ax[3], ay[3];
   shell_sym3_apply(pt->Dm, s->Ev, Nv);
-  shell_sym3_apply(pt->Db, s->Kv, Mv);
+  shell_sym3_apply(pt->Dm, s->Kv, Mv);
+  for (int k = 0; k < 3; ++k) Mv[k] *= bend; /* Db Kv, Db = bend Dm */
   const double m3 = 2.0 * Mv[2];
   for (int k = 0; k < 3; ++k)
     h[k] = Mv[0] * s->r11[k] + Mv[1] * s->r22[k] + m3 * s->r12[k];
@@ -358,7 +368,7 @@ static int shell_elastic_force(const void *data, const double *e, double *f) {
     shell_state s;
     double Nv[3], Mv[3], Hc[SHELL_NSHAPE], q[3];
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
-    shell_point_force(pt, &s, Nv, Mv, Hc, q, f);
+    shell_point_force(pt, d->bending_scale, &s, Nv, Mv, Hc, q, f);
   }
   return shell_check_finite(f, SHELL_NDOF);
 }
@@ -373,7 +383,7 @@ ANCF_INLINE void shell_column(double *col, const double *A, const double x[3],
 }
 
 /* Rows of U for one point (see header): B1 B2 B3 V1 V2 V3 b p1 p2. */
-ANCF_INLINE void shell_point_rank_vectors(const shell_shape *sh,
+ANCF_INLINE void shell_point_rank_vectors(const shell_derivs *sh,
                                      const shell_state *s,
                                      double (*U)[SHELL_NDOF]) {
   double qq[3], u1[3], u2[3], w1[3], w2[3], t1[3], t2[3], v1[3], v2[3];
@@ -418,7 +428,7 @@ ANCF_INLINE void shell_point_rank_vectors(const shell_shape *sh,
  *   M_k = sum (g1_k Hi) Seta^T + (q_k Seta - g2_k Hi) Sxi^T,
  * so one 48 x 12 product Z = sum_p a1 Seta^T + a2 Sxi^T holds iso (rows
  * 0-11) and M_x, M_y, M_z (rows 12-47). Fills a1, a2 for one point. */
-ANCF_INLINE void shell_isoskew_rows(const shell_shape *sh, const shell_state *s,
+ANCF_INLINE void shell_isoskew_rows(const shell_derivs *sh, const shell_state *s,
                                     const double Nv[3],
                                     const double Hc[SHELL_NSHAPE],
                                     const double q[3], double *a1, double *a2) {
@@ -450,21 +460,23 @@ static int shell_elastic_jacobian(const void *data, const double *e, double *f,
   memset(K, 0, SHELL_NDOF * SHELL_NDOF * sizeof *K);
   for (int p = 0; p < np; ++p) {
     const shell_point *pt = &d->point[p];
-    const shell_shape *sh = &pt->sh;
+    const shell_derivs *sh = &pt->sh;
     shell_state s;
     double Nv[3], Mv[3], Hc[SHELL_NSHAPE], q[3];
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
-    const double kappa = shell_point_force(pt, &s, Nv, Mv, Hc, q, force);
+    const double kappa =
+        shell_point_force(pt, d->bending_scale, &s, Nv, Mv, Hc, q, force);
 
     double (*Up)[SHELL_NDOF] = U + rows, (*Wp)[SHELL_NDOF] = W + rows;
     shell_point_rank_vectors(sh, &s, Up);
     /* W = C U with C = blockdiag(Dm, Db) + C(V_i, b) + C(p_k, p_k) */
     for (int i = 0; i < 3; ++i) {
-      const double *m = pt->Dm + 3 * i, *bb = pt->Db + 3 * i;
+      const double *m = pt->Dm + 3 * i, bs = d->bending_scale;
+      const double b0 = bs * m[0], b1 = bs * m[1], b2 = bs * m[2]; /* Db */
       const double cvb = -Mv[i] * s.inv_t;
       for (int r = 0; r < SHELL_NDOF; ++r) {
         Wp[i][r] = m[0] * Up[0][r] + m[1] * Up[1][r] + m[2] * Up[2][r];
-        Wp[3 + i][r] = bb[0] * Up[3][r] + bb[1] * Up[4][r] + bb[2] * Up[5][r] +
+        Wp[3 + i][r] = b0 * Up[3][r] + b1 * Up[4][r] + b2 * Up[5][r] +
                        cvb * Up[6][r];
       }
     }
@@ -674,7 +686,7 @@ static int shell_init_reference(void *data, const double *e0,
                        "shell: reference nodal coordinate %d is not finite", i);
   shell_data *d = data;
   /* zero only what is used: the header and npoints^2 points. The unused
-   * points (room for 6x6, ~22 kB of the 30 kB at the default 3x3) are then
+   * points (room for 6x6, ~17 kB of the 26 kB at the default 3x3) are then
    * never touched, so their pages stay out of resident memory (the loader
    * callocs the element data): 1024 shells, 20 MB less */
   const int npoints =
@@ -682,6 +694,7 @@ static int shell_init_reference(void *data, const double *e0,
   memset(d, 0, offsetof(shell_data, point) +
                    (size_t)(npoints * npoints) * sizeof(shell_point));
   d->npoints = npoints;
+  d->bending_scale = p->thickness * p->thickness / 12.0; /* Eq. (44) */
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
   const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
@@ -742,13 +755,18 @@ static int shell_init_reference(void *data, const double *e0,
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       shell_point *pt = &d->point[i * n + j];
-      double jac;
-      shell_shape_eval(x[i], x[j], a, b, &pt->sh);
-      ANCF_CALL(shell_reference_point(&pt->sh, e0, min_area, x[i], x[j], &jac,
-                                      pt->T, pt->G0, pt->kappa0, err));
+      double jac, T[4];
+      shell_shape sh;
+      shell_shape_eval(x[i], x[j], a, b, &sh);
+      ANCF_CALL(shell_reference_point(&sh, e0, min_area, x[i], x[j], &jac, T,
+                                      pt->G0, pt->kappa0, err));
+      memcpy(pt->sh.Sx, sh.Sx, sizeof pt->sh.Sx);
+      memcpy(pt->sh.Sy, sh.Sy, sizeof pt->sh.Sy);
+      memcpy(pt->sh.Sxx, sh.Sxx, sizeof pt->sh.Sxx);
+      memcpy(pt->sh.Sxy, sh.Sxy, sizeof pt->sh.Sxy);
+      memcpy(pt->sh.Syy, sh.Syy, sizeof pt->sh.Syy);
       /* Voigt form of eps = T^T E T: eps_v = P_T [E11, E22, 2 E12] */
-      const double T11 = pt->T[0], T12 = pt->T[1], T21 = pt->T[2],
-                   T22 = pt->T[3];
+      const double T11 = T[0], T12 = T[1], T21 = T[2], T22 = T[3];
       const double PT[9] = {T11 * T11, T21 * T21, T11 * T21,
                             T12 * T12, T22 * T22, T12 * T22,
                             2 * T11 * T12, 2 * T21 * T22, T11 * T22 + T21 * T12};
@@ -760,8 +778,6 @@ static int shell_init_reference(void *data, const double *e0,
             for (int l = 0; l < 3; ++l)
               sum += PT[3 * k + r] * D[3 * k + l] * PT[3 * l + c];
           pt->Dm[3 * r + c] = p->thickness * wj * sum;
-          pt->Db[3 * r + c] =
-              p->thickness * p->thickness * p->thickness / 12.0 * wj * sum;
         }
     }
   return ANCF_OK;
