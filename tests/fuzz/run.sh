@@ -11,6 +11,10 @@ mkdir -p "$out/corpus"
 cp cases/*/*.yaml tests/bad_input/*.yaml tests/cases/*.yaml "$out/corpus/" 2>/dev/null
 # the two large bad inputs are not useful seeds
 rm -f "$out/corpus/37_expression_minus_chain.yaml" "$out/corpus/38_deep_nesting.yaml"
+# nor the alias bomb: its mutants take 2-3 s each under ASan before the
+# expansion limit stops them, and a run that kept mutating them took 392 s
+# for the 100k inputs instead of 80-140 s (tests/bad_input checks the limit)
+rm -f "$out/corpus/33_alias_bomb.yaml"
 # nor the fine meshes: building their models (up to 70 ms each for the
 # 24x36 pull-out) would take most of the fuzzing time, and their text is
 # that of the coarse mesh of the same case, which stays in the corpus
