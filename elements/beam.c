@@ -243,12 +243,6 @@ ANCF_INLINE void beam_point_force(const beam_point *pt,
   }
 }
 
-static int beam_check_finite(const double *v, int n) {
-  for (int i = 0; i < n; ++i)
-    if (!isfinite(v[i])) return ANCF_ERR_SOLVE;
-  return ANCF_OK;
-}
-
 ANCF_KERNEL_CLONES
 static int beam_elastic_force(const void *data, const double *e, double *f) {
   const beam_data *d = data;
@@ -262,7 +256,7 @@ static int beam_elastic_force(const void *data, const double *e, double *f) {
     double g = 2.0 * pt->bending_weight * s.dphi;
     beam_point_force(pt, &s, alpha, g, mu, f);
   }
-  return beam_check_finite(f, BEAM_NDOF);
+  return ancf_all_finite(f, BEAM_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
 /* K = sum over points of

@@ -293,12 +293,6 @@ ANCF_INLINE int shell_point_evaluate(const shell_point *pt, const double *e,
   return ANCF_OK;
 }
 
-static int shell_check_finite(const double *v, int n) {
-  for (int i = 0; i < n; ++i)
-    if (!isfinite(v[i])) return ANCF_ERR_SOLVE;
-  return ANCF_OK;
-}
-
 static int shell_energy(const void *data, const double *e, double *U) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
@@ -370,7 +364,7 @@ static int shell_elastic_force(const void *data, const double *e, double *f) {
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
     shell_point_force(pt, d->bending_scale, &s, Nv, Mv, Hc, q, f);
   }
-  return shell_check_finite(f, SHELL_NDOF);
+  return ancf_all_finite(f, SHELL_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
 /* Fills column col of U (36 rows): U_c = A_c x + B_c y + C_c z per block. */
@@ -829,7 +823,7 @@ static int shell_edge_load(const void *data, const double *e, int edge,
             dQ[(3 * c + i) + SHELL_NDOF * (3 * dd + j)] += s * B[i + 3 * j];
       }
   }
-  return shell_check_finite(Q, SHELL_NDOF);
+  return ancf_all_finite(Q, SHELL_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
 const ancf_element_type ancf_shell_element = {
