@@ -1696,18 +1696,14 @@ static int load_linear_algebra(loader *L, cnode *s) {
                          where(L, v), v->scalar);
       /* joints and loads are loaded before the solver block: a scene
        * whose matrix cannot be symmetric is refused here, with its place */
-      if (m->linear_solver == ANCF_LINEAR_CHOLMOD &&
-          (ancf_model_has_follower_loads(m) ||
-           (m->nmultipliers > 0 &&
-            strcmp(m->solver->name, "generalized_alpha") == 0)))
+      const char *why = ancf_model_unsymmetric_reason(
+          m, strcmp(m->solver->name, "generalized_alpha") == 0);
+      if (m->linear_solver == ANCF_LINEAR_CHOLMOD && why)
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: solver.linear_solver: cholmod needs a symmetric "
                          "matrix, and this scene has %s: use auto, umfpack "
                          "or klu",
-                         where(L, v),
-                         ancf_model_has_follower_loads(m)
-                             ? "an edge moment (a follower load)"
-                             : "joint multipliers (a saddle-point matrix)");
+                         where(L, v), why);
       if (!ancf_lu_available(m->linear_solver))
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: solver.linear_solver: %s is not in this build "

@@ -292,14 +292,6 @@ void ancf_dynamics_pattern_times(const ancf_dynamics *d, const double *values,
       y[a->rowind[p]] += values[p] * x[c];
 }
 
-/* The iteration matrix M/(beta h^2) + C gamma/(beta h) + K - dQ/dq is
- * symmetric when no multipliers border it and no load depends on the
- * state unsymmetrically (edge moments are follower loads); element
- * Jacobians are exactly symmetric, mass and Rayleigh damping too. */
-static int iteration_matrix_symmetric(const ancf_dynamics *d) {
-  return d->m == 0 && !ancf_model_has_follower_loads(d->model);
-}
-
 int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
                        ancf_error *err) {
   *out = NULL;
@@ -352,11 +344,10 @@ int ancf_saddle_create(const ancf_dynamics *d, ancf_saddle **out,
   }
   free(pos);
   int kind;
+  /* the iteration matrix M/(beta h^2) + C gamma/(beta h) + K - dQ/dq,
+   * bordered by the joints' Phi_u */
   rc = ancf_lu_choose(&s->A, d->model->linear_solver,
-                      iteration_matrix_symmetric(d),
-                      d->m > 0 ? "joint multipliers (a saddle-point matrix)"
-                               : "an edge moment (a follower load)",
-                      &kind, err);
+                      ancf_model_unsymmetric_reason(d->model, 1), &kind, err);
   if (rc != ANCF_OK) {
     ancf_saddle_free(s);
     return rc;

@@ -25,14 +25,17 @@ double ancf_ramp_value(const ancf_ramp *r, double t) {
   }
 }
 
-int ancf_model_has_follower_loads(const ancf_model *m) {
+const char *ancf_model_unsymmetric_reason(const ancf_model *m,
+                                          int multipliers_in_matrix) {
   for (int l = 0; l < m->nloads; l++) {
     const ancf_load *ld = &m->loads[l];
     if (ld->kind == ANCF_LOAD_EDGE &&
         (ld->moment[0] != 0.0 || ld->moment[1] != 0.0 || ld->moment[2] != 0.0))
-      return 1;
+      return "an edge moment (a follower load)";
   }
-  return 0;
+  if (multipliers_in_matrix && m->nmultipliers > 0)
+    return "joint multipliers (a saddle-point matrix)";
+  return NULL;
 }
 
 void ancf_model_gather(const ancf_model *m, int k, const double *q,

@@ -173,11 +173,13 @@ static inline int ancf_model_is_position(const ancf_model *m, int coord) {
   return coord - m->node_offset[m->coord_node[coord]] < 3;
 }
 
-/* 1 if a load depends on the state so that its Jacobian is not symmetric
- * (edge moments: follower loads). Element Jacobians, mass and dead loads
- * are symmetric, so without such loads (and without multipliers) the
- * iteration matrices are too (sparse.h: CHOLMOD). */
-int ancf_model_has_follower_loads(const ancf_model *m);
+/* Why the scene's iteration matrix is not symmetric, or NULL if it is.
+ * Element Jacobians, mass, Rayleigh damping and dead loads are symmetric;
+ * edge moments (follower loads) are not, and with multipliers_in_matrix
+ * (generalized-alpha's saddle point) joints border it. The one rule behind
+ * CHOLMOD's use (sparse.h), for the loader and the solvers alike. */
+const char *ancf_model_unsymmetric_reason(const ancf_model *m,
+                                          int multipliers_in_matrix);
 
 /* Gathers e (the element's nodal coordinates, size ndof) from q. */
 void ancf_model_gather(const ancf_model *m, int k, const double *q, double *e);

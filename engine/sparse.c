@@ -157,10 +157,10 @@ int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric) {
                                                 : ANCF_LINEAR_KLU;
 }
 
-int ancf_lu_choose(const ancf_csc *A, int kind, int symmetric,
-                   const char *why_unsymmetric, int *out, ancf_error *err) {
-  *out = ancf_lu_resolve(A, kind, symmetric);
-  if (*out == ANCF_LINEAR_CHOLMOD && !symmetric)
+int ancf_lu_choose(const ancf_csc *A, int kind, const char *why_unsymmetric,
+                   int *out, ancf_error *err) {
+  *out = ancf_lu_resolve(A, kind, why_unsymmetric == NULL);
+  if (*out == ANCF_LINEAR_CHOLMOD && why_unsymmetric)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "solver.linear_solver: cholmod needs a symmetric matrix, "
                      "and this scene has %s: use auto, umfpack or klu",

@@ -63,11 +63,11 @@ enum ancf_linear_solver {
 /* The back end ANCF_LINEAR_AUTO picks for A (others: kind itself);
  * symmetric: the caller knows that A's values are symmetric. */
 int ancf_lu_resolve(const ancf_csc *A, int kind, int symmetric);
-/* ancf_lu_resolve into *out, and an input error if that is CHOLMOD for an
- * unsymmetric matrix; why_unsymmetric names the cause for the message
- * ("joint multipliers (a saddle-point matrix)", ...). */
-int ancf_lu_choose(const ancf_csc *A, int kind, int symmetric,
-                   const char *why_unsymmetric, int *out, ancf_error *err);
+/* ancf_lu_resolve into *out for a matrix that is symmetric unless
+ * why_unsymmetric names the cause (ancf_model_unsymmetric_reason), and an
+ * input error if that gives CHOLMOD for an unsymmetric matrix. */
+int ancf_lu_choose(const ancf_csc *A, int kind, const char *why_unsymmetric,
+                   int *out, ancf_error *err);
 /* 1 if the back end is compiled in. */
 int ancf_lu_available(int kind);
 typedef struct ancf_lu ancf_lu;

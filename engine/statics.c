@@ -174,15 +174,6 @@ static void static_kinsol_message(int code, const char *module,
   (void)user; /* KINSOL's own messages are replaced by the engine's */
 }
 
-/* The back end for the static tangent (n x n, no multipliers): symmetric
- * unless a follower load makes it otherwise. */
-static int static_resolve_solver(const ancf_model *m, const ancf_csc *A,
-                                 int *kind, ancf_error *err) {
-  return ancf_lu_choose(A, m->linear_solver,
-                        !ancf_model_has_follower_loads(m),
-                        "an edge moment (a follower load)", kind, err);
-}
-
 static int static_linear_solver(const ancf_model *m, ancf_assembly *a,
                                 ancf_csc *A, N_Vector u, SUNMatrix J,
                                 SUNContext ctx, SUNLinearSolver *LS,
@@ -191,8 +182,9 @@ static int static_linear_solver(const ancf_model *m, ancf_assembly *a,
   A->nnz = a->nnz;
   A->colptr = a->colptr;
   A->rowind = a->rowind;
-  int kind;
-  ANCF_CALL(static_resolve_solver(m, A, &kind, err));
+  int kind; /* the tangent: n x n, no multipliers */
+  ANCF_CALL(ancf_lu_choose(A, m->linear_solver,
+                           ancf_model_unsymmetric_reason(m, 0), &kind, err));
   *LS = ancf_sunlinsol_create(A, kind, u, J, &a->timings, timed, ctx, err);
   return *LS ? ANCF_OK : err->code;
 }
@@ -655,7 +647,9 @@ static int static_run_arc_length(const ancf_model *m, const static_config *c,
   if ((rc = static_scales(m, S.a, c->tolerance, us, S.fs, u, err)) != ANCF_OK)
     goto done;
   int kind;
-  if ((rc = static_resolve_solver(m, &csc, &kind, err)) != ANCF_OK ||
+  if ((rc = ancf_lu_choose(&csc, m->linear_solver,
+                            ancf_model_unsymmetric_reason(m, 0), &kind,
+                            err)) != ANCF_OK ||
       (rc = ancf_lu_create(&csc, kind, &S.a->timings, &S.klu, err)) != ANCF_OK)
     goto done;
 
