@@ -484,11 +484,9 @@ static int ida_run_model(const ancf_model *m, const void *config,
    * run 1.26 s against 0.88 s) */
   int kind = m->linear_solver == ANCF_LINEAR_AUTO ? ANCF_LINEAR_KLU
                                                   : m->linear_solver;
-  if (!(LS = ancf_sunlinsol_create(&R.J, kind, y, A, &d->a->timings,
-                                   &lin_timed, ctx, err))) {
-    rc = err->code ? err->code : ANCF_ERR_MEMORY;
+  if ((rc = ancf_sunlinsol_create(&R.J, kind, y, A, &d->a->timings,
+                                  &lin_timed, ctx, &LS, err)) != ANCF_OK)
     goto done;
-  }
   if (!mem || IDAInit(mem, ida_residual, t_start, y, yp) != IDA_SUCCESS ||
       IDASVtolerances(mem, c->rtol, atol) != IDA_SUCCESS ||
       IDASetUserData(mem, &R) != IDA_SUCCESS ||

@@ -185,8 +185,8 @@ static int static_linear_solver(const ancf_model *m, ancf_assembly *a,
   int kind; /* the tangent: n x n, no multipliers */
   ANCF_CALL(ancf_lu_choose(A, m->linear_solver,
                            ancf_model_unsymmetric_reason(m, 0), &kind, err));
-  *LS = ancf_sunlinsol_create(A, kind, u, J, &a->timings, timed, ctx, err);
-  return *LS ? ANCF_OK : err->code;
+  return ancf_sunlinsol_create(A, kind, u, J, &a->timings, timed, ctx, LS,
+                               err);
 }
 
 static const char *kinsol_reason(int flag) {

@@ -69,17 +69,17 @@ static int sunlinsol_ancf_free(SUNLinearSolver S) {
   return SUNLS_SUCCESS;
 }
 
-static SUNLinearSolver adapter_create(const ancf_csc *A, int kind,
-                                      ancf_timings *timings, SUNContext ctx,
-                                      ancf_error *err) {
+static int adapter_create(const ancf_csc *A, int kind, ancf_timings *timings,
+                          SUNContext ctx, SUNLinearSolver *out,
+                          ancf_error *err) {
   SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
   sunlinsol_ancf_content *c = calloc(1, sizeof *c);
   if (!S || !c) {
     if (S)
       SUNLinSolFreeEmpty(S);
     free(c);
-    ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for the linear solver");
-    return NULL;
+    return ancf_fail(err, ANCF_ERR_MEMORY,
+                     "out of memory for the linear solver");
   }
   S->content = c;
   S->ops->gettype = sunlinsol_ancf_type;
@@ -89,29 +89,31 @@ static SUNLinearSolver adapter_create(const ancf_csc *A, int kind,
   S->ops->solve = sunlinsol_ancf_solve;
   S->ops->lastflag = sunlinsol_ancf_lastflag;
   S->ops->free = sunlinsol_ancf_free;
-  if (ancf_lu_create(A, kind, timings, &c->lu, err) != ANCF_OK) {
+  int rc = ancf_lu_create(A, kind, timings, &c->lu, err);
+  if (rc != ANCF_OK) {
     sunlinsol_ancf_free(S);
-    return NULL;
+    return rc;
   }
-  return S;
+  *out = S;
+  return ANCF_OK;
 }
 
-SUNLinearSolver ancf_sunlinsol_create(const ancf_csc *A, int kind,
-                                      N_Vector y, SUNMatrix J,
-                                      ancf_timings *timings, int *timed,
-                                      SUNContext ctx, ancf_error *err) {
+int ancf_sunlinsol_create(const ancf_csc *A, int kind, N_Vector y,
+                          SUNMatrix J, ancf_timings *timings, int *timed,
+                          SUNContext ctx, SUNLinearSolver *out,
+                          ancf_error *err) {
+  *out = NULL;
   *timed = kind != ANCF_LINEAR_KLU;
   if (kind != ANCF_LINEAR_KLU)
-    return adapter_create(A, kind, timings, ctx, err);
+    return adapter_create(A, kind, timings, ctx, out, err);
   SUNLinearSolver S = SUNLinSol_KLU(y, J, ctx);
-  if (!S) {
-    ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for SUNDIALS' KLU");
-    return NULL;
-  }
+  if (!S)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for SUNDIALS' KLU");
   SUNLinSol_KLUSetOrdering(S, 0); /* AMD */
   if (timings)
     timings->linear_solver = ANCF_LINEAR_KLU;
-  return S;
+  *out = S;
+  return ANCF_OK;
 }
 
 const char *ancf_sunlinsol_message(SUNLinearSolver S) {

@@ -19,12 +19,12 @@
  * the 16x24 pull-out), timed by SUNDIALS only; for UMFPACK and CHOLMOD, the
  * adapter over ancf_lu (timed into *timings; *timed = 1). A: the pattern
  * every matrix handed to setup has (kept by reference); kind: a back end,
- * not ANCF_LINEAR_AUTO (resolve it first, sparse.h). NULL with err filled
- * on failure. */
-SUNLinearSolver ancf_sunlinsol_create(const ancf_csc *A, int kind,
-                                      N_Vector y, SUNMatrix J,
-                                      ancf_timings *timings, int *timed,
-                                      SUNContext ctx, ancf_error *err);
+ * not ANCF_LINEAR_AUTO (resolve it first, sparse.h). *out is NULL on
+ * failure. */
+int ancf_sunlinsol_create(const ancf_csc *A, int kind, N_Vector y,
+                          SUNMatrix J, ancf_timings *timings, int *timed,
+                          SUNContext ctx, SUNLinearSolver *out,
+                          ancf_error *err);
 /* The message of the adapter's last failed setup or solve ("" if none, and
  * for SUNDIALS' KLU). */
 const char *ancf_sunlinsol_message(SUNLinearSolver S);
