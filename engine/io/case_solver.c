@@ -70,10 +70,8 @@ int case_load_probes(loader *L, cnode *probes) {
       free(nl.nodes);
       ANCF_CALL(rc);
     }
-    for (int j = 0; j < cs->nprobes; j++)
-      if (strcmp(cs->probes[j].name, p->name) == 0)
-        return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: a second probe named '%s'",
-                         case_where(L, probes->keynodes[i]), p->name);
+    /* the names are the keys of one map: unique (yaml_tree.c refuses a
+     * duplicate key), so no check here (it was quadratic in the count) */
     cs->nprobes++;
   }
   return ANCF_OK;

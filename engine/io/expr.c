@@ -27,15 +27,16 @@ void cn_params_free(cn_params *p) {
     free(p->names[i]);
   free(p->names);
   free(p->values);
+  ancf_strindex_free(&p->index);
   memset(p, 0, sizeof *p);
 }
 
 int cn_params_set(cn_params *p, const char *name, double v) {
-  for (int i = 0; i < p->n; i++)
-    if (strcmp(p->names[i], name) == 0) {
-      p->values[i] = v;
-      return ANCF_OK;
-    }
+  int at = ancf_strindex_find(&p->index, p->names, p->n, name);
+  if (at >= 0) {
+    p->values[at] = v;
+    return ANCF_OK;
+  }
   if (p->n == p->cap) {
     int cap = p->cap ? 2 * p->cap : 8;
     char **names = realloc(p->names, (size_t)cap * sizeof *names);
@@ -49,7 +50,7 @@ int cn_params_set(cn_params *p, const char *name, double v) {
     p->cap = cap;
   }
   p->names[p->n] = expr_strdup(name);
-  if (!p->names[p->n])
+  if (!p->names[p->n] || ancf_strindex_add(&p->index, p->names, p->n))
     return ANCF_ERR_MEMORY;
   p->values[p->n++] = v;
   return ANCF_OK;
@@ -139,12 +140,12 @@ static double cn_primary(cn_lexer *L) {
     } else if (strcmp(name, "pi") == 0) {
       v = 3.14159265358979323846;
     } else {
-      int found = 0;
-      for (int i = 0; L->p && i < L->p->n; i++)
-        if (strcmp(L->p->names[i], name) == 0) {
-          v = L->p->values[i];
-          found = 1;
-        }
+      int at = L->p ? ancf_strindex_find(&L->p->index, L->p->names,
+                                         L->p->n, name)
+                    : -1;
+      int found = at >= 0;
+      if (found)
+        v = L->p->values[at];
       if (!found) {
         if (strcmp(name, "nan") == 0 || strcmp(name, "inf") == 0 ||
             strcmp(name, "NaN") == 0 || strcmp(name, "Inf") == 0)

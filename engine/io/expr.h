@@ -5,11 +5,14 @@
 #ifndef ANCF_EXPR_H
 #define ANCF_EXPR_H
 
+#include "engine/base/strindex.h"
+
 /* Named parameters for expressions. */
 typedef struct cn_params {
   int n, cap;
   char **names;
   double *values;
+  ancf_strindex index;  /* names -> position                            */
 } cn_params;
 void cn_params_free(cn_params *p);
 int cn_params_set(cn_params *p, const char *name, double v);

@@ -48,6 +48,7 @@ void cn_free(cnode *n) {
   free(n->keynodes);
   free(n->items);
   free(n->used);
+  ancf_strindex_free(&n->index);
   free(n);
 }
 
@@ -87,7 +88,7 @@ static int cn_push(cnode *n, const char *key, cnode *keynode, cnode *item) {
   }
   if (n->kind == CN_MAP) {
     n->keys[n->n] = cn_strdup(key);
-    if (!n->keys[n->n])
+    if (!n->keys[n->n] || ancf_strindex_add(&n->index, n->keys, n->n))
       return ANCF_ERR_MEMORY;
     n->keynodes[n->n] = keynode;
     n->used[n->n] = 0;
@@ -182,14 +183,12 @@ static int cn_convert(cn_build *b, int index, int depth, cnode **out) {
                        "%s:%d:%d: a mapping key must be a plain word",
                        b->origin, k->line, k->col);
       if (rc == ANCF_OK) {
-        for (int i = 0; i < n->n; i++)
-          if (strcmp(n->keys[i], k->scalar) == 0) {
-            rc = ancf_fail(b->err, ANCF_ERR_INPUT,
-                           "%s:%d:%d: duplicate key '%s' (first at line %d)",
-                           b->origin, k->line, k->col, k->scalar,
-                           n->keynodes[i]->line);
-            break;
-          }
+        int i = ancf_strindex_find(&n->index, n->keys, n->n, k->scalar);
+        if (i >= 0)
+          rc = ancf_fail(b->err, ANCF_ERR_INPUT,
+                         "%s:%d:%d: duplicate key '%s' (first at line %d)",
+                         b->origin, k->line, k->col, k->scalar,
+                         n->keynodes[i]->line);
       }
       if (rc == ANCF_OK)
         rc = cn_convert(b, p->value, depth + 1, &v);
@@ -384,12 +383,11 @@ int cn_load_buffer(const char *path, const char *text, size_t size,
 cnode *cn_get(cnode *map, const char *key) {
   if (!map || map->kind != CN_MAP)
     return NULL;
-  for (int i = 0; i < map->n; i++)
-    if (strcmp(map->keys[i], key) == 0) {
-      map->used[i] = 1;
-      return map->items[i];
-    }
-  return NULL;
+  int i = ancf_strindex_find(&map->index, map->keys, map->n, key);
+  if (i < 0)
+    return NULL;
+  map->used[i] = 1;
+  return map->items[i];
 }
 
 int cn_check_unused(const cnode *map, const char *what, const char *expected,

@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "engine/base/status.h"
+#include "engine/base/strindex.h"
 #include "engine/io/expr.h"
 
 typedef enum { CN_SCALAR, CN_MAP, CN_SEQ } cn_kind;
@@ -33,6 +34,7 @@ typedef struct cnode {
   struct cnode **keynodes; /* CN_MAP: the key scalars (for their position)  */
   struct cnode **items;  /* CN_MAP values / CN_SEQ items                   */
   unsigned char *used;   /* CN_MAP: key read by the loader                 */
+  ancf_strindex index;   /* CN_MAP: keys -> their position (O(1) look-up)  */
 } cnode;
 
 /* Parses path into a tree. ANCF_ERR_INPUT with file:line:column on error. */
