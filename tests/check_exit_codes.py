@@ -70,7 +70,9 @@ if sanitized:
     print("skip exit 5 (out of memory): ulimit -v and AddressSanitizer do "
           "not go together")
 else:
+    # the set-up checks off (limits.*), so that the allocation itself fails
     cmd = ("ulimit -v 120000; exec '%s' run '%s' --set bodies.0.elements=1000000 "
+           "--set limits.check_geometry=false --set limits.max_memory=1e18 "
            "-o '%s' --quiet" % (ancf, os.path.join(cases, "paper",
                                                    "semicircle_beam.yaml"),
                                 os.path.join(out, "memory")))

@@ -24,6 +24,10 @@ each):
   8. unsafe names and paths: a case named after a file 'a"b<&.yaml', a
      case named '..', an -o path of 1100 characters: exit 2, nothing
      written;
+  9. sizes refused up front: a 1e6-element beam (elements far below its
+     section depth; with that check off, over limits.max_memory: refused
+     before anything is allocated), a shell thicker than half its radius;
+     100k parameters load;
  10. `ancf check` refuses what cannot run: dynamics without rho, a joint
      repeating another, a hinge joined to itself (exit 2 with the
      position);
@@ -266,6 +270,42 @@ expect("an -o path of 1100 characters", r, 2, "characters long")
 if os.path.exists(long_dir) or os.path.exists(os.path.join(d, "o1")) or \
         os.path.exists(os.path.join(d, "o2")):
     fail.append("a refused name or path still wrote a directory")
+
+# -- 9. sizes refused up front -------------------------------------------------
+SEMI = os.path.join(src, "cases", "paper", "semicircle_beam.yaml")
+d = fresh("sizes")
+big = ["--set", "bodies.0.elements=1000000"]
+r = run(["check", SEMI] + big)
+expect("a 1e6-element beam (elements 1/22000 of its depth)", r, 2,
+       "100 times the elements' size")
+t0 = time.time()
+r = run(["run", SEMI, "-o", os.path.join(d, "o"), "--quiet"] + big +
+        ["--set", "limits.check_geometry=false",
+         "--set", "limits.max_memory=2 GiB"])
+print(f"  (refused after {time.time() - t0:.2f} s)")
+expect("a 1e6-element beam over limits.max_memory", r, 2,
+       "more than 2.0 GiB allows (limits.max_memory); nothing was allocated")
+if os.path.exists(os.path.join(d, "o")):
+    fail.append("a run refused for its memory estimate wrote its directory")
+r = run(["check", SEMI, "--set", "limits.max_memory=lots"])
+expect("limits.max_memory that is not a size", r, 2, "must be a size")
+r = run(["check", os.path.join(src, "cases", "paper", "semicircle_shell.yaml"),
+         "--set", "parameters.t=0.6"])
+expect("a shell thicker than its radius", r, 2, "more than half the radius")
+r = run(["check", os.path.join(src, "cases", "paper", "semicircle_shell.yaml"),
+         "--set", "parameters.t=0.6", "--set", "limits.check_geometry=false"])
+expect("... with limits.check_geometry: false", r, 0, "")
+# the loader is linear (hash maps): 100k parameters, node sets and probes
+# load (their time is a benchmark figure, not checked here)
+many = os.path.join(d, "many.yaml")
+with open(many, "w") as f:
+    text = base.replace("parameters:\n", "parameters:\n" + "".join(
+        f"  p{i}: {i}\n" for i in range(100000)), 1)
+    f.write(text)
+t0 = time.time()
+r = run(["check", many])
+print(f"  (100k parameters: ancf check {time.time() - t0:.2f} s)")
+expect("100k parameters", r, 0, "")
 
 # -- 10. ancf check ----------------------------------------------------------
 shell6 = os.path.join(src, "cases", "paper", "double_shell_pendulum_6x4.yaml")

@@ -91,6 +91,7 @@ static const struct case_block {
                    {"description", load_description},
                    {"units", load_units},
                    {"solver", case_find_solver},
+                   {"limits", case_load_limits},
                    {"parameters", load_parameters},
                    {"materials", case_load_materials},
                    {"bodies", case_load_bodies},
@@ -128,6 +129,7 @@ static uint64_t tree_hash(const cnode *n, int depth, const char *top,
       const char *k = n->keys[i];
       if (depth == 0 && (strcmp(k, "output") == 0 ||
                          strcmp(k, "bench") == 0 ||
+                         strcmp(k, "limits") == 0 ||
                          strcmp(k, "description") == 0))
         continue;
       if (depth == 1 && strcmp(top, "solver") == 0 &&
@@ -160,7 +162,7 @@ static int load_all(loader *L, const char *text, size_t size,
                             "bodies, node_sets, boundary_conditions, loads, "
                             "joints, initial_conditions, initial_state, "
                             "damping, solver, "
-                            "output, probes, bench, stability",
+                            "output, probes, bench, stability, limits",
                             L->err));
   return ANCF_OK;
 }

@@ -60,6 +60,15 @@ typedef struct ancf_stability_config {
   double constraint_velocity; /* max |Phi_q v + Phi_t|                    */
 } ancf_stability_config;
 
+/* limits: (docs/case-format.md, "Limits"; engine/io/case_limits.c) */
+#define ANCF_DEFAULT_MEMORY_FRACTION 0.75 /* of physical memory */
+typedef struct ancf_limits {
+  double max_memory;      /* bytes a run may need (the set-up estimate)    */
+  int max_memory_given;   /* 0: the default fraction of physical memory    */
+  double memory_estimate; /* bytes: the set-up estimate of this case       */
+  int check_geometry;     /* 1: thin-body sanity checks (default)          */
+} ancf_limits;
+
 typedef struct ancf_case {
   char name[ANCF_NAME_SIZE * 2];
   char path[1024];
@@ -91,6 +100,7 @@ typedef struct ancf_case {
   ancf_output_config output;
   ancf_bench_config bench;
   ancf_stability_config stability;
+  ancf_limits limits;
 } ancf_case;
 
 /* sets: "a.b=value" overrides applied before validation (may be NULL). */

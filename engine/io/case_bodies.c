@@ -239,6 +239,9 @@ static int mesh_beam_line(loader *L, cnode *b, const ancf_body *body,
                             "name, type, material, section, elements, "
                             "start, end, gauss_points, element",
                             L->err));
+  ANCF_CALL(case_check_thin(L, b, body->name, "section depth sqrt(12 I/A)",
+                            sqrt(12.0 * p->inertia / p->area), 0.0, d,
+                            d / n));
   return meshed(L, body, ancf_mesh_beam_line(a, e, n, mesh));
 }
 
@@ -260,6 +263,10 @@ static int mesh_beam_arc(loader *L, cnode *b, const ancf_body *body,
                             "center, radius, angles_deg, plane, "
                             "gauss_points, element",
                             L->err));
+  double arc = R * fabs(ang[1] - ang[0]) * M_PI / 180.0;
+  ANCF_CALL(case_check_thin(L, b, body->name, "section depth sqrt(12 I/A)",
+                            sqrt(12.0 * p->inertia / p->area), R, arc,
+                            arc / n));
   return meshed(L, body,
                 ancf_mesh_beam_arc(c, R, u, w, ang[0] * M_PI / 180.0,
                                    ang[1] * M_PI / 180.0, n, mesh));
@@ -316,6 +323,11 @@ static int mesh_shell_parallelogram(loader *L, cnode *b, const ancf_body *body,
                             "origin, lengths, angle_deg, plane, gauss_points, "
                             "element",
                             L->err));
+  /* the heights of the parallelogram across each pair of edges */
+  double sn = sin(theta * M_PI / 180.0);
+  ANCF_CALL(case_check_thin(L, b, body->name, "thickness", p->thickness, 0.0,
+                            fmin(len[0], len[1]) * sn,
+                            fmin(len[0] / nx, len[1] / ny) * sn));
   return meshed(L, body,
                 ancf_mesh_shell_parallelogram(o, u, w, len[0], len[1],
                                               theta * M_PI / 180.0, nx, ny,
@@ -386,6 +398,9 @@ static int mesh_shell_cylinder(loader *L, cnode *b, const ancf_body *body,
                             "skew_deg, cut_slopes, gauss_points, element",
                             L->err));
   double phi0 = ang[0] * M_PI / 180.0, phi1 = ang[1] * M_PI / 180.0;
+  double arc = R * fabs(phi1 - phi0);
+  ANCF_CALL(case_check_thin(L, b, body->name, "thickness", p->thickness, R,
+                            fmin(arc, len), fmin(arc / nx, len / ny)));
   if (cutn)
     return meshed(L, body,
                   ancf_mesh_shell_cylinder_cut(c, pu, pv, pw, R, phi0, phi1,
@@ -561,6 +576,7 @@ int case_load_bodies(loader *L, cnode *n) {
 
 int case_init_elements(loader *L) {
   ancf_scene *m = L->m;
+  ANCF_CALL(case_check_memory(L));
   m->element_data_offset = malloc((size_t)m->nelements * sizeof(size_t));
   if (!m->element_data_offset)
     return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");

@@ -156,6 +156,17 @@ int case_options_from_map(loader *L, cnode *map, const char *prefix,
 /* ---- case_initial_state.c ------------------------------------------------ */
 int case_load_initial_state(loader *L, cnode *s);
 int case_load_bench(loader *L, cnode *b);
+/* ---- case_limits.c: limits:, the memory estimate, thin-body checks ------ */
+int case_load_limits(loader *L, cnode *n);
+/* The set-up estimate of the run's memory against limits.max_memory:
+ * called before the element data and any solver matrix are allocated. */
+int case_check_memory(loader *L);
+/* A thin body's thickness (shell) or section depth sqrt(12 I / A) (beam)
+ * t against its radius of curvature R (0: straight), its smallest span
+ * and its shortest element edge (where: the body's map). */
+int case_check_thin(loader *L, const cnode *where, const char *body,
+                    const char *what, double t, double R, double span,
+                    double edge);
 int case_load_stability(loader *L, cnode *b);
 
 #endif

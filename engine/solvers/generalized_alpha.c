@@ -771,6 +771,7 @@ const ancf_solver_type ancf_generalized_alpha_solver = {
     "generalized_alpha",
     ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS | ANCF_SOLVER_HANDLES_JOINTS |
         ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
+    80.0, 256.0,
     ga_keys,
     ga_configure,
     ga_free_config,

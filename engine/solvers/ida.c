@@ -714,6 +714,7 @@ const ancf_solver_type ancf_ida_solver = {
     "ida",
     ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS | ANCF_SOLVER_HANDLES_JOINTS |
         ANCF_SOLVER_MULTIPLIERS_IN_MATRIX | ANCF_SOLVER_UNSYMMETRIC_MATRIX,
+    200.0, 512.0,
     ida_keys,
     ida_configure,
     ida_free_config,

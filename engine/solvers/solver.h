@@ -125,6 +125,11 @@ typedef struct ancf_bench_sweep {
 typedef struct ancf_solver_type {
   const char *name;   /* `solver.type` in the case file                        */
   unsigned flags;     /* enum ancf_solver_flags                                */
+  /* the set-up memory estimate (engine/io/case_limits.c): bytes per entry
+   * of the element matrices (assembly maps, the matrices the solver keeps,
+   * their LU factors) and per coordinate (its vectors), calibrated against
+   * peak resident memory (docs/case-format.md, "Limits") */
+  double memory_per_entry, memory_per_coordinate;
   /* the option keys it reads (NULL-terminated): a key of the solver block
    * that only another solver knows is skipped, so that
    * `--set solver.type=...` swaps solvers without editing the case */

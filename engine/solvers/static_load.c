@@ -447,6 +447,7 @@ static int static_run_model(const ancf_scene *m, const void *config,
 const ancf_solver_type ancf_static_solver = {
     "static",
     ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
+    60.0, 128.0,
     static_keys,
     static_configure,
     static_free_config,
