@@ -9,8 +9,9 @@
 #      behaviour aborts. The slow tests (fine meshes, long runs: 6.5 of the
 #      10 CPU minutes of a full Release pass) run once, here: same compiler
 #      and -O2, the instrumentation does not change the arithmetic;
-#   4. the case-loader fuzzer (libFuzzer + ASan + UBSan, tests/fuzz/run.sh)
-#      for FUZZ_RUNS inputs (default 100000) from every case file.
+#   4. the fuzzers (libFuzzer + ASan + UBSan, tests/fuzz/run.sh): case
+#      files, --set overrides, checkpoints and compare's CSV tables, each
+#      for FUZZ_RUNS inputs (default 100000).
 # Any failure stops the script with a non-zero exit code.
 set -euo pipefail
 cd "$(dirname "$0")/.."

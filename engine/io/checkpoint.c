@@ -1,6 +1,6 @@
 /* checkpoint.c - restart files of dynamic runs (see checkpoint.h).
  *
- * Layout: "ANCFCKP1", the body (fields in a fixed order, native byte order:
+ * Layout: "ANCFCKP2", the body (fields in a fixed order, native byte order:
  * a checkpoint is for continuing on the same machine), then the FNV-1a
  * 64-bit hash of the body as a checksum, so a file cut short by a crash
  * during writing is detected (and the backup used).
@@ -8,6 +8,7 @@
 #include "engine/io/checkpoint.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -193,6 +194,24 @@ static void get(rd *r, void *p, size_t n) {
 }
 #define GET(r, v) get(r, &(v), sizeof(v))
 
+/* Values a checkpoint of a real run has (its checksum only shows that
+ * the file is whole; one written by another tool, or a fuzzer, may hold
+ * anything): times finite and not negative, counts and file lengths not
+ * negative (pvd_bytes -1: no VTK), the state finite. */
+static int fields_plausible(ancf_checkpoint *c) {
+  c->stats.stop_reason[sizeof c->stats.stop_reason - 1] = '\0';
+  if (!(isfinite(c->t) && c->t >= 0.0 && isfinite(c->last_t)) ||
+      c->ncoord < 0 || c->ndof < 0 || c->nmultipliers < 0 ||
+      c->next_output < 0 || c->probes_bytes < 0 || c->pvd_bytes < -1 ||
+      c->steps_written < 0 || c->vtk_files < 0 || c->vtk_next_step < 0 ||
+      c->nonfinite_steps < 0 || c->stats.steps < 0)
+    return 0;
+  for (int i = 0; i < c->ncoord; i++)
+    if (!isfinite(c->last_q[i]))
+      return 0;
+  return 1;
+}
+
 /* Parses one file: ANCF_OK, or a reason in why (unreadable, damaged). */
 static int read_one(const char *path, long long max_bytes, ancf_checkpoint *c,
                     char *why, size_t why_size) {
@@ -261,7 +280,8 @@ static int read_one(const char *path, long long max_bytes, ancf_checkpoint *c,
       get(&r, c->solver_state, (size_t)nb);
   }
   free(p);
-  if (r.failed || !c->last_q || !c->solver_state || r.at != r.n) {
+  if (r.failed || !c->last_q || !c->solver_state || r.at != r.n ||
+      !fields_plausible(c)) {
     ancf_checkpoint_free(c);
     snprintf(why, why_size, "%.1100s: inconsistent contents", path);
     return ANCF_ERR_IO;

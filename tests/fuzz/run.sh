@@ -1,54 +1,129 @@
 #!/usr/bin/env bash
-# Builds the case-loader fuzzer with clang (libFuzzer + ASan + UBSan) and
-# runs it from a seed corpus of every case file of the project.
-# Usage: tests/fuzz/run.sh [RUNS] (default 100000). Needs clang and
-# libclang-rt-14-dev (Debian 12).
+# Builds the fuzzers with clang (libFuzzer + ASan + UBSan) and runs each for
+# RUNS inputs (default 100000), two at a time (the machine has two cores):
+#   fuzz_case_loader  any case file text            (seeds: every case file)
+#   fuzz_set          --set overrides on three cases (seeds: tests/fuzz/sets.txt)
+#   fuzz_checkpoint   --restart checkpoint files    (seeds: checkpoints of
+#                     generalized-alpha and IDA runs of the flexible pendulum)
+#   fuzz_compare      ancf compare's CSV tables     (seeds: tests/reference/,
+#                     a probes.csv of the cantilever)
+# Usage: tests/fuzz/run.sh [RUNS]. Needs clang and libclang-rt-14-dev
+# (Debian 12) and a built `ancf` (ANCF, default build/ancf) for the seeds.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 runs=${1:-100000}
 out=${FUZZ_OUT:-build-fuzz}
-mkdir -p "$out/corpus"
-cp cases/*/*.yaml tests/bad_input/*.yaml tests/cases/*.yaml "$out/corpus/" 2>/dev/null
+ancf=${ANCF:-build/ancf}
+mkdir -p "$out"
+
+# -- the seed corpora ---------------------------------------------------------
+rm -rf "$out"/corpus_*
+mkdir -p "$out/corpus_case_loader" "$out/corpus_set" "$out/corpus_checkpoint" \
+  "$out/corpus_compare"
+c="$out/corpus_case_loader"
+cp cases/*/*.yaml tests/bad_input/*.yaml tests/cases/*.yaml "$c/" 2>/dev/null
 # the two large bad inputs are not useful seeds
-rm -f "$out/corpus/37_expression_minus_chain.yaml" "$out/corpus/38_deep_nesting.yaml"
+rm -f "$c/37_expression_minus_chain.yaml" "$c/38_deep_nesting.yaml"
 # nor the alias bomb: its mutants take 2-3 s each under ASan before the
 # expansion limit stops them, and a run that kept mutating them took 392 s
 # for the 100k inputs instead of 80-140 s (tests/bad_input checks the limit)
-rm -f "$out/corpus/33_alias_bomb.yaml"
+rm -f "$c/33_alias_bomb.yaml"
 # nor the fine meshes: building their models (up to 70 ms each for the
 # 24x36 pull-out) would take most of the fuzzing time, and their text is
 # that of the coarse mesh of the same case, which stays in the corpus
-rm -f "$out"/corpus/*_24x36.yaml "$out"/corpus/*_16x24*.yaml "$out"/corpus/*_50x15.yaml \
-  "$out"/corpus/*_20x6.yaml "$out"/corpus/*_24x16.yaml "$out"/corpus/*_12x8.yaml
+rm -f "$c"/*_24x36.yaml "$c"/*_16x24*.yaml "$c"/*_50x15.yaml \
+  "$c"/*_20x6.yaml "$c"/*_24x16.yaml "$c"/*_12x8.yaml
+# --set: one seed per line of sets.txt, "CASE<TAB>SET[<TAB>SET...]" with
+# CASE the index of fuzz_set.c's case list (the byte 0 of the input)
+i=0
+while IFS=$'\t' read -r k rest; do
+  case "$k" in ''|'#'*) continue ;; esac
+  printf "\\x$(printf %02x "$k")%s" "$(printf '%s' "$rest" | tr '\t' '\n')" \
+    >"$out/corpus_set/seed_$i"
+  i=$((i + 1))
+done <tests/fuzz/sets.txt
+# checkpoints: mode byte (bit 0 identity, bit 1 checksum fixed up) + file
+pend=cases/benchmarks/flexible_pendulum.yaml
+for solver in generalized_alpha ida; do
+  d="$out/seed_run_$solver"
+  rm -rf "$d"
+  "$ancf" run "$pend" -o "$d" --quiet --set solver.type=$solver \
+    --set solver.t_end=0.2 --set output.checkpoint_every=0.1 --set output.vtk=false
+  for mode in 00 03 07; do
+    { printf "\\x$mode"; cat "$d/checkpoint.bin"; } >"$out/corpus_checkpoint/${solver}_$mode"
+  done
+done
+# compare: mode byte (1: the input is the reference table) + CSV
+d="$out/seed_run_cantilever"
+rm -rf "$d"
+"$ancf" run cases/benchmarks/cantilever_tip_load.yaml -o "$d" --quiet
+export FUZZ_PROBES="$PWD/$d/probes.csv"
+export FUZZ_REFERENCE="$PWD/tests/reference/cantilever_tip_load_closed_form.csv"
+for f in tests/reference/*.csv; do
+  { printf '\x01'; cat "$f"; } >"$out/corpus_compare/ref_$(basename "$f")"
+done
+{ printf '\x00'; cat "$d/probes.csv"; } >"$out/corpus_compare/probes"
+
+# -- the build ------------------------------------------------------------------
 # Coverage instrumentation only where the input is interpreted (the loader,
-# mesh and model building); the element kernels that initialise reference
-# data get ASan + UBSan but no coverage hooks: with them, comparison hooks
-# in the kernels took 30% of the time (perf).
+# mesh and model building, the checkpoint reader, compare); the element
+# kernels that initialise reference data get ASan + UBSan but no coverage
+# hooks: with them, comparison hooks in the kernels took 30% of the time
+# (perf).
 cflags="-std=c11 -D_DEFAULT_SOURCE -g -O2 -fsanitize=address,undefined -fno-sanitize-recover=undefined -I. -I/usr/include/suitesparse"
-loader="$(echo engine/io/case*.c) engine/io/yaml_tree.c engine/io/expr.c engine/io/mesh.c engine/core/scene.c engine/base/options.c"
+covered="$(echo engine/io/case*.c) engine/io/yaml_tree.c engine/io/expr.c engine/io/mesh.c engine/io/checkpoint.c engine/core/scene.c engine/base/options.c engine/base/strindex.c engine/cli/compare.c"
 objs=""
-for f in $(ls engine/*/*.c engine/*/*/*.c elements/*.c constraints/*.c | grep -v engine/cli/); do
+for f in $(ls engine/*/*.c engine/*/*/*.c elements/*.c constraints/*.c | grep -v engine/cli/) engine/cli/compare.c; do
   o="$out/$(echo "$f" | tr / _).o"
-  case " $loader " in
-    *" $f "*) clang $cflags -fsanitize=fuzzer-no-link -c "$f" -o "$o" ;;
-    *) clang $cflags -c "$f" -o "$o" ;;
-  esac
+  if [ ! -e "$o" ] || [ "$f" -nt "$o" ] || [ tests/fuzz/run.sh -nt "$o" ]; then
+    case " $covered " in
+      *" $f "*) clang $cflags -fsanitize=fuzzer-no-link -c "$f" -o "$o" ;;
+      *) clang $cflags -c "$f" -o "$o" ;;
+    esac
+  fi
   objs="$objs $o"
 done
-clang $cflags -fsanitize=fuzzer tests/fuzz/fuzz_case_loader.c $objs -o "$out/fuzz_case_loader" \
-  -lsundials_kinsol -lsundials_ida -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
-  -lsundials_nvecserial -lklu -lyaml -lm
+libs="-lsundials_kinsol -lsundials_ida -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lklu -lyaml -lpthread -lm"
+for t in case_loader set checkpoint compare; do
+  clang $cflags -fsanitize=fuzzer "tests/fuzz/fuzz_$t.c" $objs -o "$out/fuzz_$t" $libs
+done
+
+# -- the runs -------------------------------------------------------------------
 # short malloc stack traces: unwinding every allocation was 16% of the time
 export ASAN_OPTIONS="${ASAN_OPTIONS:-malloc_context_size=4:detect_leaks=1}"
-# a crash, leak, timeout (20 s per input: a hang) or out-of-memory ends the
-# fuzzer with a non-zero status and the input in $out/crash-*; the run fails
-log="$out/fuzz.log"
-if ! "$out/fuzz_case_loader" -runs="$runs" -max_len=8192 -timeout=20 \
-  -rss_limit_mb=6000 -malloc_limit_mb=6000 -artifact_prefix="$out/" \
-  "$out/corpus" >"$log" 2>&1; then
-  tail -40 "$log"
-  echo "FUZZ FAIL: see $log and $out/crash-* / leak-* / timeout-*" >&2
-  exit 1
-fi
-tail -3 "$log"
-echo "fuzz: $runs inputs, no crash, leak or hang"
+# a crash, leak, timeout (20 s per input: a hang) or out-of-memory ends a
+# fuzzer with a non-zero status and the input in $out/<target>-crash-*
+fuzz() {
+  local t=$1
+  "$out/fuzz_$t" -runs="$runs" -max_len=8192 -timeout=20 \
+    -rss_limit_mb=3000 -malloc_limit_mb=3000 -artifact_prefix="$out/$t-" \
+    "$out/corpus_$t" >"$out/fuzz_$t.log" 2>&1
+}
+status=0
+report() {
+  if [ "$2" -ne 0 ]; then
+    tail -40 "$out/fuzz_$1.log"
+    echo "FUZZ FAIL: $1: see $out/fuzz_$1.log and $out/$1-crash-* / leak-* / timeout-*" >&2
+    status=1
+  else
+    echo "fuzz_$1: $runs inputs, no crash, leak or hang ($(tail -1 "$out/fuzz_$1.log" | cut -c1-80))"
+  fi
+}
+# two lanes of about equal length (100k inputs: set ~290 s; case_loader
+# ~150 s, checkpoint ~70 s, compare ~90 s, measured with the other core busy)
+lane() {
+  local rc=0
+  for t in "$@"; do
+    fuzz "$t" || { rc=$?; echo "$t $rc" >>"$out/lane_failures"; }
+  done
+  return 0
+}
+: >"$out/lane_failures"
+lane set & p1=$!
+lane case_loader checkpoint compare & p2=$!
+wait $p1 $p2
+for t in case_loader set checkpoint compare; do
+  rc=$(awk -v t="$t" '$1 == t { print $2 }' "$out/lane_failures")
+  report "$t" "${rc:-0}"
+done
+exit $status
