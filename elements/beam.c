@@ -15,6 +15,22 @@
  *     dl = |r0_xi| dxi (reference arc length)                Eqs. (8), (18), (19)
  *   integrated by Gauss-Legendre quadrature in xi.
  *
+ * Strain measures for output (beam_strains, at any xi in [0, 1])
+ *   axial_strain = eps = 1/2 (r_xi.r_xi / |r0_xi|^2 - 1), Eq. (6): the
+ *     Green strain of the centre line (stretch lambda: (lambda^2 - 1)/2).
+ *   curvature = (kbar - kbar0) / |r0_xi|^2, Eqs. (17), (19): the change of
+ *     the curvature measure per reference arc length X, kbar/|r0_xi|^2 =
+ *     |r_X x r_XX| / |r_X| (the geometric curvature times |r_X|^2, i.e. the
+ *     geometric curvature for an inextensible state); on a curved reference
+ *     point the regularised kbar_d - kbar0_d below. A difference of
+ *     magnitudes (signed: < 0 where the beam is less curved than its
+ *     reference), not of curvature vectors (see Known limits).
+ *   density = EA/2 eps^2 + EI/2 curvature^2, the integrand of Eq. (19) per
+ *     unit reference length, so that Int density dl = energy() with the
+ *     stiffness rule. The reference quantities at xi (|r0_xi|, kbar0, the
+ *     straight/curved choice) are recomputed from the reference nodal
+ *     coordinates, which the data keep for this (+112 bytes per element).
+ *
  * How the force and Jacobian are formed (same content as Eqs. (51)-(55))
  *   With a = r_xi, b = r_xixi, R = a.a, N = a.b (Eq. (54)'s R and N) and the
  *   part of b normal to the tangent q = b - (N/R) a, Eq. (53) reads
@@ -84,7 +100,8 @@
  *   - Euler-Bernoulli slender beam: no shear, isotropic bending stiffness EI,
  *     bending strain linear in y (Eq. (16)); Poisson's ratio is not used.
  *   - The reference data hold room for 20 Gauss points: data_size is
- *     ~2.7 kB per element whatever gauss_points is.
+ *     ~2.8 kB per element whatever gauss_points is (of which 112 bytes, e0,
+ *     EA and EI, serve the strain measures at arbitrary xi).
  *   - The energy is not defined where r_xi = 0 at a quadrature point: energy,
  *     force and Jacobian return non-zero there, and on non-finite output.
  */
@@ -126,6 +143,9 @@ typedef struct beam_point {
 typedef struct beam_data {
   int npoints;                              /* stiffness Gauss points      */
   double length;                            /* reference arc length l      */
+  double ref_coords[BEAM_NDOF];             /* e0, for beam_strains at any xi */
+  double axial_stiffness;                   /* EA                          */
+  double bending_stiffness;                 /* EI                          */
   double mass_coef[16];                     /* rho A Int S_c S_d dl, [c+4d] */
   double gravity_coef[4];                   /* rho A Int S_c dl            */
   beam_point point[BEAM_MAX_GAUSS_POINTS];
@@ -366,6 +386,68 @@ static void beam_position(const void *data, const double *e, const double *xi,
   beam_interpolate(S, e, r); /* Eq. (2) */
 }
 
+/* Reference data of the stiffness kernels at the point xi, weight w (w =
+ * 1 for the strain measures at an arbitrary xi): Theta, Lambda, R0 =
+ * |r0_xi|^2, the weights of Eqs. (8), (18) and the straight/curved choice
+ * with its regularisation (see Choices). Returns |r0_xi|; the caller
+ * rejects |r0_xi| <= BEAM_MIN_TANGENT l (the fields are not finite then). */
+static double beam_reference_point(const double *e0, double xi, double l,
+                                   double EA, double EI, double w,
+                                   beam_point *pt) {
+  double S[4], a[3], b[3], q[3], R0, ratio;
+  beam_shape(xi, l, S, pt->dshape, pt->d2shape);
+  beam_interpolate(pt->dshape, e0, a);
+  beam_interpolate(pt->d2shape, e0, b);
+  const double kappa0_sq = beam_curvature_sq(a, b, &R0, &ratio, q); /* (53) */
+  const double jac = sqrt(R0);
+  pt->ref_metric = R0;
+  pt->inv_ref_metric = 1.0 / R0;
+  pt->axial_weight = EA * w * jac;
+  pt->bending_weight = 0.5 * EI * w / (R0 * jac);
+  pt->curved = sqrt(kappa0_sq) > BEAM_STRAIGHT_THRESHOLD * jac;
+  pt->ref_kappa_sq = 0.0;
+  pt->delta_sq = 0.0;
+  pt->ref_kappa_reg = 0.0;
+  if (pt->curved) {
+    pt->ref_kappa_sq = kappa0_sq;
+    pt->delta_sq = BEAM_REGULARISATION * BEAM_REGULARISATION * kappa0_sq;
+    pt->ref_kappa_reg = sqrt(kappa0_sq + pt->delta_sq);
+  }
+  return jac;
+}
+
+static const char *const beam_strain_names[] = {"axial_strain", "curvature"};
+
+/* Strain measures at xi (see the header): out = [eps (Eq. (6)),
+ * (kbar - kbar0)/|r0_xi|^2 (Eqs. (17), (19))], density per unit reference
+ * length. The point is evaluated exactly as a stiffness point (weight 1 per
+ * unit xi), so at a Gauss point density * w |r0_xi| is energy()'s term. */
+static int beam_strains(const void *data, const double *e, const double *xi,
+                        double *out, double *density) {
+  const beam_data *d = data;
+  if (!(xi[0] >= 0.0 && xi[0] <= 1.0)) return ANCF_ERR_INPUT;
+  beam_point pt;
+  const double jac =
+      beam_reference_point(d->ref_coords, xi[0], d->length, d->axial_stiffness,
+                           d->bending_stiffness, 1.0, &pt);
+  if (!(jac > BEAM_MIN_TANGENT * d->length)) return ANCF_ERR_SOLVE;
+  beam_point_state s;
+  ANCF_CALL(beam_point_evaluate(&pt, e, 0, &s));
+  /* phi = (kbar - kbar0)^2 (regularised where curved); its sign is that of
+   * kbar^2 - kbar0^2 = q.q - kbar0^2 (the regularised difference is formed
+   * as that over a positive sum in beam_point_evaluate) */
+  const double kappa_sq = ancf_dot3(s.normal, s.normal);
+  const double change = copysign(sqrt(s.phi), kappa_sq - pt.ref_kappa_sq);
+  out[0] = s.strain;
+  out[1] = change * pt.inv_ref_metric;
+  /* energy()'s term per unit xi, divided by dl/dxi = |r0_xi| (Eq. (19)) */
+  *density = (0.5 * pt.axial_weight * s.strain * s.strain +
+              pt.bending_weight * s.phi) / jac;
+  return isfinite(out[0]) && isfinite(out[1]) && isfinite(*density)
+             ? ANCF_OK
+             : ANCF_ERR_SOLVE;
+}
+
 static int beam_material_point(const void *data, const double *xi,
                                double *S) {
   const beam_data *d = data;
@@ -514,30 +596,18 @@ static int beam_init_reference(void *data, const double *e0,
   /* Reference data of the stiffness rule. */
   const double EA = p->E * p->area, EI = p->E * p->inertia;
   ancf_gauss_legendre(d->npoints, x, w);
+  memcpy(d->ref_coords, e0, sizeof d->ref_coords);
+  d->axial_stiffness = EA;
+  d->bending_stiffness = EI;
   for (int i = 0; i < d->npoints; ++i) {
-    beam_point *pt = &d->point[i];
-    double S[4], a[3], b[3], q[3], ratio;
-    beam_shape(x[i], l, S, pt->dshape, pt->d2shape);
-    beam_interpolate(pt->dshape, e0, a);
-    beam_interpolate(pt->d2shape, e0, b);
-    double R0 = ancf_dot3(a, a), jac = sqrt(R0);
+    const double jac =
+        beam_reference_point(e0, x[i], l, EA, EI, w[i], &d->point[i]);
     if (!(jac > BEAM_MIN_TANGENT * l))
       return ancf_fail(err, ANCF_ERR_INPUT,
                        "beam: degenerate reference element: |r0_xi| = %g at "
                        "Gauss point xi = %g (length %g); check the nodal "
                        "gradients",
                        jac, x[i], l);
-    double kappa0_sq = beam_curvature_sq(a, b, &R0, &ratio, q); /* Eq. (53) */
-    pt->ref_metric = R0;
-    pt->inv_ref_metric = 1.0 / R0;
-    pt->axial_weight = EA * w[i] * jac;
-    pt->bending_weight = 0.5 * EI * w[i] / (R0 * jac);
-    pt->curved = sqrt(kappa0_sq) > BEAM_STRAIGHT_THRESHOLD * jac;
-    if (pt->curved) {
-      pt->ref_kappa_sq = kappa0_sq;
-      pt->delta_sq = BEAM_REGULARISATION * BEAM_REGULARISATION * kappa0_sq;
-      pt->ref_kappa_reg = sqrt(kappa0_sq + pt->delta_sq);
-    }
   }
   return ANCF_OK;
 }
@@ -557,4 +627,7 @@ const ancf_element_type ancf_beam_element = {
     .gravity = beam_gravity,
     .position = beam_position,
     .material_point = beam_material_point,
+    .strains = beam_strains,
+    .nstrains = 2,
+    .strain_names = beam_strain_names,
 };

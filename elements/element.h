@@ -90,6 +90,19 @@ typedef struct ancf_element_type {
    * [0, 1]^2; rigid body: its body-frame coordinates (X, Y, Z)); returns
    * non-zero if xi is outside the element. For joints at material points. */
   int (*material_point)(const void *data, const double *xi, double *S);
+
+  /* Strain measures at the parametric point xi[dim] (as in position) of
+   * state e: writes out[nstrains] (names in strain_names) and *density,
+   * the strain energy per unit reference length (beam) or area (shell) at
+   * that point, such that integrating density over the element with the
+   * element's own quadrature gives energy(). NULL for types without
+   * strains (rigid bodies). Returns non-zero as energy() does (and for xi
+   * outside the element or a reference degenerate at xi). Allocates
+   * nothing. For output (strain fields sampled inside the element). */
+  int (*strains)(const void *data, const double *e, const double *xi,
+                 double *out, double *density);
+  int nstrains;                    /* 0 when strains is NULL */
+  const char *const *strain_names; /* e.g. {"axial_strain", "curvature"} */
 } ancf_element_type;
 
 /* Registry: the element types compiled in, looked up by name. */

@@ -170,4 +170,7 @@ const ancf_element_type ancf_rigid_element = {
     .gravity = rigid_gravity,
     .position = rigid_position,
     .material_point = rigid_material_point,
+    .strains = NULL, /* a rigid body has no strains */
+    .nstrains = 0,
+    .strain_names = NULL,
 };

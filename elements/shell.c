@@ -24,6 +24,24 @@
  *       D = E/(1-nu^2) [[1,nu,0],[nu,1,0],[0,0,(1-nu)/2]],
  *       dA0 = |g1 x g2| dxi deta (errata), Gauss-Legendre in xi and eta.
  *
+ * Strain measures for output (shell_strains, at any (xi, eta) in [0, 1]^2)
+ *   In the reference-orthonormalised frame (e1, e2) of Eq. (25) at that
+ *   point (not covariant xi/eta components), tensor components (the 12
+ *   ones are half the Voigt engineering values):
+ *     membrane_strain_ab = (T^T E T)_ab, E = (G - G0)/2          Eq. (33)
+ *     curvature_ab = (T^T (kappa - kappa0) T)_ab, kappa_ab = r_,ab . n,
+ *       kappa0_ab = r0_,ab . n0                       Eqs. (42), (43), (56)
+ *     (the bending strain at z is -z curvature_ab, Eq. (44); curvature > 0
+ *     where the surface turns towards n = unit(r_xi x r_eta): a flat plate
+ *     rolled with the axis on its +n side onto radius R has curvature_11 =
+ *     1/R along the rolled direction e1)
+ *   density = t/2 eps^T D eps + t^3/24 k^T D k per unit reference area
+ *     (Eqs. (34), (44), Voigt [11, 22, 2*12]), so that Int density dA0 =
+ *     energy() with the stiffness rule. T, G0 and kappa0 at the point are
+ *     recomputed (ancf_shell_reference_at) from the reference nodal
+ *     coordinates, which the data keep for this together with t,
+ *     E/(1-nu^2) and nu (+312 bytes per element).
+ *
  * Shape functions (derived by inverting the 12x12 interpolation system of
  * value, d/dxi and d/deta at the four corners; checked by the test):
  *   N10 = (1-x)(1-y)(1 + x + y - 2x^2 - 2y^2)   N11 = x(1-x)^2(1-y)
@@ -115,7 +133,8 @@
  *     not a parallelogram is interpolated with the wrong edge scale on its
  *     far edges (exact for parallelograms and the cylindrical patches).
  *   - data_size holds room for 6x6 points (~26 kB per element; 600 B per
- *     point, ~5.4 kB at the default 3x3, which is all a kernel reads).
+ *     point, ~5.4 kB at the default 3x3, which is all a kernel reads; 312 B
+ *     of the header, e0, t, E/(1-nu^2) and nu, serve shell_strains).
  */
 #include <math.h>
 #include <stddef.h>
@@ -388,6 +407,59 @@ static int shell_elastic_jacobian(const void *data, const double *e, double *f,
   return ANCF_OK;
 }
 
+static const char *const shell_strain_names[] = {
+    "membrane_strain_11", "membrane_strain_22", "membrane_strain_12",
+    "curvature_11",       "curvature_22",       "curvature_12"};
+
+/* D v . v for the plane-stress D of the header in Voigt [11, 22, 2*12]. */
+static double shell_plane_stress_form(const shell_data *d, const double v[3]) {
+  return d->plane_modulus *
+         (v[0] * v[0] + v[1] * v[1] + 2.0 * d->nu * v[0] * v[1] +
+          0.5 * (1.0 - d->nu) * v[2] * v[2]);
+}
+
+/* Strain measures at (xi, eta) (see the header): the point is evaluated as
+ * a stiffness point (shell_point_evaluate), its covariant Ev and Kv turned
+ * into reference-orthonormal components with P_T (Eqs. (33), (56)). */
+static int shell_strains(const void *data, const double *e, const double *xi,
+                         double *out, double *density) {
+  const shell_data *d = data;
+  if (!(xi[0] >= 0.0 && xi[0] <= 1.0 && xi[1] >= 0.0 && xi[1] <= 1.0))
+    return ANCF_ERR_INPUT;
+  shell_shape sh;
+  shell_point pt;
+  double jac, T[4], PT[9], ev[3], kv[3];
+  if (ancf_shell_reference_at(d, xi[0], xi[1], &sh, &jac, T, pt.G0,
+                              pt.kappa0) != ANCF_OK)
+    return ANCF_ERR_SOLVE; /* reference degenerate at this point */
+  memcpy(pt.sh.Sx, sh.Sx, sizeof pt.sh.Sx);
+  memcpy(pt.sh.Sy, sh.Sy, sizeof pt.sh.Sy);
+  memcpy(pt.sh.Sxx, sh.Sxx, sizeof pt.sh.Sxx);
+  memcpy(pt.sh.Sxy, sh.Sxy, sizeof pt.sh.Sxy);
+  memcpy(pt.sh.Syy, sh.Syy, sizeof pt.sh.Syy);
+  memset(pt.Dm, 0, sizeof pt.Dm); /* not read by shell_point_evaluate */
+  shell_state s;
+  ANCF_CALL(shell_point_evaluate(&pt, e, &s));
+  shell_voigt_transform(T, PT);
+  for (int r = 0; r < 3; ++r) {
+    const double *row = PT + 3 * r;
+    ev[r] = row[0] * s.Ev[0] + row[1] * s.Ev[1] + row[2] * s.Ev[2];
+    kv[r] = row[0] * s.Kv[0] + row[1] * s.Kv[1] + row[2] * s.Kv[2];
+  }
+  out[0] = ev[0];
+  out[1] = ev[1];
+  out[2] = 0.5 * ev[2];
+  out[3] = kv[0];
+  out[4] = kv[1];
+  out[5] = 0.5 * kv[2];
+  /* Eqs. (34), (44): t/2 eps D eps + t^3/24 k D k, Db = t^2/12 Dm */
+  *density = 0.5 * d->thickness *
+             (shell_plane_stress_form(d, ev) +
+              d->bending_scale * shell_plane_stress_form(d, kv));
+  return ancf_all_finite(out, 6) && isfinite(*density) ? ANCF_OK
+                                                       : ANCF_ERR_SOLVE;
+}
+
 static void shell_mass(const void *data, double *M) {
   const shell_data *d = data;
   memset(M, 0, SHELL_NDOF * SHELL_NDOF * sizeof *M);
@@ -489,4 +561,7 @@ const ancf_element_type ancf_shell_element = {
     .position = shell_position,
     .edge_load = shell_edge_load,
     .material_point = shell_material_point,
+    .strains = shell_strains,
+    .nstrains = 6,
+    .strain_names = shell_strain_names,
 };

@@ -60,6 +60,12 @@ typedef struct shell_data {
   double a, b;                                    /* edge lengths          */
   double mass_coef[SHELL_NSHAPE * SHELL_NSHAPE];  /* rho t Int S_c S_d dA0 */
   double gravity_coef[SHELL_NSHAPE];              /* rho t Int S_c dA0     */
+  /* for the strain measures at any (xi, eta) (shell_strains): e0, t and
+   * the plane-stress D = plane_modulus [[1,nu,0],[nu,1,0],[0,0,(1-nu)/2]] */
+  double ref_coords[SHELL_NDOF];
+  double thickness;                               /* t                     */
+  double plane_modulus;                           /* E / (1 - nu^2)        */
+  double nu;                                      /* Poisson's ratio       */
   shell_point point[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS];
 } shell_data;
 
@@ -79,6 +85,33 @@ typedef struct shell_state {
  * (c%3 == 2) (shell_reference.c). */
 void ancf_shell_shape_eval(double x, double y, double a, double b,
                            shell_shape *s);
+
+/* The reference frame at an arbitrary point (xi, eta) of an initialised
+ * element, exactly as init_reference forms it at its stiffness points:
+ * shape functions sh, |t0| = |r0_xi x r0_eta|, T (Eqs. (25), (29)), G0 =
+ * [G0_11, G0_22, G0_12] and kappa0 (Eq. (43) with n0), from the reference
+ * nodal coordinates kept in d. Non-zero if the reference is degenerate
+ * there (|t0| <= 1e-10 a b). For the strain measures (shell.c). */
+int ancf_shell_reference_at(const shell_data *d, double xi, double eta,
+                            shell_shape *sh, double *jac, double T[4],
+                            double G0[3], double kappa0[3]);
+
+/* The Voigt form P_T of eps = T^T E T (Eq. (33)) and likewise of the
+ * curvature change (Eq. (56)): [eps_11, eps_22, 2 eps_12] = P_T [E11, E22,
+ * 2 E12] in the reference-orthonormal frame (e1, e2) of Eq. (25); PT
+ * row-major, T = [T11, T12, T21, T22]. */
+ANCF_INLINE void shell_voigt_transform(const double T[4], double PT[9]) {
+  const double T11 = T[0], T12 = T[1], T21 = T[2], T22 = T[3];
+  PT[0] = T11 * T11;
+  PT[1] = T21 * T21;
+  PT[2] = T11 * T21;
+  PT[3] = T12 * T12;
+  PT[4] = T22 * T22;
+  PT[5] = T12 * T22;
+  PT[6] = 2 * T11 * T12;
+  PT[7] = 2 * T21 * T22;
+  PT[8] = T11 * T22 + T21 * T12;
+}
 
 /* The element's init_reference op (shell_reference.c). */
 int ancf_shell_init_reference(void *data, const double *e0,

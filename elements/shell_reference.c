@@ -5,7 +5,8 @@
  * the transformation T (Eqs. (25), (29)), G0 and kappa0 (Eq. (43) with the
  * reference normal n0), the membrane matrix Dm, the mass and gravity
  * integrals and the edge points of edge loads. Computed once per element;
- * the kernels in shell.c only read it. */
+ * the kernels in shell.c only read it. ancf_shell_reference_at recomputes
+ * the reference frame at any point from the kept e0 (strain output). */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -185,6 +186,14 @@ static int shell_reference_point(const shell_shape *sh, const double *e0,
   return ANCF_OK;
 }
 
+int ancf_shell_reference_at(const shell_data *d, double xi, double eta,
+                            shell_shape *sh, double *jac, double T[4],
+                            double G0[3], double kappa0[3]) {
+  ancf_shell_shape_eval(xi, eta, d->a, d->b, sh);
+  return shell_reference_point(sh, d->ref_coords, SHELL_MIN_AREA * d->a * d->b,
+                               xi, eta, jac, T, G0, kappa0, NULL);
+}
+
 int ancf_shell_init_reference(void *data, const double *e0,
                               const ancf_element_params *p, ancf_error *err) {
   if (!data || !e0 || !p)
@@ -206,6 +215,10 @@ int ancf_shell_init_reference(void *data, const double *e0,
                    (size_t)(npoints * npoints) * sizeof(shell_point));
   d->npoints = npoints;
   d->bending_scale = p->thickness * p->thickness / 12.0; /* Eq. (44) */
+  memcpy(d->ref_coords, e0, sizeof d->ref_coords);
+  d->thickness = p->thickness;
+  d->plane_modulus = p->E / (1.0 - p->nu * p->nu);
+  d->nu = p->nu;
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
   const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
@@ -258,7 +271,7 @@ int ancf_shell_init_reference(void *data, const double *e0,
   }
 
   /* Stiffness points. */
-  const double Dp = p->E / (1.0 - p->nu * p->nu);
+  const double Dp = d->plane_modulus;
   const double D[9] = {Dp, Dp * p->nu, 0.0, Dp * p->nu, Dp, 0.0,
                        0.0, 0.0, 0.5 * Dp * (1.0 - p->nu)};
   const int n = d->npoints;
@@ -277,10 +290,8 @@ int ancf_shell_init_reference(void *data, const double *e0,
       memcpy(pt->sh.Sxy, sh.Sxy, sizeof pt->sh.Sxy);
       memcpy(pt->sh.Syy, sh.Syy, sizeof pt->sh.Syy);
       /* Voigt form of eps = T^T E T: eps_v = P_T [E11, E22, 2 E12] */
-      const double T11 = T[0], T12 = T[1], T21 = T[2], T22 = T[3];
-      const double PT[9] = {T11 * T11, T21 * T21, T11 * T21,
-                            T12 * T12, T22 * T22, T12 * T22,
-                            2 * T11 * T12, 2 * T21 * T22, T11 * T22 + T21 * T12};
+      double PT[9];
+      shell_voigt_transform(T, PT);
       const double wj = w[i] * w[j] * jac;
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {

@@ -389,3 +389,43 @@ add_test(NAME no_silent_loss
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_no_silent_loss.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/no_silent_loss)
 set_tests_properties(no_silent_loss PROPERTIES LABELS "unit;input")
+
+# The installed tree used from outside (cmake --install into a temporary
+# prefix; the header alone, the CLI, examples/step_pendulum.c built with
+# pkg-config and with find_package(ancf), shared and static): docs/c-api.md
+add_test(NAME install_tree_usable
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/check_install.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${ANCF_SANITIZE})
+set_tests_properties(install_tree_usable PROPERTIES LABELS unit)
+
+# The Python package (python/ancf through cffi on libancf.so, docs/python.md):
+# python/tests/test_*.py with Debian's python3 (not a python3 on PATH).
+# Skipped (77) if it lacks numpy, cffi or pytest (tools/install-deps.sh) or
+# in a sanitizer build (an ASan library cannot be loaded into python3).
+add_test(NAME python
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; /usr/bin/python3 -c 'import numpy, cffi, pytest' || { echo 'skipped: /usr/bin/python3 lacks numpy, cffi or pytest'; exit 77; }; exec /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python PROPERTIES LABELS unit SKIP_RETURN_CODE 77
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+
+# The stepping C API of include/ancf/ancf.h (tests/test_sim_api.c):
+# stepping equals running, a user force equals a load, threads, bad input
+add_executable(test_sim_api test_sim_api.c)
+target_link_libraries(test_sim_api PRIVATE ancf Threads::Threads)
+add_test(NAME sim_api COMMAND test_sim_api ${PROJECT_SOURCE_DIR} ${OUT}/sim_api)
+set_tests_properties(sim_api PROPERTIES LABELS unit)
+
+# The element op strains() (elements/element.h): Int density = energy(),
+# closed forms, rigid-motion invariance (tests/test_element_strains.c)
+add_executable(test_element_strains test_element_strains.c)
+target_link_libraries(test_element_strains PRIVATE ancf)
+add_test(NAME element_strains COMMAND test_element_strains)
+set_tests_properties(element_strains PROPERTIES LABELS unit)
+
+# The VTU output read by meshio and VTK (Debian's python3-meshio and
+# python3-vtk9, with Debian's python3): cells and fields, binary = ASCII,
+# shells as surfaces, velocities, no stale files (tests/check_vtk_output.py)
+add_test(NAME vtk_output
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_vtk_output.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/vtk_output)
+set_tests_properties(vtk_output PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

@@ -8,8 +8,11 @@ layers (docs/architecture.md):
     2  engine/core                      scene, constraint set, assembly
     3  engine/solvers                   the solvers and their registry
     4  engine/io                        case loader, outputs, checkpoints
-    5  engine/api                       one run of a case (ancf.h)
-    6  engine/cli                       the `ancf` command
+    5  include/ancf                     the installed header (it includes
+                                        nothing of the engine)
+    6  engine/api                       one run of a case (ancf.h), the
+                                        stepping interface (sim.c)
+    7  engine/cli                       the `ancf` command
 
 A source or header may include ("...") headers of its own folder and of
 lower layers only: an include that goes up a layer, or sideways into
@@ -30,8 +33,9 @@ LAYERS = [
     ("engine/core", 2),
     ("engine/solvers", 3),
     ("engine/io", 4),
-    ("engine/api", 5),
-    ("engine/cli", 6),
+    ("include/ancf", 5),
+    ("engine/api", 6),
+    ("engine/cli", 7),
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Checks a run's outputs are complete and readable: summary.json parses and
 says ok, probes.csv has one row per converged step (steps + the initial
-state) with finite numbers, the .pvd lists VTU files that exist and parse as
-XML with the declared number of points and cells (beams as poly-lines).
+state) with finite numbers, the .pvd lists VTU files that exist and read
+(tests/vtu_read.py: ASCII or appended zlib) with the declared number of
+points and cells.
 Usage: check_outputs.py ANCF CASE OUT_DIR [--set KEY=VALUE ...]"""
 import json, math, os, subprocess, sys
 import xml.etree.ElementTree as ET
 from checklib import finish
+from vtu_read import read_vtu
 
 ancf, case, out = sys.argv[1:4]
 r = subprocess.run([ancf, "run", case, "-o", out, "--quiet"] + sys.argv[4:])
@@ -33,10 +35,10 @@ else:
     if len(sets) != len(data):
         fail.append(f"pvd lists {len(sets)} files for {len(data)} steps")
     for d in sets:
-        piece = ET.parse(os.path.join(vtk, d.get("file"))).getroot().find("UnstructuredGrid/Piece")
-        npts, ncells = int(piece.get("NumberOfPoints")), int(piece.get("NumberOfCells"))
-        pts = piece.find("Points/DataArray").text.split()
-        types = piece.find("Cells/DataArray[@Name='types']").text.split()
+        v = read_vtu(os.path.join(vtk, d.get("file")))
+        npts, ncells = v["npoints"], v["ncells"]
+        pts = v["arrays"]["Points"]["Points"][1]
+        types = v["arrays"]["Cells"]["types"][1]
         if len(pts) != 3 * npts or len(types) != ncells or ncells == 0:
             fail.append(f"{d.get('file')}: {len(pts)} coordinates for {npts} points, {len(types)} types for {ncells} cells")
             break

@@ -1,14 +1,26 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages ancf needs that are missing (and only
-# those; with --test also the fuzzer's clang). Uses sudo when not run as root. Idempotent: does nothing when all
-# are present.
+# those; with --test also the fuzzer's clang, with --matplotlib also the
+# plotting library of the Python examples). Uses sudo when not run as root.
+# Idempotent: does nothing when all are present.
 set -eu
-packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev gnuplot-nox"
-# --test: also what the full test suite needs (tools/test-all.sh): clang
-# with its sanitizer and libFuzzer runtime for tests/fuzz/run.sh
-if [ "${1:-}" = "--test" ]; then
-  packages="$packages clang libclang-rt-14-dev"
-fi
+# python3-cffi python3-numpy python3-pytest: the Python package python/ancf
+# (cffi ABI mode over libancf.so, docs/python.md) and its tests
+# zlib1g-dev: the compressed binary VTU output (engine/io/vtu_writer.c)
+packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev zlib1g-dev gnuplot-nox python3-cffi python3-numpy python3-pytest"
+for option in "$@"; do
+  case "$option" in
+    # what the full test suite needs (tools/test-all.sh): clang with its
+    # sanitizer and libFuzzer runtime for tests/fuzz/run.sh
+    # and python3-meshio python3-vtk9: tests/check_vtk_output.py reads
+    # the VTU files with both
+    --test) packages="$packages clang libclang-rt-14-dev python3-meshio python3-vtk9" ;;
+    # optional: the plot of examples/param_study_semicircle.py (without it
+    # the example prints its table only)
+    --matplotlib) packages="$packages python3-matplotlib" ;;
+    *) echo "usage: $0 [--test] [--matplotlib]" >&2; exit 2 ;;
+  esac
+done
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -4,6 +4,9 @@
  * solver -> output (docs/architecture.md):
  *   ancf_case_load()   reads and checks a YAML case (engine/io/case.h)
  *   ancf_run()         runs the case's solver and writes its outputs
+ *   ancf_sim_*()       the stepping interface of include/ancf/ancf.h (sim.c):
+ *                      the same run on a thread of its own, paused
+ *                      between converged steps
  * Lower layers (scene.h, assembly.h, solver.h, output.h, elements/element.h)
  * are public too, for users who drive the engine from C.
  * Every function returns an ancf_status and fills an ancf_error (status.h).
@@ -20,7 +23,9 @@
 #include "engine/io/output.h"
 #include "engine/solvers/solver.h"
 
-#define ANCF_VERSION "0.1.0"
+/* the same as include/ancf/ancf.h's ANCF_VERSION_MAJOR.MINOR.PATCH and
+ * ancf_version() (engine/api/sim.c) */
+#define ANCF_VERSION "0.2.0"
 
 /* Runs the case's solver on its scene, writing into dir (NULL: the case's output.directory).
  * stats may be NULL. Returns the solver's status; outputs are written also
@@ -39,5 +44,25 @@ int ancf_run_interruptible(const ancf_case *c, const char *dir, int progress,
 int ancf_run_restart(const ancf_case *c, const char *dir, int progress,
                      const volatile sig_atomic_t *interrupt,
                      ancf_run_stats *stats, ancf_error *err);
+
+/* The parts of a run that ancf_run and the stepping interface (sim.c)
+ * share, so that both write the same files and messages. */
+/* initial_state: static (case.h): the static solve of c's scene, its
+ * outputs in dir/initial_static/ (dir NULL: no files); *q (malloc'd,
+ * [ncoord]) its converged state, where the dynamic run starts. */
+int ancf_run_initial_static(const ancf_case *c, const char *dir, int progress,
+                            const volatile sig_atomic_t *interrupt,
+                            double **q, ancf_error *err);
+/* Opens the outputs of c's run in dir (monitor columns for a dynamic
+ * solver), continuing checkpoint restart (NULL: a fresh run); on failure
+ * nothing stays open. */
+int ancf_run_open_output(ancf_output *out, const ancf_case *c,
+                         const char *dir, int progress,
+                         const ancf_checkpoint *restart, ancf_error *err);
+/* After the solver returned rc: the restart hint of a failed run with
+ * checkpoints, summary.json, and the case's stability: check
+ * (ANCF_ERR_COMPARE); returns the run's status. */
+int ancf_run_close_output(ancf_output *out, int rc, int restart,
+                          ancf_run_stats *stats, ancf_error *err);
 
 #endif

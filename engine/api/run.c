@@ -1,5 +1,6 @@
 /* run.c - one run of a case: the output files (engine/io/output.h) around
  * the case's solver, which sees them through its ancf_solver_io. */
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -76,13 +77,78 @@ static void initial_static_loads(const ancf_case *c, ancf_load *loads,
   }
 }
 
-/* initial_state: static (case.h): the static solve of the case's scene,
- * written to dir/initial_static/; *q (malloc'd, [ncoord]) its converged
- * state, where the dynamic run starts. */
-static int initial_static_stage(const ancf_case *c, const char *dir,
-                                int progress,
+/* The solver's view of a static solve that writes no files: it keeps
+ * the last converged state (ancf_run_initial_static with dir NULL). */
+typedef struct quiet_run {
+  const ancf_scene *scene;
+  double *q; /* [ncoord] */
+  const volatile sig_atomic_t *interrupt;
+} quiet_run;
+
+static void quiet_begin(void *ctx, double t_end, int t_monotone) {
+  (void)ctx, (void)t_end, (void)t_monotone;
+}
+
+static int quiet_step(void *ctx, long step, double t, const double *q,
+                      const double *v, const double *lambda,
+                      const ancf_monitors *mon, int newton_iterations,
+                      ancf_error *err) {
+  (void)step, (void)t, (void)v, (void)lambda, (void)mon;
+  (void)newton_iterations, (void)err;
+  quiet_run *Q = ctx;
+  memcpy(Q->q, q, (size_t)Q->scene->ncoord * sizeof *q);
+  return ANCF_OK; /* a signal: the solvers poll interrupted() */
+}
+
+static int quiet_checkpoint_due(void *ctx, double t) {
+  (void)ctx, (void)t;
+  return 0;
+}
+
+static int quiet_interrupted(void *ctx) {
+  quiet_run *Q = ctx;
+  return Q->interrupt && *Q->interrupt;
+}
+
+static const char *quiet_interrupt_name(void *ctx) {
+  quiet_run *Q = ctx;
+  int s = Q->interrupt ? (int)*Q->interrupt : 0;
+  return s == SIGTERM ? "SIGTERM" : s == SIGHUP ? "SIGHUP" : "SIGINT";
+}
+
+/* The static solve of view on pre without files; *q its last state. */
+static int initial_static_quiet(const ancf_case *view, const ancf_scene *pre,
                                 const volatile sig_atomic_t *interrupt,
-                                double **q, ancf_error *err) {
+                                double *q, ancf_error *err) {
+  quiet_run Q = {pre, q, interrupt};
+  ancf_solver_io io;
+  memset(&io, 0, sizeof io);
+  io.ctx = &Q;
+  io.begin = quiet_begin;
+  io.step = quiet_step;
+  io.checkpoint_due = quiet_checkpoint_due;
+  io.interrupted = quiet_interrupted;
+  io.interrupt_name = quiet_interrupt_name;
+  ancf_run_stats st;
+  memset(&st, 0, sizeof st);
+  int rc = view->solver->run(pre, view->solver_config, &view->numerics, &io,
+                             &st, err);
+  if (rc != ANCF_OK) {
+    ancf_error e = *err;
+    rc = ancf_fail(err, rc,
+                   "the static solve of initial_state failed, so the "
+                   "dynamic run did not start: %s",
+                   e.message);
+  }
+  return rc;
+}
+
+/* initial_state: static (case.h): the static solve of the case's scene,
+ * written to dir/initial_static/ (dir NULL: no files); *q (malloc'd,
+ * [ncoord]) its converged state, where the dynamic run starts. */
+int ancf_run_initial_static(const ancf_case *c, const char *dir, int progress,
+                            const volatile sig_atomic_t *interrupt,
+                            double **q, ancf_error *err) {
   const ancf_scene *m = c->scene;
   ancf_scene pre = *m;
   ancf_case view = *c;
@@ -90,7 +156,7 @@ static int initial_static_stage(const ancf_case *c, const char *dir,
   double *points = calloc(4 * (size_t)m->nloads + 1, sizeof *points);
   *q = malloc(((size_t)m->ncoord + 1) * sizeof **q);
   char sub[1100];
-  snprintf(sub, sizeof sub, "%s/initial_static", dir);
+  snprintf(sub, sizeof sub, "%s/initial_static", dir ? dir : "");
   ancf_output out;
   memset(&out, 0, sizeof out);
   int rc = loads && points && *q
@@ -105,9 +171,12 @@ static int initial_static_stage(const ancf_case *c, const char *dir,
     view.solver_config = c->initial_static.config;
     view.solver_options = c->initial_static.options;
     view.stability.present = 0;
-    rc = ancf_output_open(&out, &view, sub, progress, 0, 1.0, err);
+    if (dir)
+      rc = ancf_output_open(&out, &view, sub, progress, 0, 1.0, err);
+    else
+      rc = initial_static_quiet(&view, &pre, interrupt, *q, err);
   }
-  if (rc == ANCF_OK) {
+  if (rc == ANCF_OK && dir) {
     ancf_run_stats st;
     memset(&st, 0, sizeof st);
     out.interrupt = interrupt;
@@ -157,7 +226,7 @@ static int run_from_static(const ancf_case *c, const char *dir, int progress,
   double *q = NULL;
   if (!dir)
     dir = c->output.directory;
-  ANCF_CALL(initial_static_stage(c, dir, progress, interrupt, &q, err));
+  ANCF_CALL(ancf_run_initial_static(c, dir, progress, interrupt, &q, err));
   ancf_scene start = *c->scene;
   ancf_case view = *c;
   start.q_init = q;
@@ -196,19 +265,10 @@ static int run_locked(const ancf_case *c, const char *dir, int progress,
     dir = c->output.directory;
   if (restart)
     ANCF_CALL(run_resume(c, dir, &ck, stats, err));
-  int dynamic = (c->solver->flags & ANCF_SOLVER_DYNAMIC) != 0;
   ancf_output out;
-  int rc = restart ? ancf_output_open_restart(&out, c, dir, progress, dynamic,
-                                              1.0, &ck, err)
-                   : ancf_output_open(&out, c, dir, progress, dynamic, 1.0,
-                                      err);
+  int rc = ancf_run_open_output(&out, c, dir, progress, restart ? &ck : NULL,
+                                err);
   if (rc != ANCF_OK) {
-    free(out.last_q);
-    free(out.last_lambda);
-    if (out.probes)
-      fclose(out.probes);
-    if (out.pvd)
-      fclose(out.pvd);
     ancf_checkpoint_free(&ck);
     return rc;
   }
@@ -220,28 +280,53 @@ static int run_locked(const ancf_case *c, const char *dir, int progress,
   rc = c->solver->run(c->scene, c->solver_config, &c->numerics, &io, stats,
                       err);
   stats->wall_seconds = ancf_wall_seconds() - t0; /* this invocation */
-  if (rc == ANCF_ERR_SOLVE && !out.interrupted &&
-      (out.checkpoints_written > 0 || restart)) {
+  rc = ancf_run_close_output(&out, rc, restart, stats, err);
+  ancf_checkpoint_free(&ck);
+  return rc;
+}
+
+int ancf_run_open_output(ancf_output *out, const ancf_case *c,
+                         const char *dir, int progress,
+                         const ancf_checkpoint *restart, ancf_error *err) {
+  int dynamic = (c->solver->flags & ANCF_SOLVER_DYNAMIC) != 0;
+  int rc = restart ? ancf_output_open_restart(out, c, dir, progress, dynamic,
+                                              1.0, restart, err)
+                   : ancf_output_open(out, c, dir, progress, dynamic, 1.0,
+                                      err);
+  if (rc != ANCF_OK) {
+    free(out->last_q);
+    free(out->last_lambda);
+    if (out->probes)
+      fclose(out->probes);
+    if (out->pvd)
+      fclose(out->pvd);
+  }
+  return rc;
+}
+
+int ancf_run_close_output(ancf_output *out, int rc, int restart,
+                          ancf_run_stats *stats, ancf_error *err) {
+  if (rc == ANCF_ERR_SOLVE && !out->interrupted &&
+      (out->checkpoints_written > 0 || restart)) {
     size_t len = strlen(err->message);
     snprintf(err->message + len, sizeof err->message - len,
              ". The last checkpoint (t = %.9g) is in %s/: after changing "
              "output or t_end only, continue with --restart",
-             out.last_checkpoint_t, out.directory);
+             out->last_checkpoint_t, out->directory);
   }
   ancf_error close_err;
   int rc2 = ancf_output_close(
-      &out, stats, rc, rc == ANCF_OK ? stats->stop_reason : err->message,
+      out, stats, rc, rc == ANCF_OK ? stats->stop_reason : err->message,
       &close_err);
-  ancf_checkpoint_free(&ck);
   if (rc == ANCF_OK && rc2 != ANCF_OK) {
     *err = close_err;
     rc = rc2;
   }
-  if (rc == ANCF_OK && out.stability_failed)
+  if (rc == ANCF_OK && out->stability_failed)
     rc = ancf_fail(err, ANCF_ERR_COMPARE,
                    "the run finished but is not stable by the case's "
                    "stability: bounds: %s(figures in %s/summary.json)",
-                   out.stability_message, out.directory);
+                   out->stability_message, out->directory);
   return rc;
 }
 

@@ -27,6 +27,7 @@
 
 #include "engine/api/ancf.h"
 #include "engine/cli/cli.h"
+#include "engine/base/file.h"
 #include "engine/base/timing.h"
 #include "engine/cli/csv.h"
 
@@ -49,6 +50,7 @@ typedef struct bench {
   bench_run runs[BENCH_MAX_RUNS];
   int nruns, total;
   char case_name[128];
+  char error_label[256]; /* the error's definition, for the plot's y axis */
 } bench;
 
 /* Runs case_path with the user's --set plus extra ones into r->dir. */
@@ -79,9 +81,12 @@ static int bench_run_case(bench *B, const char *case_path, const char **extra,
 }
 
 static void bench_progress(const bench *B, const bench_run *r) {
-  fprintf(stderr, "[%d/%d] %-28s %-18s %8.2f s  error %s%.3e\n", B->nruns,
-          B->total, r->series, r->setting, r->cpu, r->ok ? "" : "(failed) ",
-          r->error);
+  if (r->ok)
+    fprintf(stderr, "[%d/%d] %-28s %-18s %8.2f s  error %.3e\n", B->nruns,
+            B->total, r->series, r->setting, r->cpu, r->error);
+  else /* a failed run has no error figure: none is printed */
+    fprintf(stderr, "[%d/%d] %-28s %-18s %8.2f s  failed\n", B->nruns,
+            B->total, r->series, r->setting, r->cpu);
 }
 
 /* Largest probe-position distance between two runs over common rows. */
@@ -161,7 +166,7 @@ static int bench_write(bench *B, const char *title, const char *note,
             r->setting, r->cpu, r->ok ? r->error : NAN, r->steps, r->newton,
             r->jacobians, r->dofs);
   }
-  fclose(f);
+  ANCF_CALL(ancf_file_close(f, path, 0, err));
   snprintf(path, sizeof path, "%s/bench.md", B->out);
   f = fopen(path, "w");
   if (!f)
@@ -181,7 +186,7 @@ static int bench_write(bench *B, const char *title, const char *note,
               r->series, r->setting, r->cpu, r->steps, r->newton, r->jacobians,
               r->dofs);
   }
-  fclose(f);
+  ANCF_CALL(ancf_file_close(f, path, 0, err));
   /* gnuplot: one data block per series */
   snprintf(path, sizeof path, "%s/bench.dat", B->out);
   f = fopen(path, "w");
@@ -197,16 +202,29 @@ static int bench_write(bench *B, const char *title, const char *note,
     if (k == ns)
       snprintf(series[ns++], 64, "%s", B->runs[i].series);
   }
-  for (int k = 0; k < ns; k++) {
-    fprintf(f, "# %s\n", series[k]);
-    for (int i = 0; i < B->nruns; i++)
-      if (strcmp(B->runs[i].series, series[k]) == 0 && B->runs[i].ok &&
-          B->runs[i].error > 0.0 && isfinite(B->runs[i].error))
-        fprintf(f, "%.6g %.6g\n", fmax(B->runs[i].cpu, 1e-4),
-                B->runs[i].error);
+  /* failed runs (no error figure) are drawn as crosses above the largest
+   * error, labelled with their setting, so that they do not vanish */
+  double top = 0.0;
+  int nfailed = 0;
+  for (int i = 0; i < B->nruns; i++) {
+    const bench_run *r = &B->runs[i];
+    if (r->ok && isfinite(r->error))
+      top = fmax(top, r->error);
+    nfailed += !(r->ok && r->error > 0.0 && isfinite(r->error));
+  }
+  top = top > 0.0 ? 4.0 * top : 1.0;
+  for (int k = 0; k <= ns; k++) {
+    fprintf(f, "# %s\n", k < ns ? series[k] : "failed or exact (no error)");
+    for (int i = 0; i < B->nruns; i++) {
+      const bench_run *r = &B->runs[i];
+      int good = r->ok && r->error > 0.0 && isfinite(r->error);
+      if (k < ns ? good && strcmp(r->series, series[k]) == 0 : !good)
+        fprintf(f, "%.6g %.6g \"%s%s\"\n", fmax(r->cpu, 1e-4),
+                k < ns ? r->error : top, r->setting, k < ns ? "" : " failed");
+    }
     fprintf(f, "\n\n");
   }
-  fclose(f);
+  ANCF_CALL(ancf_file_close(f, path, 0, err));
   snprintf(path, sizeof path, "%s/bench.gp", B->out);
   f = fopen(path, "w");
   if (!f)
@@ -216,17 +234,28 @@ static int bench_write(bench *B, const char *title, const char *note,
             t ? "set terminal pngcairo size 900,600"
               : "set terminal svg size 900,600",
             B->out, t ? "png" : "svg");
+    /* powers-of-ten ticks (1e-7, not 0.0000001); each point labelled
+     * with its setting (h or rtol, load increments) */
     fprintf(f, "set termoption noenhanced\nset logscale xy\nset grid\n"
+               "set format x '1e%%T'\nset format y '1e%%T'\n"
                "set key outside right\n"
-               "set xlabel 'CPU seconds'\nset ylabel 'error'\n"
+               "set xlabel 'CPU time of the run (s)'\nset ylabel '%s'\n"
                "set title '%s: %s'\nplot ",
-            B->case_name, title);
+            B->error_label, B->case_name, title);
     for (int k = 0; k < ns; k++)
-      fprintf(f, "%s'%s/bench.dat' index %d with linespoints title '%s'",
-              k ? ", " : "", B->out, k, series[k]);
+      fprintf(f, "%s'%s/bench.dat' index %d using 1:2 with linespoints "
+                 "title '%s', '' index %d using 1:2:3 with labels "
+                 "offset char 1,0.6 font ',7' notitle",
+              k ? ", " : "", B->out, k, series[k], k);
+    if (nfailed)
+      fprintf(f, ", '%s/bench.dat' index %d using 1:2 with points pt 2 ps 2 "
+                 "lc rgb 'red' title 'failed (no error)', '' index %d using "
+                 "1:2:3 with labels offset char 1,-0.8 font ',7' "
+                 "tc rgb 'red' notitle",
+              B->out, ns, ns);
     fprintf(f, "\n");
   }
-  fclose(f);
+  ANCF_CALL(ancf_file_close(f, path, 0, err));
   char cmd[1400];
   snprintf(cmd, sizeof cmd, "gnuplot '%s/bench.gp' 2>/dev/null", B->out);
   if (system(cmd) != 0)
@@ -346,6 +375,9 @@ static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
            "to the reference run (%s, %s), relative to %g m; the reference's "
            "own error, estimated against %s, is %.2e.",
            ref[0].series, ref[0].setting, length, ref[1].setting, ref_err);
+  snprintf(B->error_label, sizeof B->error_label,
+           "max probe distance to the reference run / L, L = %g m (1)",
+           length);
   return bench_write(B, "work-precision (dynamics)", note, err);
 }
 
@@ -396,6 +428,8 @@ static int bench_static(bench *B, ancf_case *m, ancf_error *err) {
     bench_progress(B, r);
   }
   fclose(null);
+  snprintf(B->error_label, sizeof B->error_label,
+           "largest error over the reference table (relative, 1)");
   return bench_write(B, "error against the published table (statics)",
                      "Error: the largest error over the reference table, as "
                      "the table measures it (relative to |reference| or to "

@@ -18,6 +18,11 @@ int ancf_compare(const char *probes_csv, const char *reference_csv,
 int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
                        FILE *report, double *worst_error, ancf_error *err);
 
+/* Reads and checks a reference table alone (readable, its header names
+ * an abscissa and a tolerance, its values finite), so that `ancf compare`
+ * refuses a bad table before it runs the case. */
+int ancf_compare_check_reference(const char *reference_csv, ancf_error *err);
+
 /* Error against run time (docs/benchmarks.md): sweeps the case's solver
  * settings (dynamics) or its mesh sequence and load increments (statics),
  * writes out_dir/bench.csv, bench.md, bench.svg, bench.png. */

@@ -370,6 +370,22 @@ static int compare_rows(const csv_table *ref, const csv_table *pr, int ax_pr,
   return ANCF_OK;
 }
 
+int ancf_compare_check_reference(const char *reference_csv,
+                                 ancf_error *err) {
+  csv_table ref;
+  cmp_meta M;
+  ANCF_CALL(read_reference(reference_csv, &ref, &M, err));
+  int tcol = csv_column(&ref, "tolerance");
+  int ok = M.tol >= 0 || tcol >= 0 || M.ntol > 0;
+  csv_free(&ref);
+  if (!ok)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: needs a '# tolerance: VALUE' line (or a tolerance "
+                     "column); see docs/reference-tables.md",
+                     reference_csv);
+  return ANCF_OK;
+}
+
 int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
                        FILE *report, double *worst_error, ancf_error *err) {
   *worst_error = 0.0;

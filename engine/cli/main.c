@@ -78,7 +78,60 @@ static void usage(FILE *f) {
           "exit codes:\n");
   for (const struct exit_code_row *r = exit_codes; r->meaning; r++)
     fprintf(f, "  %d  %s\n", r->status, r->meaning);
-  fprintf(f, "\ncase format: docs/case-format.md\n");
+  fprintf(f, "\nancf VERB --help: a verb's options. ancf --version: the "
+             "version.\ncase format: docs/case-format.md\n");
+}
+
+/* `ancf VERB --help`: each verb's usage and options. */
+static const struct verb_help {
+  const char *verb, *text;
+} verb_helps[] = {
+    {"run",
+     "usage: ancf run CASE [-o DIR] [--set KEY=VALUE]... [--quiet] "
+     "[--restart DIR]\n\n"
+     "Runs the case's solver and writes DIR/probes.csv (a row per converged "
+     "step),\nDIR/summary.json and DIR/vtk/ (VTU + PVD, for ParaView).\n\n"
+     "  -o, --output DIR   output directory (default: the case's "
+     "output.directory,\n                     else out/CASE); locked for "
+     "the run\n"
+     "  --set KEY=VALUE    overrides a scalar of the case (e.g. "
+     "solver.steps=50,\n                     bodies.0.elements=40, "
+     "parameters.E=2e11); repeatable\n"
+     "  --restart DIR      continues a dynamic run from DIR's last checkpoint"
+     "\n                     (output.checkpoint_every); outputs go on in DIR\n"
+     "  -q, --quiet        no progress line\n\n"
+     "SIGINT, SIGTERM and SIGHUP stop the run cleanly (status interrupted, "
+     "exit 1).\n"},
+    {"check",
+     "usage: ancf check CASE [--set KEY=VALUE]...\n\n"
+     "Loads and checks the case as a run does before its first step "
+     "(keys, values,\njoints, memory estimate) and prints its sizes; "
+     "nothing is computed.\n"},
+    {"compare",
+     "usage: ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] "
+     "[--set KEY=VALUE]...\n\n"
+     "Runs the case (or reads an earlier run with --results DIR) and "
+     "compares its\nprobes with a reference table "
+     "(docs/reference-tables.md); exit 3 if a\npoint is out of tolerance. "
+     "The table is checked before the case runs.\n"},
+    {"bench",
+     "usage: ancf bench CASE [-o DIR] [--set KEY=VALUE]...\n"
+     "       ancf bench --kernels CASE [--set KEY=VALUE]...\n\n"
+     "Error against run time: sweeps the solver's step sizes or tolerances "
+     "(dynamics)\nor the mesh sequence and load increments (statics); "
+     "writes DIR/bench.csv,\nbench.md, bench.svg, bench.png (default DIR: "
+     "out/bench_CASE). --kernels: us per\nelement call of the force and "
+     "Jacobian loops, one JSON line.\n"},
+    {NULL, NULL}};
+
+static int verb_help(const char *verb) {
+  for (const struct verb_help *h = verb_helps; h->verb; h++)
+    if (strcmp(h->verb, verb) == 0) {
+      fputs(h->text, stdout);
+      printf("\nancf --help: all verbs and the exit codes.\n");
+      return 0;
+    }
+  return ANCF_ERR_INTERNAL;
 }
 
 /* A status of the library is its exit code; anything else is a bug. */
@@ -119,6 +172,8 @@ static int parse_args(int argc, char **argv, cli_args *A) {
       A->quiet = 1;
     else if (strcmp(a, "--kernels") == 0 && A->verb == VERB_BENCH)
       A->kernels = 1;
+    else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
+      return verb_help(cmd);
     else if (a[0] == '-') {
       fprintf(stderr, "ancf %s: unknown option '%s'\n", cmd, a);
       return ANCF_ERR_INPUT;
@@ -192,7 +247,9 @@ static void print_check(const cli_args *A, const ancf_case *c) {
 static int cmd_run(const cli_args *A, const ancf_case *c, const char *out_dir,
                    ancf_error *err) {
   ancf_run_stats st;
-  int progress = !A->quiet && A->verb == VERB_RUN && isatty(2);
+  int progress = A->quiet || A->verb != VERB_RUN ? ANCF_PROGRESS_NONE
+                 : isatty(2)                     ? ANCF_PROGRESS_TERMINAL
+                                                 : ANCF_PROGRESS_LOG;
   catch_stop_signals();
   int rc = A->restart ? ancf_run_restart(c, out_dir, progress, &interrupted,
                                          &st, err)
@@ -233,6 +290,14 @@ static int cmd_case(const cli_args *A) {
     print_check(A, c);
     ancf_case_free(c);
     return 0;
+  }
+  /* the table before the run: a missing or malformed table must not cost
+   * a whole run first */
+  if (A->verb == VERB_COMPARE &&
+      (rc = ancf_compare_check_reference(A->ref_path, &err)) != ANCF_OK) {
+    fprintf(stderr, "%s\n", err.message);
+    ancf_case_free(c);
+    return exit_code(rc);
   }
   char out_dir[1100];
   snprintf(out_dir, sizeof out_dir, "%s",

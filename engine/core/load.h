@@ -31,6 +31,7 @@ typedef struct ancf_load {
   double value[3];   /* force, moment or acceleration vector (at factor 1)  */
   double moment[3];  /* a second vector (edge load: moment per length)      */
   ancf_ramp ramp;    /* f(t)                                                */
+  void *user;        /* a user force's callback (loads/user.c), else NULL   */
 } ancf_load;
 
 /* Where a load's contribution goes (the assembly fills it). Q and dQ are

@@ -223,3 +223,9 @@ int ancf_case_load_text(const char *name, const char *text, size_t size,
                         ancf_case **out, ancf_error *err) {
   return case_load_any(name, text, size, NULL, 0, out, err);
 }
+
+int ancf_case_load_text_sets(const char *name, const char *text, size_t size,
+                             const char *const *sets, int nsets,
+                             ancf_case **out, ancf_error *err) {
+  return case_load_any(name, text, size, sets, nsets, out, err);
+}

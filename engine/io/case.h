@@ -32,6 +32,8 @@ typedef struct ancf_output_config {
   int vtk;            /* write VTU/PVD                                       */
   int vtk_every;      /* every n-th converged step (the last always)         */
   int vtk_samples;    /* sample points per element edge                       */
+  int vtk_binary;     /* 1: appended, zlib-compressed (default); 0: ASCII     */
+  int vtk_shells_surface; /* 1: a shell body as one continuous surface      */
   double checkpoint_every; /* dynamics: checkpoint every ... simulated s; 0 off */
 } ancf_output_config;
 
@@ -110,6 +112,10 @@ int ancf_case_load(const char *path, const char *const *sets, int nsets,
  * paths of a bench: block resolve against it). */
 int ancf_case_load_text(const char *name, const char *text, size_t size,
                         ancf_case **out, ancf_error *err);
+/* The same with overrides, as ancf_case_load. */
+int ancf_case_load_text_sets(const char *name, const char *text, size_t size,
+                             const char *const *sets, int nsets,
+                             ancf_case **out, ancf_error *err);
 void ancf_case_free(ancf_case *c);
 
 #endif

@@ -71,6 +71,9 @@ int case_read_int(loader *L, const cnode *n, const char *what, int lo, int hi,
 int case_read_vec3(loader *L, const cnode *n, const char *what, double v[3]);
 int case_read_string(loader *L, const cnode *n, const char *what, char *out,
                      size_t size);
+/* One of two words: *is_first 1 for first, 0 for second. */
+int case_read_choice(loader *L, const cnode *n, const char *what,
+                     const char *first, const char *second, int *is_first);
 /* 1 if s can name a file: letters, digits, '_', '-', '.', not "." or "..". */
 int case_safe_name(const char *s);
 int case_read_name(loader *L, const cnode *n, const char *what, char *out);

@@ -216,3 +216,16 @@ int case_resolve_path(loader *L, const cnode *n, char *out, size_t size) {
     snprintf(out, size, "%.*s/%s", (int)(slash - L->path), L->path, rel);
   return ANCF_OK;
 }
+
+int case_read_choice(loader *L, const cnode *n, const char *what,
+                     const char *first, const char *second, int *is_first) {
+  ANCF_CALL(case_expect_kind(L, n, CN_SCALAR, what));
+  if (strcmp(n->scalar, first) == 0)
+    *is_first = 1;
+  else if (strcmp(n->scalar, second) == 0)
+    *is_first = 0;
+  else
+    return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: %s must be %s or %s, got '%s'",
+                     case_where(L, n), what, first, second, n->scalar);
+  return ANCF_OK;
+}

@@ -83,6 +83,8 @@ int case_load_output(loader *L, cnode *o) {
   c->vtk = 1;
   c->vtk_every = 1;
   c->vtk_samples = 8;
+  c->vtk_binary = 1;
+  c->vtk_shells_surface = 0;
   if (!o)
     return ANCF_OK;
   ANCF_CALL(case_expect_kind(L, o, CN_MAP, "output"));
@@ -104,6 +106,15 @@ int case_load_output(loader *L, cnode *o) {
     ANCF_CALL(case_read_int(L, v, "vtk_every", 1, 1000000000, &c->vtk_every));
   if ((v = cn_get(o, "vtk_samples")))
     ANCF_CALL(case_read_int(L, v, "vtk_samples", 1, 64, &c->vtk_samples));
+  if ((v = cn_get(o, "vtk_format")))
+    ANCF_CALL(case_read_choice(L, v, "output.vtk_format", "binary", "ascii",
+                               &c->vtk_binary));
+  if ((v = cn_get(o, "vtk_shells"))) {
+    int elements;
+    ANCF_CALL(case_read_choice(L, v, "output.vtk_shells", "elements",
+                               "surface", &elements));
+    c->vtk_shells_surface = !elements;
+  }
   if ((v = cn_get(o, "checkpoint_every"))) {
     ANCF_CALL(case_read_number(L, v, &c->checkpoint_every));
     if (!(c->checkpoint_every >= 0.0 && c->checkpoint_every < 1e300))
@@ -114,7 +125,7 @@ int case_load_output(loader *L, cnode *o) {
   }
   return cn_check_unused(o, "output",
                          "directory, vtk, vtk_every, vtk_samples, "
-                         "checkpoint_every",
+                         "vtk_format, vtk_shells, checkpoint_every",
                          L->err);
 }
 

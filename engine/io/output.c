@@ -137,6 +137,32 @@ static void remove_later_vtu(const char *dir, const char *case_name,
   closedir(d);
 }
 
+/* A fresh run: the files of an earlier run in dir/vtk (any case's .vtu,
+ * .pvd and left-over .tmp) go, so that the folder holds this run only;
+ * this case's own .pvd stays for now: it is rewritten from its start. */
+static void remove_old_vtk(const char *dir, const char *case_name) {
+  char own[300];
+  snprintf(own, sizeof own, "%s.pvd", case_name);
+  char path[1200];
+  snprintf(path, sizeof path, "%s/vtk", dir);
+  DIR *d = opendir(path);
+  if (!d)
+    return;
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    size_t len = strlen(e->d_name);
+    const char *n = e->d_name;
+    if (len > 4 && strcmp(n, own) != 0 &&
+        (strcmp(n + len - 4, ".vtu") == 0 || strcmp(n + len - 4, ".pvd") == 0 ||
+         strcmp(n + len - 4, ".tmp") == 0)) {
+      char file[1500];
+      snprintf(file, sizeof file, "%s/%s", path, n);
+      remove(file);
+    }
+  }
+  closedir(d);
+}
+
 int ancf_output_lock(const char *dir, int *fd, ancf_error *err) {
   *fd = -1;
   size_t len = strlen(dir);
@@ -180,6 +206,7 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
   out->model = m;
   out->progress = progress;
   out->start_wall = ancf_wall_seconds();
+  out->last_progress = out->start_wall;
   out->t_end = t_end;
   out->monitors = monitors;
   out->restart = c;
@@ -250,6 +277,7 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
     remove(old);
     snprintf(old, sizeof old, "%s/checkpoint.prev.bin", out->directory);
     remove(old);
+    remove_old_vtk(out->directory, cs->name);
     out->probes = fopen(path, "w");
     if (!out->probes)
       return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
@@ -350,8 +378,9 @@ int ancf_output_checkpoint(ancf_output *out, double t, long next_output,
 }
 
 int ancf_output_step(ancf_output *out, long step, double t, const double *q,
-                     const double *lambda, const ancf_monitors *mon,
-                     int newton_iterations, ancf_error *err) {
+                     const double *v, const double *lambda,
+                     const ancf_monitors *mon, int newton_iterations,
+                     ancf_error *err) {
   const ancf_scene *m = out->model;
   const ancf_case *cs = out->cs;
   fprintf(out->probes, "%ld,%.12g", step, t);
@@ -410,7 +439,7 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
    * too (off the vtk_every grid: a restart drops it again) */
   int grid = step % cs->output.vtk_every == 0;
   if (cs->output.vtk && (grid || t >= out->t_end || stop)) {
-    ANCF_CALL(ancf_output_write_vtu(out, step, t, q, err));
+    ANCF_CALL(ancf_output_write_vtu(out, step, t, q, v, err));
     if (grid) {
       out->pvd_grid_bytes = ftell(out->pvd);
       out->vtk_grid_files = out->vtk_files;
@@ -429,19 +458,28 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
                          : "");
   }
   if (out->progress) {
-    double el = ancf_wall_seconds() - out->start_wall;
+    double now = ancf_wall_seconds(), el = now - out->start_wall;
     double left = t > 0.0 ? el * (out->t_end - t) / t : 0.0;
-    fprintf(stderr, "\rstep %6ld  t = %-10.6g  newton %2d  elapsed %7.2f s  "
-                    "left ~%7.2f s ",
-            step, t, newton_iterations, el, left);
-    fflush(stderr);
+    if (out->progress == ANCF_PROGRESS_TERMINAL) {
+      fprintf(stderr, "\rstep %6ld  t = %-10.6g  newton %2d  elapsed %7.2f s  "
+                      "left ~%7.2f s ",
+              step, t, newton_iterations, el, left);
+      fflush(stderr);
+    } else if (now - out->last_progress >= ANCF_PROGRESS_LOG_SECONDS) {
+      /* a log (stderr not a terminal): whole lines, at most one per
+       * ANCF_PROGRESS_LOG_SECONDS, so that a long run is never silent */
+      fprintf(stderr, "%s: step %ld, t = %.6g of %.6g, elapsed %.1f s, "
+                      "left ~%.1f s\n",
+              out->cs->name, step, t, out->t_end, el, left);
+      out->last_progress = now;
+    }
   }
   return ANCF_OK;
 }
 
 int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
                       const char *message, ancf_error *err) {
-  if (out->progress)
+  if (out->progress == ANCF_PROGRESS_TERMINAL)
     fprintf(stderr, "\n");
   /* the files' ends must land too; the first that does not becomes the
    * run's status (a success otherwise reported as "ok") */
@@ -491,9 +529,10 @@ static void io_begin(void *ctx, double t_end, int t_monotone) {
 }
 
 static int io_step(void *ctx, long step, double t, const double *q,
-                   const double *lambda, const ancf_monitors *mon,
-                   int newton_iterations, ancf_error *err) {
-  return ancf_output_step(ctx, step, t, q, lambda, mon, newton_iterations,
+                   const double *v, const double *lambda,
+                   const ancf_monitors *mon, int newton_iterations,
+                   ancf_error *err) {
+  return ancf_output_step(ctx, step, t, q, v, lambda, mon, newton_iterations,
                           err);
 }
 

@@ -2,8 +2,8 @@
  *
  * probes.csv gets one row per converged step, flushed at once, so a run that
  * stops keeps every step it converged. summary.json is written at the end,
- * also when the run failed. VTU files hold the deformed structure: beams as
- * poly-lines sampled inside each element.
+ * also when the run failed. VTU files hold the deformed structure sampled
+ * inside each element, with cell and point data (vtk.c).
  */
 #ifndef ANCF_OUTPUT_H
 #define ANCF_OUTPUT_H
@@ -15,6 +15,15 @@
 #include "engine/io/case.h"
 #include "engine/io/checkpoint.h"
 #include "engine/solvers/solver.h"
+
+/* The progress line: none, one line rewritten in place (a terminal), or
+ * whole lines at most every ANCF_PROGRESS_LOG_SECONDS (a log file). */
+enum ancf_progress {
+  ANCF_PROGRESS_NONE = 0,
+  ANCF_PROGRESS_TERMINAL = 1,
+  ANCF_PROGRESS_LOG = 2
+};
+#define ANCF_PROGRESS_LOG_SECONDS 5.0
 
 typedef struct ancf_output {
   const ancf_case *cs;
@@ -29,7 +38,8 @@ typedef struct ancf_output {
   double *last_lambda;     /* [nmultipliers] its multipliers (0 if none
                               were given), for the joints' reactions       */
   double last_t;
-  int progress;            /* print a progress line on stderr               */
+  int progress;            /* enum ancf_progress: a progress line on stderr */
+  double last_progress;    /* wall time of the last log line                */
   double start_wall;
   double t_end;            /* for the time-left estimate                     */
   int monitors;            /* dynamic run: monitor columns in probes.csv     */
@@ -86,9 +96,11 @@ int ancf_output_checkpoint(ancf_output *out, double t, long next_output,
                            size_t bytes, ancf_error *err);
 /* One converged step: q is the full coordinate vector; mon the monitors
  * (NULL in statics). */
+/* v: the velocities [ncoord] (NULL in statics) */
 int ancf_output_step(ancf_output *out, long step, double t, const double *q,
-                     const double *lambda, const ancf_monitors *mon,
-                     int newton_iterations, ancf_error *err);
+                     const double *v, const double *lambda,
+                     const ancf_monitors *mon, int newton_iterations,
+                     ancf_error *err);
 /* Writes summary.json and closes the files. status is the run's status,
  * message its message (or "" on success). */
 int ancf_output_close(ancf_output *out, const ancf_run_stats *stats,
@@ -96,7 +108,7 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *stats,
 
 /* The parts of the outputs in their own files (vtk.c, summary.c). */
 int ancf_output_write_vtu(ancf_output *out, long step, double t,
-                          const double *q, ancf_error *err);
+                          const double *q, const double *v, ancf_error *err);
 int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
                               int status, const char *message,
                               ancf_error *err);

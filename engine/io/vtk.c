@@ -1,164 +1,332 @@
-/* vtk.c - the VTU file of one output step and its line in the PVD
- * series (ParaView): beams as poly-lines sampled inside each element
- * (VTK_POLY_LINE), shells as quads subdivided to show curvature (VTK_QUAD),
- * rigid bodies as a segment along their first axis;
- * point data: the displacement from the reference configuration. ASCII. */
+/* vtk.c - the VTU file of one output step and its line in the PVD series
+ * (ParaView, VTK, meshio).
+ *
+ * Geometry, sampled inside each element so that curvature shows:
+ *   - beams: vtk_samples + 1 points along each element, joined by
+ *     VTK_LINE cells (poly-lines are dropped by meshio);
+ *   - shells: a (g + 1)^2 grid of points per element, g = vtk_samples / 2,
+ *     as VTK_QUAD cells; with output.vtk_shells: surface, one continuous
+ *     grid per shell body (points shared across element edges);
+ *   - rigid bodies: a segment of lines along the body's first axis.
+ * Cell data: body_id, element_id (the scene's element index), element_type
+ * (1 beam, 2 shell, 3 rigid body: the element type's parametric
+ * dimension). Point data: displacement from the reference configuration,
+ * velocity (dynamic runs), and each element type's strain measures and its
+ * strain energy density (the element's strains op; 0 at points of types
+ * that do not have that measure). Time in FieldData TimeValue.
+ * Format: output.vtk_format binary (appended, zlib; default) or ascii
+ * (vtu_writer.c).
+ */
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "engine/base/file.h"
 #include "engine/io/output.h"
+#include "engine/io/vtu_writer.h"
 
-/* Sample points of element k: beams (dim 1) ns + 1 along the poly-line,
- * shells (dim 2) (ns2 + 1)^2 on a grid, ns2 = max(1, ns / 2). */
-static int vtk_grid(const ancf_case *cs, int k) {
-  const ancf_scene *m = cs->scene;
+#define VTK_MAX_FIELDS 16 /* distinct strain measure names in one scene */
+#define VTK_LINE 3
+#define VTK_QUAD 9
+
+/* One file's arrays while they are filled. */
+typedef struct vtk_frame {
+  const ancf_case *cs;
+  const ancf_scene *m;
+  const double *q, *v;       /* state; v NULL: no velocity (statics)  */
+  long npts, ncells, ip, ic; /* sizes and fill positions              */
+  double *points, *disp, *vel, *density;
+  int nfields;
+  const char *field_names[VTK_MAX_FIELDS];
+  double *field[VTK_MAX_FIELDS];
+  int64_t *conn, *offs;
+  uint8_t *types;
+  int32_t *body_id, *element_id, *element_type;
+  double *e, *e0, *ev, *strain; /* element scratch                     */
+  int element;                  /* the element e, e0, ev hold (-1: none) */
+} vtk_frame;
+
+static int grid_of(const ancf_case *cs, int k) {
   int ns = cs->output.vtk_samples;
-  return m->element_type[k]->dim != 2 ? ns : (ns / 2 > 1 ? ns / 2 : 1);
+  return cs->scene->element_type[k]->dim != 2 ? ns : (ns / 2 > 1 ? ns / 2 : 1);
 }
 
-static void vtk_sample(const ancf_case *cs, int k, int s, double xi[2]) {
-  const ancf_scene *m = cs->scene;
-  int g = vtk_grid(cs, k);
-  if (m->element_type[k]->dim != 2) {
-    xi[0] = (double)s / g;
-    xi[1] = 0.0;
-  } else {
-    xi[0] = (double)(s % (g + 1)) / g;
-    xi[1] = (double)(s / (g + 1)) / g;
+static int surface_body(const ancf_case *cs, const ancf_body *b) {
+  return cs->output.vtk_shells_surface && b->nelements > 0 && b->ny > 0 &&
+         cs->scene->element_type[b->first_element]->dim == 2;
+}
+
+/* Points and cells of the frame. */
+static void count(vtk_frame *F) {
+  const ancf_scene *m = F->m;
+  F->npts = F->ncells = 0;
+  for (int b = 0; b < m->nbodies; b++) {
+    const ancf_body *body = &m->bodies[b];
+    if (surface_body(F->cs, body)) {
+      long g = grid_of(F->cs, body->first_element);
+      F->npts += (body->nx * g + 1) * (body->ny * g + 1);
+      F->ncells += (long)body->nx * body->ny * g * g;
+      continue;
+    }
+    for (int k = body->first_element;
+         k < body->first_element + body->nelements; k++) {
+      long g = grid_of(F->cs, k);
+      int shell = m->element_type[k]->dim == 2;
+      F->npts += shell ? (g + 1) * (g + 1) : g + 1;
+      F->ncells += shell ? g * g : g;
+    }
   }
 }
 
-static int vtk_npoints(const ancf_case *cs, int k) {
-  const ancf_scene *m = cs->scene;
-  int g = vtk_grid(cs, k);
-  return m->element_type[k]->dim != 2 ? g + 1 : (g + 1) * (g + 1);
+/* The field index of a strain measure name (a new one is added). */
+static int field_index(vtk_frame *F, const char *name) {
+  for (int i = 0; i < F->nfields; i++)
+    if (strcmp(F->field_names[i], name) == 0)
+      return i;
+  if (F->nfields == VTK_MAX_FIELDS)
+    return -1;
+  F->field_names[F->nfields] = name;
+  return F->nfields++;
 }
 
-/* Beams as poly-lines (VTK_POLY_LINE), shells as quads (VTK_QUAD)
- * subdivided to show curvature; point data: the displacement from the
- * reference configuration. */
-int ancf_output_write_vtu(ancf_output *out, long step, double t,
-                          const double *q, ancf_error *err) {
-  const ancf_scene *m = out->model;
-  const ancf_case *cs = out->cs;
-  char name[256], path[1400], tmp[1500];
-  snprintf(name, sizeof name, "%s_%06ld.vtu", cs->name, step);
-  snprintf(path, sizeof path, "%s/vtk/%s", out->directory, name);
-  /* through a temporary file: a run killed while writing leaves no
-   * truncated VTU behind */
+static int frame_alloc(vtk_frame *F) {
+  const ancf_scene *m = F->m;
+  int max_strains = 0;
+  for (int k = 0; k < m->nelements; k++) {
+    const ancf_element_type *t = m->element_type[k];
+    if (t->strains)
+      for (int s = 0; s < t->nstrains; s++)
+        field_index(F, t->strain_names[s]);
+    if (t->nstrains > max_strains)
+      max_strains = t->nstrains;
+  }
+  size_t np = (size_t)F->npts, nc = (size_t)F->ncells;
+  F->points = malloc(3 * np * sizeof(double));
+  F->disp = malloc(3 * np * sizeof(double));
+  F->vel = F->v ? malloc(3 * np * sizeof(double)) : NULL;
+  F->density = calloc(np + 1, sizeof(double));
+  for (int i = 0; i < F->nfields; i++)
+    if (!(F->field[i] = calloc(np + 1, sizeof(double))))
+      return ANCF_ERR_MEMORY;
+  F->conn = malloc(4 * nc * sizeof(int64_t) + 1);
+  F->offs = malloc(nc * sizeof(int64_t) + 1);
+  F->types = malloc(nc + 1);
+  F->body_id = malloc(nc * sizeof(int32_t) + 1);
+  F->element_id = malloc(nc * sizeof(int32_t) + 1);
+  F->element_type = malloc(nc * sizeof(int32_t) + 1);
+  size_t nd = (size_t)m->max_element_ndof;
+  F->e = malloc((3 * nd + (size_t)max_strains + 1) * sizeof(double));
+  F->e0 = F->e ? F->e + nd : NULL;
+  F->ev = F->e ? F->e + 2 * nd : NULL;
+  F->strain = F->e ? F->e + 3 * nd : NULL;
+  F->element = -1;
+  return F->points && F->disp && (F->vel || !F->v) && F->density && F->conn &&
+                 F->offs && F->types && F->body_id && F->element_id &&
+                 F->element_type && F->e
+             ? ANCF_OK
+             : ANCF_ERR_MEMORY;
+}
+
+static void frame_free(vtk_frame *F) {
+  free(F->points);
+  free(F->disp);
+  free(F->vel);
+  free(F->density);
+  for (int i = 0; i < F->nfields; i++)
+    free(F->field[i]);
+  free(F->conn);
+  free(F->offs);
+  free(F->types);
+  free(F->body_id);
+  free(F->element_id);
+  free(F->element_type);
+  free(F->e);
+}
+
+/* Point p at xi of element k: position, displacement, velocity, strains. */
+static void sample(vtk_frame *F, long p, int k, const double xi[3]) {
+  const ancf_scene *m = F->m;
+  const ancf_element_type *t = m->element_type[k];
+  const void *d = ancf_scene_element_data(m, k);
+  if (F->element != k) {
+    ancf_scene_gather(m, k, F->q, F->e);
+    ancf_scene_gather(m, k, m->q_ref, F->e0);
+    if (F->v)
+      ancf_scene_gather(m, k, F->v, F->ev);
+    F->element = k;
+  }
+  double r[3], r0[3];
+  t->position(d, F->e, xi, r);
+  t->position(d, F->e0, xi, r0);
+  for (int c = 0; c < 3; c++) {
+    F->points[3 * p + c] = r[c];
+    F->disp[3 * p + c] = r[c] - r0[c];
+  }
+  if (F->v) /* r is linear in the coordinates: r' = S(xi) e' */
+    t->position(d, F->ev, xi, F->vel + 3 * p);
+  double density = 0.0;
+  if (t->strains && t->strains(d, F->e, xi, F->strain, &density) == 0) {
+    F->density[p] = density;
+    for (int s = 0; s < t->nstrains; s++) {
+      int i = field_index(F, t->strain_names[s]);
+      if (i >= 0)
+        F->field[i][p] = F->strain[s];
+    }
+  }
+}
+
+static void add_cell(vtk_frame *F, int k, int type, const long *pts, int n) {
+  long c = F->ic++;
+  long start = c ? F->offs[c - 1] : 0;
+  for (int i = 0; i < n; i++)
+    F->conn[start + i] = pts[i];
+  F->offs[c] = start + n;
+  F->types[c] = (uint8_t)type;
+  F->element_id[c] = k;
+  F->body_id[c] = ancf_scene_body_of_element(F->m, k);
+  F->element_type[c] = F->m->element_type[k]->dim;
+}
+
+/* One element on its own points: a line of g + 1 points or a quad grid. */
+static void fill_element(vtk_frame *F, int k) {
+  int g = grid_of(F->cs, k);
+  long base = F->ip;
+  if (F->m->element_type[k]->dim != 2) {
+    for (int s = 0; s <= g; s++) {
+      double xi[3] = {(double)s / g, 0.0, 0.0};
+      sample(F, F->ip++, k, xi);
+    }
+    for (int s = 0; s < g; s++) {
+      long pts[2] = {base + s, base + s + 1};
+      add_cell(F, k, VTK_LINE, pts, 2);
+    }
+    return;
+  }
+  for (int j = 0; j <= g; j++)
+    for (int i = 0; i <= g; i++) {
+      double xi[3] = {(double)i / g, (double)j / g, 0.0};
+      sample(F, F->ip++, k, xi);
+    }
+  for (int j = 0; j < g; j++)
+    for (int i = 0; i < g; i++) {
+      long p0 = base + (long)j * (g + 1) + i;
+      long pts[4] = {p0, p0 + 1, p0 + g + 2, p0 + g + 1};
+      add_cell(F, k, VTK_QUAD, pts, 4);
+    }
+}
+
+/* A shell body as one grid of (nx g + 1) x (ny g + 1) points: a point on
+ * an element edge is sampled from the element before it (positions agree;
+ * strains may jump there, as they do between C1-incomplete elements). */
+static void fill_surface(vtk_frame *F, const ancf_body *b) {
+  int g = grid_of(F->cs, b->first_element);
+  long NI = (long)b->nx * g + 1, NJ = (long)b->ny * g + 1, base = F->ip;
+  for (long J = 0; J < NJ; J++)
+    for (long I = 0; I < NI; I++) {
+      long i = I / g < b->nx ? I / g : b->nx - 1;
+      long j = J / g < b->ny ? J / g : b->ny - 1;
+      double xi[3] = {(double)(I - i * g) / g, (double)(J - j * g) / g, 0.0};
+      sample(F, F->ip++, b->first_element + (int)(j * b->nx + i), xi);
+    }
+  for (long J = 0; J + 1 < NJ; J++)
+    for (long I = 0; I + 1 < NI; I++) {
+      int k = b->first_element + (int)((J / g) * b->nx + I / g);
+      long p0 = base + J * NI + I;
+      long pts[4] = {p0, p0 + 1, p0 + NI + 1, p0 + NI};
+      add_cell(F, k, VTK_QUAD, pts, 4);
+    }
+}
+
+static void frame_arrays(vtk_frame *F, vtu_writer *w, double t) {
+  size_t np = (size_t)F->npts, nc = (size_t)F->ncells;
+  vtu_add(w, VTU_FIELD_DATA, VTU_FLOAT64, "TimeValue", 1, &t, 1);
+  vtu_add(w, VTU_POINTS, VTU_FLOAT64, "Points", 3, F->points, 3 * np);
+  vtu_add(w, VTU_CELLS, VTU_INT64, "connectivity", 1, F->conn,
+          nc ? (size_t)F->offs[nc - 1] : 0);
+  vtu_add(w, VTU_CELLS, VTU_INT64, "offsets", 1, F->offs, nc);
+  vtu_add(w, VTU_CELLS, VTU_UINT8, "types", 1, F->types, nc);
+  vtu_add(w, VTU_POINT_DATA, VTU_FLOAT64, "displacement", 3, F->disp, 3 * np);
+  if (F->vel)
+    vtu_add(w, VTU_POINT_DATA, VTU_FLOAT64, "velocity", 3, F->vel, 3 * np);
+  for (int i = 0; i < F->nfields; i++)
+    vtu_add(w, VTU_POINT_DATA, VTU_FLOAT64, F->field_names[i], 1, F->field[i],
+            np);
+  if (F->nfields)
+    vtu_add(w, VTU_POINT_DATA, VTU_FLOAT64, "strain_energy_density", 1,
+            F->density, np);
+  vtu_add(w, VTU_CELL_DATA, VTU_INT32, "body_id", 1, F->body_id, nc);
+  vtu_add(w, VTU_CELL_DATA, VTU_INT32, "element_id", 1, F->element_id, nc);
+  vtu_add(w, VTU_CELL_DATA, VTU_INT32, "element_type", 1, F->element_type,
+          nc);
+}
+
+/* The frame's file through a temporary one: a run killed while writing
+ * leaves no truncated VTU behind. */
+static int write_file(vtk_frame *F, double t, const char *path,
+                      ancf_error *err) {
+  char tmp[1500];
   snprintf(tmp, sizeof tmp, "%s.tmp", path);
-  FILE *f = fopen(tmp, "w");
-  if (!f)
+  vtu_writer w;
+  vtu_init(&w, F->cs->output.vtk_binary);
+  frame_arrays(F, &w, t);
+  FILE *f = fopen(tmp, "wb");
+  if (!f) {
+    vtu_free(&w);
     return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", tmp,
                      strerror(errno));
-  long npts = 0, ncells = 0;
-  for (int k = 0; k < m->nelements; k++) {
-    int g = vtk_grid(cs, k);
-    npts += vtk_npoints(cs, k);
-    ncells += m->element_type[k]->dim != 2 ? 1 : (long)g * g;
   }
-  fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-             "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
-             "<Piece NumberOfPoints=\"%ld\" NumberOfCells=\"%ld\">\n",
-          npts, ncells);
-  double *e = malloc((size_t)m->max_element_ndof * sizeof(double));
-  double *e0 = malloc((size_t)m->max_element_ndof * sizeof(double));
-  if (!e || !e0) {
-    free(e);
-    free(e0);
+  int rc = vtu_write(&w, f, tmp, F->npts, F->ncells, err);
+  vtu_free(&w);
+  if (rc != ANCF_OK) {
     fclose(f);
     remove(tmp);
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    return rc;
   }
-  for (int pass = 0; pass < 2; pass++) {
-    if (pass == 0)
-      fprintf(f, "<Points>\n<DataArray type=\"Float64\" "
-                 "NumberOfComponents=\"3\" format=\"ascii\">\n");
-    else
-      fprintf(f, "</DataArray>\n</Points>\n<PointData "
-                 "Vectors=\"displacement\">\n<DataArray type=\"Float64\" "
-                 "Name=\"displacement\" NumberOfComponents=\"3\" "
-                 "format=\"ascii\">\n");
-    for (int k = 0; k < m->nelements; k++) {
-      const void *d = ancf_scene_element_data(m, k);
-      ancf_scene_gather(m, k, q, e);
-      ancf_scene_gather(m, k, m->q_ref, e0);
-      for (int s = 0; s < vtk_npoints(cs, k); s++) {
-        double xi[2], r[3], r0[3];
-        vtk_sample(cs, k, s, xi);
-        m->element_type[k]->position(d, e, xi, r);
-        if (pass == 0) {
-          fprintf(f, "%.10g %.10g %.10g\n", r[0], r[1], r[2]);
-        } else {
-          m->element_type[k]->position(d, e0, xi, r0);
-          fprintf(f, "%.10g %.10g %.10g\n", r[0] - r0[0], r[1] - r0[1],
-                  r[2] - r0[2]);
-        }
-      }
-    }
-  }
-  fprintf(f, "</DataArray>\n</PointData>\n<Cells>\n<DataArray type=\"Int64\" "
-             "Name=\"connectivity\" format=\"ascii\">\n");
-  long base = 0;
-  for (int k = 0; k < m->nelements; k++) {
-    int g = vtk_grid(cs, k);
-    if (m->element_type[k]->dim != 2) {
-      for (int s = 0; s <= g; s++)
-        fprintf(f, "%ld ", base + s);
-      fprintf(f, "\n");
-    } else {
-      for (int j = 0; j < g; j++)
-        for (int i = 0; i < g; i++) {
-          long p0 = base + j * (g + 1) + i;
-          fprintf(f, "%ld %ld %ld %ld\n", p0, p0 + 1, p0 + g + 2, p0 + g + 1);
-        }
-    }
-    base += vtk_npoints(cs, k);
-  }
-  fprintf(f, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-             "format=\"ascii\">\n");
-  long off = 0;
-  for (int k = 0; k < m->nelements; k++) {
-    int g = vtk_grid(cs, k);
-    if (m->element_type[k]->dim != 2) {
-      off += g + 1;
-      fprintf(f, "%ld\n", off);
-    } else {
-      for (int c = 0; c < g * g; c++) {
-        off += 4;
-        fprintf(f, "%ld\n", off);
-      }
-    }
-  }
-  fprintf(f, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-             "format=\"ascii\">\n");
-  for (int k = 0; k < m->nelements; k++) {
-    int g = vtk_grid(cs, k);
-    if (m->element_type[k]->dim != 2)
-      fprintf(f, "4\n"); /* VTK_POLY_LINE */
-    else
-      for (int c = 0; c < g * g; c++)
-        fprintf(f, "9\n"); /* VTK_QUAD */
-  }
-  fprintf(f, "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
-             "</VTKFile>\n");
-  free(e);
-  free(e0);
   ANCF_CALL(ancf_file_close(f, tmp, 0, err));
   if (rename(tmp, path) != 0)
     return ancf_fail(err, ANCF_ERR_IO, "cannot rename %s to %s: %s", tmp,
                      path, strerror(errno));
+  return ANCF_OK;
+}
+
+int ancf_output_write_vtu(ancf_output *out, long step, double t,
+                          const double *q, const double *v, ancf_error *err) {
+  const ancf_case *cs = out->cs;
+  vtk_frame F;
+  memset(&F, 0, sizeof F);
+  F.cs = cs;
+  F.m = out->model;
+  F.q = q;
+  F.v = v;
+  count(&F);
+  int rc = frame_alloc(&F);
+  if (rc != ANCF_OK) {
+    frame_free(&F);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for a VTU frame");
+  }
+  for (int b = 0; b < F.m->nbodies; b++) {
+    const ancf_body *body = &F.m->bodies[b];
+    if (surface_body(cs, body))
+      fill_surface(&F, body);
+    else
+      for (int k = body->first_element;
+           k < body->first_element + body->nelements; k++)
+        fill_element(&F, k);
+  }
+  char name[256], path[1400];
+  snprintf(name, sizeof name, "%s_%06ld.vtu", cs->name, step);
+  snprintf(path, sizeof path, "%s/vtk/%s", out->directory, name);
+  rc = write_file(&F, t, path, err);
+  frame_free(&F);
+  ANCF_CALL(rc);
   /* a load factor that goes down (arc length) is no time axis for a
    * viewer, which sorts by timestep: use the increment number there */
   fprintf(out->pvd, "<DataSet timestep=\"%.12g\" part=\"0\" file=\"%s\"/>\n",
-          out->pvd_by_step ? (double)step : t,
-          name);
+          out->pvd_by_step ? (double)step : t, name);
   snprintf(path, sizeof path, "%s/vtk/%s.pvd", out->directory, cs->name);
   ANCF_CALL(ancf_file_flush(out->pvd, path, 0, err));
   out->vtk_files++;
   return ANCF_OK;
 }
-

@@ -149,6 +149,7 @@ typedef struct ga_run_data {
   double am, af, gamma, beta, L;
   ga_state cur, nxt;
   double *K, *B, *r, *phi, *tmp;
+  double *v;            /* [ncoord] the velocities in q-space (io->step) */
   /* for checkpoints: the matrix whose full factorization chose the pivots
    * and the last one factored with them (ga_checkpoint) */
   double *values_full, *values_cur;
@@ -165,8 +166,12 @@ static int ga_output(ga_run_data *G, long index, double t, int newton,
   ancf_monitors mon;
   ANCF_CALL(ancf_dynamics_monitors(G->d, G->cur.u, G->cur.w, t, &mon, err));
   ancf_scene_expand(G->m, G->cur.u, G->d->q);
-  return G->io->step(G->io->ctx, index, t, G->d->q, G->nm ? G->cur.lambda : NULL,
-                     &mon, newton, err);
+  for (int i = 0; i < G->m->ncoord; i++) { /* fixed coordinates: at rest */
+    int dof = G->m->dof_of_coord[i];
+    G->v[i] = dof >= 0 ? G->cur.w[dof] : 0.0;
+  }
+  return G->io->step(G->io->ctx, index, t, G->d->q, G->v,
+                     G->nm ? G->cur.lambda : NULL, &mon, newton, err);
 }
 
 /* A checkpoint (engine/io/checkpoint.h) holds the whole state of the
@@ -307,6 +312,7 @@ static void ga_free(ga_run_data *G) {
   free(G->r);
   free(G->phi);
   free(G->tmp);
+  free(G->v);
   free(G->values_full);
   free(G->values_cur);
   ancf_saddle_free(G->S);
@@ -323,7 +329,8 @@ static int ga_setup(ga_run_data *G, const ancf_numerics *num,
   G->r = malloc((size_t)(n + nm + 1) * sizeof *G->r);
   G->phi = malloc((size_t)(nm + 1) * sizeof *G->phi);
   G->tmp = malloc((size_t)(n + 1) * sizeof *G->tmp);
-  if (!G->K || !G->B || !G->r || !G->phi || !G->tmp ||
+  G->v = malloc((size_t)(G->m->ncoord + 1) * sizeof *G->v);
+  if (!G->K || !G->B || !G->r || !G->phi || !G->tmp || !G->v ||
       ga_alloc_state(&G->cur, n, nm) || ga_alloc_state(&G->nxt, n, nm))
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   ANCF_CALL(ancf_dynamics_saddle(G->d, &G->S, err));

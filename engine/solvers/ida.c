@@ -91,6 +91,7 @@ typedef struct ida_run {
   ancf_csc J;          /* pattern of dG/dy + cj dG/dy'                     */
   ida_positions pos;
   double *K, *tmp;
+  double *v;           /* [ncoord] the velocities in q-space (io->step)    */
   ancf_error cb_err;
   int cb_failed;
   long jacobians;
@@ -312,6 +313,7 @@ static void ida_free_run(ida_run *R) {
   ancf_csc_free(&R->J);
   free(R->K);
   free(R->tmp);
+  free(R->v);
   ancf_dynamics_free(R->d);
 }
 
@@ -319,9 +321,14 @@ static int ida_output(ida_run *R, ancf_solver_io *io, long index, double t,
                       const double *y, int newton, ancf_error *err) {
   ancf_monitors mon;
   ANCF_CALL(ancf_dynamics_monitors(R->d, y, y + R->n, t, &mon, err));
-  ancf_scene_expand(R->d->model, y, R->d->q);
-  return io->step(io->ctx, index, t, R->d->q, R->m ? y + 2 * R->n : NULL, &mon,
-                  newton, err);
+  const ancf_scene *s = R->d->model;
+  ancf_scene_expand(s, y, R->d->q);
+  for (int i = 0; i < s->ncoord; i++) { /* fixed coordinates: at rest */
+    int dof = s->dof_of_coord[i];
+    R->v[i] = dof >= 0 ? y[R->n + dof] : 0.0;
+  }
+  return io->step(io->ctx, index, t, R->d->q, R->v,
+                  R->m ? y + 2 * R->n : NULL, &mon, newton, err);
 }
 
 /* What an IDA failure means for this model, and what to try. */
@@ -556,7 +563,8 @@ static int ida_setup(ida_run *R, const ancf_numerics *num, ida_sundials *S,
   int N = R->N;
   R->K = malloc((size_t)(R->d->a->nnz + 1) * sizeof(double));
   R->tmp = malloc((size_t)(R->n + 1) * sizeof(double));
-  if (!R->K || !R->tmp)
+  R->v = malloc((size_t)(R->d->model->ncoord + 1) * sizeof(double));
+  if (!R->K || !R->tmp || !R->v)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   ANCF_CALL(ida_pattern(R, err));
   if (SUNContext_Create(NULL, &S->ctx) != 0)

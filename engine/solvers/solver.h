@@ -66,13 +66,14 @@ typedef struct ancf_solver_io {
    * estimate) and whether t grows monotonically (0: arc length, whose load
    * factor may go down) */
   void (*begin)(void *ctx, double t_end, int t_monotone);
-  /* a converged step: q the full coordinate vector, lambda the joints'
+  /* a converged step: q the full coordinate vector, v its velocities
+   * [ncoord] (0 on fixed coordinates; NULL in statics), lambda the joints'
    * multipliers [nmultipliers] (NULL without joints), mon the monitors
    * (NULL in statics). Non-zero stops the run: an output error, or the run
    * was interrupted (then interrupted() is 1, and a checkpoint may
    * follow). */
   int (*step)(void *ctx, long step, double t, const double *q,
-              const double *lambda, const ancf_monitors *mon,
+              const double *v, const double *lambda, const ancf_monitors *mon,
               int newton_iterations, ancf_error *err);
   /* 1 if a checkpoint is due after the step written at t */
   int (*checkpoint_due)(void *ctx, double t);

@@ -385,7 +385,7 @@ static int arc_accept(arc_run *S, double lam_try, double Dl, int iterations,
   st->steps = S->step;
   st->t_reached = S->lambda;
   ancf_scene_expand(S->m, S->u, S->q_full);
-  return S->io->step(S->io->ctx, S->step, S->lambda, S->q_full,
+  return S->io->step(S->io->ctx, S->step, S->lambda, S->q_full, NULL,
                      static_system_multipliers(&S->sys, S->u), NULL,
                      iterations, err);
 }
@@ -469,7 +469,7 @@ int static_run_arc_length(const ancf_scene *m, const static_config *c,
     st->max_step = 0.0;
     ancf_scene_expand(m, S.u, S.q_full);
     st->multipliers = S.sys.nm;
-    rc = io->step(io->ctx, 0, 0.0, S.q_full,
+    rc = io->step(io->ctx, 0, 0.0, S.q_full, NULL,
                   static_system_multipliers(&S.sys, S.u), NULL, 0, err);
   }
   if (rc == ANCF_OK)

@@ -384,7 +384,7 @@ static int static_step_load(static_kinsol *K, const ancf_scene *m,
       st->t_reached = lambda;
       const double *y = N_VGetArrayPointer(K->u);
       ancf_scene_expand(m, y, K->q);
-      ANCF_CALL(io->step(io->ctx, step, lambda, K->q,
+      ANCF_CALL(io->step(io->ctx, step, lambda, K->q, NULL,
                          static_system_multipliers(&K->S.sys, y), NULL,
                          (int)nni, err));
       cutbacks = 0;
@@ -426,8 +426,8 @@ static int static_run_model(const ancf_scene *m, const void *config,
     st->max_step = 0.0;
     st->multipliers = K.S.sys.nm;
     ancf_scene_expand(m, y, K.q);
-    rc = io->step(io->ctx, 0, 0.0, K.q, static_system_multipliers(&K.S.sys, y),
-                  NULL, 0, err);
+    rc = io->step(io->ctx, 0, 0.0, K.q, NULL,
+                  static_system_multipliers(&K.S.sys, y), NULL, 0, err);
   }
   if (rc == ANCF_OK)
     rc = static_step_load(&K, m, c, io, st, &newton_total, err);

@@ -57,7 +57,7 @@ static int edge_build(const ancf_load_type *T, int is_moment,
     int i = local == 1 ? nx - 1 : local == 3 ? 0 : k;
     int j = local == 2 ? ny - 1 : local == 0 ? 0 : k;
     ancf_load ld = {T, -1, v[EL_AT].body, bd->first_element + j * nx + i,
-                    local, {0, 0, 0}, {0, 0, 0}, v[EL_RAMP].ramp};
+                    local, {0, 0, 0}, {0, 0, 0}, v[EL_RAMP].ramp, NULL};
     memcpy(is_moment ? ld.moment : ld.value, v[EL_VALUE].numbers,
            3 * sizeof(double));
     if (is_moment && !edge_square(s, ld.element))

@@ -31,7 +31,7 @@ static int moment_build(const ancf_scene *s, const ancf_param_value *v,
                        "end_moment acts on beam nodes only");
     }
     ancf_load ld = {&ancf_end_moment_load, n->node, s->node_body[n->node],
-                    -1, -1, {0, 0, 0}, {0, 0, 0}, v[EM_RAMP].ramp};
+                    -1, -1, {0, 0, 0}, {0, 0, 0}, v[EM_RAMP].ramp, NULL};
     for (int i = 0; i < 3; i++)
       ld.value[i] = v[EM_VALUE].numbers[i];
     ANCF_CALL(emit(ctx, &ld));

@@ -33,7 +33,7 @@ static int gravity_build(const ancf_scene *s, const ancf_param_value *v,
                        s->bodies[k].name);
     }
   ancf_load ld = {&ancf_gravity_load, -1, body, -1, -1, {0, 0, 0},
-                  {0, 0, 0}, v[GR_RAMP].ramp};
+                  {0, 0, 0}, v[GR_RAMP].ramp, NULL};
   for (int i = 0; i < 3; i++)
     ld.value[i] = v[GR_VALUE].numbers[i];
   return emit(ctx, &ld);

@@ -23,7 +23,7 @@ static int point_build(const ancf_scene *s, const ancf_param_value *v,
   (void)err;
   for (int k = 0; k < v[PF_AT].nnodes; k++) {
     ancf_load ld = {&ancf_point_force_load, v[PF_AT].nodes[k].node, -1, -1,
-                    -1, {0, 0, 0}, {0, 0, 0}, v[PF_RAMP].ramp};
+                    -1, {0, 0, 0}, {0, 0, 0}, v[PF_RAMP].ramp, NULL};
     ld.body = s->node_body[ld.node];
     for (int i = 0; i < 3; i++)
       ld.value[i] = v[PF_VALUE].numbers[i];

@@ -1,0 +1,186 @@
+/* ancf/ancf.h - the installed, public interface of libancf: flexible
+ * multibody systems of gradient-deficient ANCF beams and shells (Liu, Tian,
+ * Hu, Nonlinear Dyn 2012) described by YAML case files.
+ *
+ * This one header is all a program needs (it includes nothing of the
+ * engine's own headers):
+ *
+ *     #include <ancf/ancf.h>
+ *     cc prog.c $(pkg-config --cflags --libs ancf)        or, in CMake,
+ *     find_package(ancf REQUIRED)  target_link_libraries(prog ancf::ancf)
+ *
+ * Two ways to use it:
+ *   - ancf_run_file(): load, run and write a case's outputs, as `ancf run`.
+ *   - An ancf_sim, the stepping interface: load a case (file or string,
+ *     with `--set`-style overrides), add user forces and a per-step
+ *     callback, initialise, advance to a time (or by one step), read the
+ *     state (q, v, multipliers, probes, energies, timings), and free it.
+ *
+ * Conventions:
+ *   - Every function that can fail returns an ancf_status (0 = ANCF_OK);
+ *     the values are the exit codes of the `ancf` command. On failure the
+ *     message (the same text the command prints: what, where in the case
+ *     file as file:line:column, what to try) is in ancf_sim_error() or in
+ *     the char buffer the call was given.
+ *   - No global state: independent simulations may run in threads of one
+ *     process; one ancf_sim must not be used by two threads at once.
+ *     Callbacks run on a thread of the library (the solver's), while the
+ *     caller's call into ancf_sim_advance() waits; they must not call back
+ *     into the same ancf_sim.
+ *   - Coordinates: q has ancf_sim_size(ANCF_SIZE_COORDINATES) entries, node
+ *     by node: a beam node r, r_x (6), a shell node r, r_x, r_y (9), a
+ *     rigid body's origin and its frame's three axes (12); `ancf check`
+ *     and docs/case-format.md give the nodes of each body.
+ */
+#ifndef ANCF_PUBLIC_H
+#define ANCF_PUBLIC_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define ANCF_VERSION_MAJOR 0
+#define ANCF_VERSION_MINOR 2
+#define ANCF_VERSION_PATCH 0
+/* "0.2.0": the version of the library actually linked */
+const char *ancf_version(void);
+
+#ifndef ANCF_STATUS_H /* the engine's status.h defines the same values */
+enum ancf_status {
+  ANCF_OK = 0,
+  ANCF_ERR_SOLVE = 1,    /* a solve stopped; outputs hold every converged step */
+  ANCF_ERR_INPUT = 2,    /* bad case file or argument: nothing was computed   */
+  ANCF_ERR_COMPARE = 3,  /* a result out of tolerance                        */
+  ANCF_ERR_IO = 4,       /* a file could not be written or read              */
+  ANCF_ERR_MEMORY = 5,   /* allocation failed                                */
+  ANCF_ERR_INTERNAL = 6  /* a bug of the library                             */
+};
+#endif
+
+/* ---- one call: a case run as `ancf run CASE -o DIR --set ...` --------- */
+
+/* Loads the case file at path with the overrides sets[0 .. nsets) ("a.b=v",
+ * as --set), runs it, writes its outputs into out_dir (NULL: the case's
+ * output.directory): probes.csv, summary.json, vtk/. message[size]
+ * receives the error message (may be NULL). */
+int ancf_run_file(const char *path, const char *const *sets, int nsets,
+                  const char *out_dir, char *message, size_t size);
+
+/* ---- the stepping interface ------------------------------------------- */
+
+typedef struct ancf_sim ancf_sim;
+
+/* Loads and checks a case (file, or text[size] named name in messages)
+ * with overrides. On failure *out is NULL and message holds why. */
+int ancf_sim_load_file(const char *path, const char *const *sets, int nsets,
+                       ancf_sim **out, char *message, size_t size);
+int ancf_sim_load_string(const char *name, const char *text, size_t size_text,
+                         const char *const *sets, int nsets, ancf_sim **out,
+                         char *message, size_t size);
+void ancf_sim_free(ancf_sim *sim);
+/* The message of the last failed call on sim ("" if none). */
+const char *ancf_sim_error(const ancf_sim *sim);
+
+enum ancf_size {
+  ANCF_SIZE_COORDINATES, /* q, v                                    */
+  ANCF_SIZE_FREE,        /* coordinates not fixed by a condition    */
+  ANCF_SIZE_MULTIPLIERS, /* joint rows (Lagrange multipliers)       */
+  ANCF_SIZE_NODES,
+  ANCF_SIZE_ELEMENTS,
+  ANCF_SIZE_BODIES,
+  ANCF_SIZE_PROBES
+};
+int ancf_sim_size(const ancf_sim *sim, enum ancf_size what);
+/* The solver's name ("static", "generalized_alpha", "ida") and 1 if it is
+ * a dynamic one (t is time; else t is the load factor). */
+const char *ancf_sim_solver(const ancf_sim *sim);
+int ancf_sim_is_dynamic(const ancf_sim *sim);
+/* Node k's first coordinate in q and its count (6, 9 or 12); -1 if k is
+ * out of range. */
+int ancf_sim_node_offset(const ancf_sim *sim, int node, int *count);
+/* Probe i's name (NULL out of range). */
+const char *ancf_sim_probe_name(const ancf_sim *sim, int i);
+
+/* A force the user computes: Q[ncoord] (zeroed before the call) at time
+ * (or load factor) t and coordinates q[ncoord], v[ncoord] (v = 0 in
+ * statics). If dQ_dq is not NULL the callback may fill the node blocks of
+ * dQ/dq: dQ_dq[node] points to a count x count column-major block of node
+ * `node` (count from ancf_sim_node_offset), zeroed before the call;
+ * coupling between nodes is not part of the iteration matrix (the
+ * residual stays exact, Newton may need more iterations). Returns 0, or
+ * non-zero to stop the run (ANCF_ERR_SOLVE, "user force failed").
+ * v is that of the last converged step (the force is explicit in v). Q
+ * acts at factor 1 (t is given: scale by it for a ramp); it is also
+ * called once by ancf_sim_init at the reference configuration (t = 1 in
+ * statics, 0 in dynamics) for the residual's scale. */
+typedef int (*ancf_user_force)(void *user, double t, const double *q,
+                               const double *v, double *Q,
+                               double *const *dQ_dq);
+/* Adds a user force (before ancf_sim_init; several may be added). */
+int ancf_sim_add_force(ancf_sim *sim, ancf_user_force f, void *user);
+
+/* Called after every converged step the solver reports (a load
+ * increment; in dynamics the steps at solver.output_interval) with
+ * its time or load factor and state; returns 0, or non-zero to stop the
+ * run there (ancf_sim_advance then returns ANCF_OK with
+ * ancf_sim_finished() = 1). */
+typedef int (*ancf_step_callback)(void *user, long step, double t,
+                                  const double *q, const double *v);
+int ancf_sim_set_step_callback(ancf_sim *sim, ancf_step_callback f,
+                               void *user);
+
+/* Write the case's outputs (probes.csv, summary.json, vtk/) into dir
+ * (NULL: output.directory) while stepping; default: no files. Before
+ * ancf_sim_init. */
+int ancf_sim_set_output(ancf_sim *sim, const char *dir);
+
+/* Sets the run up (initial state, including an initial_state: static
+ * solve); t is then the start. Once. */
+int ancf_sim_init(ancf_sim *sim);
+/* Runs until the time (load factor) t_target is reached or passed by a
+ * converged step (the solver's own steps: generalized-alpha's fixed h,
+ * IDA's adaptive steps, load increments), or the solver's t_end. The
+ * state is then that of the last converged step (ancf_sim_time). */
+int ancf_sim_advance(ancf_sim *sim, double t_target);
+/* One converged step. */
+int ancf_sim_step(ancf_sim *sim);
+/* Runs to the end (solver.t_end, or load factor 1). */
+int ancf_sim_finish(ancf_sim *sim);
+/* 1 once the run reached its end (or a step callback stopped it). */
+int ancf_sim_finished(const ancf_sim *sim);
+
+/* The state of the last converged step. */
+double ancf_sim_time(const ancf_sim *sim);
+long ancf_sim_steps(const ancf_sim *sim);
+/* Copies into out[n] (n must be the size): q, v [COORDINATES],
+ * multipliers [MULTIPLIERS] (the joint forces' Lagrange multipliers). */
+int ancf_sim_get_q(const ancf_sim *sim, double *out, int n);
+int ancf_sim_get_v(const ancf_sim *sim, double *out, int n);
+int ancf_sim_get_multipliers(const ancf_sim *sim, double *out, int n);
+/* Probe i's position x, y, z and displacement ux, uy, uz (out[6]). */
+int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]);
+
+/* Dynamic runs only (a static solver: ANCF_ERR_INPUT). */
+typedef struct ancf_energies {
+  double kinetic, strain, gravity, total; /* total = kinetic+strain+gravity */
+  double constraint_position;             /* max |Phi|                      */
+  double constraint_velocity;             /* max |Phi_q v + Phi_t|          */
+} ancf_energies;
+int ancf_sim_get_energies(const ancf_sim *sim, ancf_energies *out);
+
+/* The assembly, factor and solve seconds are known once the run ended. */
+typedef struct ancf_sim_timings {
+  double wall_seconds;   /* in the solver so far                           */
+  long newton_iterations, jacobian_evaluations, residual_evaluations;
+  long factorizations, failed_steps;
+  double assembly_seconds, factor_seconds, solve_seconds;
+} ancf_sim_timings;
+int ancf_sim_get_timings(const ancf_sim *sim, ancf_sim_timings *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
