@@ -429,3 +429,11 @@ add_test(NAME vtk_output
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_vtk_output.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/vtk_output)
 set_tests_properties(vtk_output PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
+# Probe kinds: tangents against the closed-circle closed form and d r/d xi,
+# shell normals (radial at t = 0), a pin's reaction = the load, bad input
+# (tests/check_probe_kinds.py)
+add_test(NAME probe_kinds
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_probe_kinds.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/probe_kinds)
+set_tests_properties(probe_kinds PROPERTIES LABELS "unit;reference")

@@ -16,7 +16,8 @@ is provoked and is the one documented, and the documentation agrees:
                         tables only
 
 The table of `ancf --help` and the one in README.md must list exactly these
-codes with the same numbers.
+codes with the same numbers. Also: every verb answers --help, --version
+prints the version, and compare refuses a missing table before it runs.
 """
 import os
 import re
@@ -94,4 +95,25 @@ if help_codes != want:
     fail.append(f"ancf --help lists exit codes {sorted(help_codes)}")
 if readme_codes != want:
     fail.append(f"README.md lists exit codes {sorted(readme_codes)}")
+
+# every verb has --help (exit 0, its usage on stdout); --version
+for verb in ("run", "check", "compare", "bench"):
+    r = subprocess.run([ancf, verb, "--help"], capture_output=True, text=True)
+    if r.returncode != 0 or not r.stdout.startswith(f"usage: ancf {verb}"):
+        fail.append(f"ancf {verb} --help: exit {r.returncode}, "
+                    f"{(r.stdout + r.stderr)[:120]!r}")
+r = subprocess.run([ancf, "--version"], capture_output=True, text=True)
+if r.returncode != 0 or not re.match(r"ancf \d+\.\d+\.\d+$", r.stdout.strip()):
+    fail.append(f"ancf --version: {r.stdout!r}")
+# compare refuses a missing table before it runs the case (nothing written)
+nowhere = os.path.join(out, "compare_missing_table")
+r = subprocess.run([ancf, "compare", os.path.join(cases, "paper",
+                                                  "semicircle_beam.yaml"),
+                    os.path.join(out, "missing.csv"), "-o", nowhere],
+                   capture_output=True, text=True)
+print(f"compare with a missing table: exit {r.returncode}")
+if r.returncode != 2 or "missing.csv" not in r.stderr or \
+        os.path.exists(nowhere):
+    fail.append("ancf compare with a missing table: not refused before the "
+                f"run (exit {r.returncode})")
 finish(fail)

@@ -34,6 +34,7 @@
  * checked against the definitions here) */
 #include "include/ancf/ancf.h"
 #include "engine/core/loads/user.h"
+#include "engine/io/probe.h"
 
 const char *ancf_version(void) { return ANCF_VERSION; }
 
@@ -79,6 +80,7 @@ struct ancf_sim {
   double t;
   long step;
   double *q, *v, *lambda;  /* [ncoord], [ncoord], [nmultipliers]         */
+  double *probe_scratch;   /* ancf_probe_values' (engine/io/probe.h)       */
   ancf_monitors mon;
   int have_mon;
   /* the outcome: status, message, counters */
@@ -165,7 +167,8 @@ static int sim_create(ancf_case *c, ancf_sim **out, ancf_error *err) {
   sim->q = calloc((size_t)n + 1, sizeof *sim->q);
   sim->v = calloc((size_t)n + 1, sizeof *sim->v);
   sim->lambda = calloc((size_t)m + 1, sizeof *sim->lambda);
-  int ok = sim->q && sim->v && sim->lambda;
+  sim->probe_scratch = malloc(ancf_probe_scratch_size(c) * sizeof(double));
+  int ok = sim->q && sim->v && sim->lambda && sim->probe_scratch;
   int mu = ok && pthread_mutex_init(&sim->mu, NULL) == 0;
   int c1 = mu && pthread_cond_init(&sim->to_caller, NULL) == 0;
   int c2 = c1 && pthread_cond_init(&sim->to_solver, NULL) == 0;
@@ -174,7 +177,8 @@ static int sim_create(ancf_case *c, ancf_sim **out, ancf_error *err) {
       pthread_cond_destroy(&sim->to_caller);
     if (mu)
       pthread_mutex_destroy(&sim->mu);
-    free(sim->q), free(sim->v), free(sim->lambda), free(sim);
+    free(sim->q), free(sim->v), free(sim->lambda), free(sim->probe_scratch);
+    free(sim);
     ancf_case_free(c);
     return ancf_fail(err, ANCF_ERR_MEMORY,
                      "out of memory (or threads: cannot make a mutex)");
@@ -490,6 +494,7 @@ void ancf_sim_free(ancf_sim *sim) {
   free(sim->q);
   free(sim->v);
   free(sim->lambda);
+  free(sim->probe_scratch);
   ancf_case_free(sim->c);
   free(sim);
 }
@@ -768,10 +773,10 @@ int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]) {
                     "%d probes (0 .. ancf_sim_size(sim, ANCF_SIZE_PROBES) "
                     "- 1)",
                     i, sim->c->nprobes);
-  const ancf_point_ref *P = &sim->c->probes[i].point;
-  ancf_point_position(P, sim->q, out);
-  for (int k = 0; k < 3; k++)
-    out[3 + k] = out[k] - P->p0[k];
+  for (int k = 0; k < 6; k++)
+    out[k] = 0.0;
+  ancf_probe_values(sim->c, i, sim->q, sim->lambda, sim->t,
+                    sim->probe_scratch, out);
   return ANCF_OK;
 }
 

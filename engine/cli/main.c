@@ -235,10 +235,12 @@ static int cmd_bench(const cli_args *A) {
 static void print_check(const cli_args *A, const ancf_case *c) {
   const ancf_scene *m = c->scene;
   printf("%s: ok: case '%s', %d bodies, %d elements, %d nodes, %d "
-         "coordinates (%d free), %d loads, %d probes, solver %s; "
+         "coordinates (%d free), %d load(s) (%d element or node loads), "
+         "%d probes, solver %s; "
          "estimated memory %.0f MiB (limit %.0f MiB)\n",
          A->case_path, c->name, m->nbodies, m->nelements, m->nnodes,
-         m->ncoord, m->ndof, m->nloads, c->nprobes, c->solver->name,
+         m->ncoord, m->ndof, c->nload_entries, m->nloads, c->nprobes,
+         c->solver->name,
          c->limits.memory_estimate / 1048576.0,
          c->limits.max_memory / 1048576.0);
 }

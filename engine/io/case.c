@@ -178,6 +178,10 @@ void ancf_case_free(ancf_case *c) {
     c->initial_static.solver->free_config(c->initial_static.config);
   ancf_options_free(&c->initial_static.options);
   free(c->initial_static.loads);
+  for (int p = 0; c->probes && p < c->nprobes; p++) {
+    free(c->probes[p].rows);
+    free(c->probes[p].coords);
+  }
   free(c->probes);
   free(c);
 }

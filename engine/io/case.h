@@ -20,11 +20,27 @@
 #include "engine/core/scene.h"
 #include "engine/solvers/solver.h"
 
-/* A probe: a material point whose position and displacement are written
- * (a node's position, a point of a rigid body or inside an element). */
+/* A probe (engine/io/probe.h): a material point's position and
+ * displacement (a node, a point of a rigid body or inside an element), a
+ * direction there, or a joint's force on a body. */
+enum ancf_probe_kind {
+  ANCF_PROBE_POSITION,
+  ANCF_PROBE_TANGENT,
+  ANCF_PROBE_NORMAL,
+  ANCF_PROBE_REACTION
+};
 typedef struct ancf_probe {
   char name[ANCF_NAME_SIZE];
-  ancf_point_ref point;
+  int kind;               /* enum ancf_probe_kind                           */
+  ancf_point_ref point;   /* position: the point                            */
+  /* tangent, normal: d r / d xi (d1) and d r / d eta (d2) at the point as
+   * combinations of coordinates (their p0 unused) */
+  ancf_point_ref d1, d2;
+  /* reaction: the joint (index into the scene's constraints), its first
+   * multiplier row, the body the force acts on, the joint's Jacobian
+   * pattern (nnz entries, owned) */
+  int joint, row0, body, nnz;
+  int *rows, *coords;
 } ancf_probe;
 
 typedef struct ancf_output_config {
@@ -99,6 +115,9 @@ typedef struct ancf_case {
 
   ancf_probe *probes;
   int nprobes;
+  /* the case's loads: entries (an edge load is one entry but one scene
+   * load per element edge) */
+  int nload_entries;
   ancf_output_config output;
   ancf_bench_config bench;
   ancf_stability_config stability;

@@ -63,5 +63,6 @@ int case_load_loads(loader *L, cnode *loads) {
   int cap = 0;
   for (int i = 0; i < loads->n; i++)
     ANCF_CALL(load_one(L, loads->items[i], &cap));
+  L->c->nload_entries = loads->n;
   return ANCF_OK;
 }

@@ -8,6 +8,155 @@
 #include "engine/io/case_loader.h"
 #include "engine/linalg/sparse.h"
 
+/* ---- probes of directions and reactions (engine/io/probe.h) ------------ */
+
+/* d r / d xi_dir at xi of element e as weights of its 3-blocks: a one-sided
+ * four-point difference of the shape functions, exact for polynomials of
+ * degree 3 along xi_dir (the beam's and the shell's interpolation), with
+ * the widest step that stays in the element. */
+static int shape_derivative(const ancf_scene *m, int e, const double *xi,
+                            int dir, ancf_point_ref *D) {
+  static const double c[4] = {-11.0, 18.0, -9.0, 2.0}; /* / (6 h) */
+  const ancf_element_type *T = m->element_type[e];
+  const void *data = ancf_scene_element_data(m, e);
+  int nb = T->ndof / 3;
+  double S[ANCF_POINT_MAX_BLOCKS], x[3] = {xi[0], xi[1], xi[2]};
+  double sgn = xi[dir] <= 0.5 ? 1.0 : -1.0;
+  double h = (sgn > 0 ? 1.0 - xi[dir] : xi[dir]) / 3.0;
+  memset(D, 0, sizeof *D);
+  for (int j = 0; j < 4; j++) {
+    x[dir] = xi[dir] + sgn * j * h;
+    if (T->material_point(data, x, S) != ANCF_OK)
+      return ANCF_ERR_INPUT;
+    for (int b = 0; b < nb; b++)
+      D->weight[b] += sgn * c[j] * S[b] / (6.0 * h);
+  }
+  int b = 0;
+  for (int a = m->element_node_start[e]; a < m->element_node_start[e + 1];
+       a++) {
+    int node = m->element_nodes[a];
+    for (int k = 0; k < m->node_ncoord[node]; k += 3)
+      D->block[b++] = m->node_offset[node] + k;
+  }
+  D->nblocks = b;
+  D->node = -1;
+  return ANCF_OK;
+}
+
+/* The node's gradient block g (0: r_x, 1: r_y) as a direction. */
+static void node_gradient(const ancf_point_ref *P, int g, ancf_point_ref *D) {
+  memset(D, 0, sizeof *D);
+  D->nblocks = 1;
+  D->block[0] = P->frame + 3 * g;
+  D->weight[0] = 1.0;
+  D->node = P->node;
+}
+
+static int probe_direction(loader *L, cnode *v, ancf_probe *p) {
+  const ancf_scene *m = L->m;
+  const char *what = p->kind == ANCF_PROBE_NORMAL ? "normal" : "tangent";
+  if (!cn_get(v, "xi")) { /* a node: its own gradients */
+    ANCF_CALL(case_read_point(L, v, "a probe", &p->point));
+    int need = p->kind == ANCF_PROBE_NORMAL ? 2 : 1;
+    const ancf_element_type *T = m->bodies[p->point.body].type;
+    if (T->dim == 3 || p->point.nframe < need)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: probe '%s': a %s needs a %s node (this one is "
+                       "of a %s body)",
+                       case_where(L, v), p->name, what,
+                       need == 2 ? "shell" : "beam or shell", T->name);
+    node_gradient(&p->point, 0, &p->d1);
+    if (need == 2)
+      node_gradient(&p->point, 1, &p->d2);
+    return ANCF_OK;
+  }
+  int body, k;
+  double xi[3] = {0, 0, 0};
+  ANCF_CALL(case_read_point(L, v, "a probe", &p->point));
+  ANCF_CALL(case_find_body(L, cn_get(v, "body"), &body));
+  ANCF_CALL(case_read_int(L, cn_get(v, "element"), "element", 0,
+                          m->bodies[body].nelements - 1, &k));
+  cnode *xn = cn_get(v, "xi");
+  for (int i = 0; i < xn->n && i < 2; i++)
+    ANCF_CALL(case_read_number(L, xn->items[i], &xi[i]));
+  const ancf_element_type *T = m->bodies[body].type;
+  if (T->dim == 3 || (p->kind == ANCF_PROBE_NORMAL && T->dim != 2))
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: probe '%s': a %s is a direction of a %s; body "
+                     "'%s' is a %s (a gradient-deficient beam has no "
+                     "cross-section frame: use kind: tangent)",
+                     case_where(L, v), p->name, what,
+                     p->kind == ANCF_PROBE_NORMAL ? "shell" : "beam or shell",
+                     m->bodies[body].name, T->name);
+  int e = m->bodies[body].first_element + k;
+  if (shape_derivative(m, e, xi, 0, &p->d1) != ANCF_OK ||
+      (p->kind == ANCF_PROBE_NORMAL &&
+       shape_derivative(m, e, xi, 1, &p->d2) != ANCF_OK))
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: probe '%s': xi outside the element",
+                     case_where(L, v), p->name);
+  return ANCF_OK;
+}
+
+static int probe_reaction(loader *L, cnode *v, ancf_probe *p) {
+  const ancf_scene *m = L->m;
+  cnode *jn, *bn;
+  char name[ANCF_NAME_SIZE];
+  ANCF_CALL(case_need(L, v, "joint", "a reaction probe", &jn));
+  ANCF_CALL(case_need(L, v, "body", "a reaction probe", &bn));
+  ANCF_CALL(case_read_name(L, jn, "a joint name", name));
+  ANCF_CALL(case_find_body(L, bn, &p->body));
+  ANCF_CALL(cn_check_unused(v, "a reaction probe", "kind, joint, body",
+                            L->err));
+  p->joint = -1;
+  for (int k = 0, row = 0; k < m->nconstraints; row += m->constraints[k++].nrows)
+    if (strcmp(m->constraints[k].name, name) == 0) {
+      p->joint = k;
+      p->row0 = row;
+    }
+  if (p->joint < 0)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: probe '%s': no joint named '%s' (joints: give "
+                     "them name:)",
+                     case_where(L, jn), p->name, name);
+  const ancf_constraint *c = &m->constraints[p->joint];
+  p->nnz = c->type->jacobian_nnz(c);
+  p->rows = malloc(((size_t)p->nnz + 1) * sizeof *p->rows);
+  p->coords = malloc(((size_t)p->nnz + 1) * sizeof *p->coords);
+  if (!p->rows || !p->coords)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  c->type->jacobian_pattern(c, p->rows, p->coords);
+  int acts = 0;
+  for (int e = 0; e < p->nnz; e++)
+    acts |= m->node_body[m->coord_node[p->coords[e]]] == p->body;
+  if (!acts)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: probe '%s': joint '%s' does not act on body '%s'",
+                     case_where(L, bn), p->name, name, m->bodies[p->body].name);
+  p->point.node = -1;
+  return ANCF_OK;
+}
+
+/* kind: of a probe map (position when absent) */
+static int probe_kind(loader *L, cnode *v, int *kind) {
+  static const char *const names[] = {"position", "tangent", "normal",
+                                      "reaction"};
+  *kind = ANCF_PROBE_POSITION;
+  cnode *k = v->kind == CN_MAP ? cn_get(v, "kind") : NULL;
+  if (!k)
+    return ANCF_OK;
+  ANCF_CALL(case_expect_kind(L, k, CN_SCALAR, "a probe's kind"));
+  for (int i = 0; i < 4; i++)
+    if (strcmp(k->scalar, names[i]) == 0) {
+      *kind = i;
+      return ANCF_OK;
+    }
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: unknown probe kind '%s' (known: position, tangent, "
+                   "normal, reaction)",
+                   case_where(L, k), k->scalar);
+}
+
 int case_load_probes(loader *L, cnode *probes) {
   ancf_scene *m = L->m;
   ancf_case *cs = L->c;
@@ -24,6 +173,17 @@ int case_load_probes(loader *L, cnode *probes) {
     cnode *v = probes->items[i];
     node_list nl;
     int rc;
+    ANCF_CALL(probe_kind(L, v, &p->kind));
+    if (p->kind == ANCF_PROBE_REACTION) {
+      cs->nprobes++; /* its pattern is freed with the case */
+      ANCF_CALL(probe_reaction(L, v, p));
+      continue;
+    }
+    if (p->kind != ANCF_PROBE_POSITION) {
+      ANCF_CALL(probe_direction(L, v, p));
+      cs->nprobes++;
+      continue;
+    }
     if (case_is_element_point(v)) {
       ANCF_CALL(case_read_point(L, v, "a probe", &p->point));
     } else if (v->kind == CN_SEQ) {

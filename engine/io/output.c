@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "engine/base/file.h"
+#include "engine/io/probe.h"
 #include "engine/linalg/sparse.h"
 
 double ancf_wall_seconds(void) {
@@ -43,8 +44,10 @@ static int make_dirs(const char *path, ancf_error *err) {
 static void probes_header(FILE *f, const ancf_case *cs, int monitors) {
   fprintf(f, "step,t");
   for (int p = 0; p < cs->nprobes; p++) {
-    const char *n = cs->probes[p].name;
-    fprintf(f, ",%s.x,%s.y,%s.z,%s.ux,%s.uy,%s.uz", n, n, n, n, n, n);
+    int nc;
+    const char *const *col = ancf_probe_columns(cs->probes[p].kind, &nc);
+    for (int k = 0; k < nc; k++)
+      fprintf(f, ",%s.%s", cs->probes[p].name, col[k]);
   }
   if (monitors)
     fprintf(f, ",energy.kinetic,energy.strain,energy.gravity,"
@@ -218,7 +221,8 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
   snprintf(path, sizeof path, "%s/probes.csv", out->directory);
   out->last_q = malloc((size_t)m->ncoord * sizeof(double));
   out->last_lambda = calloc((size_t)m->nmultipliers + 1, sizeof(double));
-  if (!out->last_q || !out->last_lambda)
+  out->probe_scratch = malloc(ancf_probe_scratch_size(cs) * sizeof(double));
+  if (!out->last_q || !out->last_lambda || !out->probe_scratch)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   if (c) {
     char *head = NULL;
@@ -385,11 +389,10 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
   const ancf_case *cs = out->cs;
   fprintf(out->probes, "%ld,%.12g", step, t);
   for (int p = 0; p < cs->nprobes; p++) {
-    const ancf_point_ref *P = &cs->probes[p].point;
-    double x[3];
-    ancf_point_position(P, q, x);
-    fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g", x[0], x[1],
-            x[2], x[0] - P->p0[0], x[1] - P->p0[1], x[2] - P->p0[2]);
+    double x[6];
+    int n = ancf_probe_values(cs, p, q, lambda, t, out->probe_scratch, x);
+    for (int k = 0; k < n; k++)
+      fprintf(out->probes, ",%.12g", x[k]);
   }
   int finite = 1;
   for (int i = 0; i < m->ncoord && finite; i++)
@@ -514,8 +517,10 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
   }
   free(out->last_q);
   free(out->last_lambda);
+  free(out->probe_scratch);
   out->last_q = NULL;
   out->last_lambda = NULL;
+  out->probe_scratch = NULL;
   return rc;
 }
 

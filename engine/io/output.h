@@ -38,6 +38,7 @@ typedef struct ancf_output {
   double *last_lambda;     /* [nmultipliers] its multipliers (0 if none
                               were given), for the joints' reactions       */
   double last_t;
+  double *probe_scratch;   /* ancf_probe_values' scratch (probe.h)          */
   int progress;            /* enum ancf_progress: a progress line on stderr */
   double last_progress;    /* wall time of the last log line                */
   double start_wall;

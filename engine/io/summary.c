@@ -11,6 +11,7 @@
 
 #include "engine/base/file.h"
 #include "engine/io/output.h"
+#include "engine/io/probe.h"
 #include "engine/linalg/sparse.h"
 
 /* JSON string with escapes. */
@@ -298,15 +299,14 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
   json_number(f, st->steps ? st->max_step : NAN);
   fprintf(f, ", \"rejected\": %ld},\n  \"probes\": {", st->failed_steps);
   for (int p = 0; p < cs->nprobes; p++) {
-    const ancf_point_ref *P = &cs->probes[p].point;
-    static const char *const keys[6] = {"x", "y", "z", "ux", "uy", "uz"};
+    int n;
+    const char *const *keys = ancf_probe_columns(cs->probes[p].kind, &n);
     double x[6];
-    ancf_point_position(P, out->last_q, x);
-    for (int k = 0; k < 3; k++)
-      x[3 + k] = x[k] - P->p0[k];
+    ancf_probe_values(cs, p, out->last_q, out->last_lambda, out->last_t,
+                      out->probe_scratch, x);
     fprintf(f, "%s\n    ", p ? "," : "");
     json_string(f, cs->probes[p].name);
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < n; k++) {
       fprintf(f, "%s\"%s\": ", k ? ", " : ": {", keys[k]);
       json_number(f, x[k]);
     }

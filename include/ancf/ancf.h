@@ -159,7 +159,9 @@ long ancf_sim_steps(const ancf_sim *sim);
 int ancf_sim_get_q(const ancf_sim *sim, double *out, int n);
 int ancf_sim_get_v(const ancf_sim *sim, double *out, int n);
 int ancf_sim_get_multipliers(const ancf_sim *sim, double *out, int n);
-/* Probe i's position x, y, z and displacement ux, uy, uz (out[6]). */
+/* Probe i's values (out[6]): a position probe's x, y, z, ux, uy, uz; a
+ * tangent's or a normal's unit vector, a reaction's force, in out[0..2]
+ * (out[3..5] = 0); the kinds in docs/case-format.md, "probes". */
 int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]);
 
 /* Dynamic runs only (a static solver: ANCF_ERR_INPUT). */

@@ -1,0 +1,85 @@
+/* probe.c - the values of a probe (see probe.h). */
+#include "engine/io/probe.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const *ancf_probe_columns(int kind, int *ncols) {
+  static const char *const position[] = {"x", "y", "z", "ux", "uy", "uz"};
+  static const char *const tangent[] = {"tx", "ty", "tz"};
+  static const char *const normal[] = {"nx", "ny", "nz"};
+  static const char *const reaction[] = {"fx", "fy", "fz"};
+  *ncols = kind == ANCF_PROBE_POSITION ? 6 : 3;
+  return kind == ANCF_PROBE_TANGENT    ? tangent
+         : kind == ANCF_PROBE_NORMAL   ? normal
+         : kind == ANCF_PROBE_REACTION ? reaction
+                                       : position;
+}
+
+size_t ancf_probe_scratch_size(const ancf_case *cs) {
+  size_t n = 1;
+  for (int p = 0; p < cs->nprobes; p++)
+    if (cs->probes[p].kind == ANCF_PROBE_REACTION) {
+      const ancf_constraint *c = &cs->scene->constraints[cs->probes[p].joint];
+      size_t nnz = (size_t)c->type->jacobian_nnz(c);
+      n = nnz + 1 > n ? nnz + 1 : n;
+    }
+  return n;
+}
+
+static void unit(double v[3]) {
+  double s = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int k = 0; k < 3; k++)
+    v[k] = s > 0.0 ? v[k] / s : NAN; /* a zero gradient has no direction */
+}
+
+/* -Phi_q^T lambda of joint pr->joint on the positions of body pr->body's
+ * nodes, summed. The pattern is the probe's (pr->rows, pr->coords). */
+static void reaction(const ancf_case *cs, const ancf_probe *pr,
+                     const double *q, const double *lambda, double t,
+                     double *vals, double f[3]) {
+  const ancf_scene *m = cs->scene;
+  const ancf_constraint *c = &m->constraints[pr->joint];
+  f[0] = f[1] = f[2] = 0.0;
+  if (!lambda)
+    return;
+  c->type->jacobian(c, q, t, vals);
+  for (int e = 0; e < pr->nnz; e++) {
+    int coord = pr->coords[e], node = m->coord_node[coord];
+    int k = coord - m->node_offset[node];
+    if (m->node_body[node] == pr->body && k < 3)
+      f[k] -= vals[e] * lambda[pr->row0 + pr->rows[e]];
+  }
+}
+
+int ancf_probe_values(const ancf_case *cs, int p, const double *q,
+                      const double *lambda, double t, double *scratch,
+                      double *out) {
+  const ancf_probe *pr = &cs->probes[p];
+  int n;
+  ancf_probe_columns(pr->kind, &n);
+  double a[3], b[3];
+  switch (pr->kind) {
+  case ANCF_PROBE_TANGENT:
+    ancf_point_position(&pr->d1, q, out);
+    unit(out);
+    break;
+  case ANCF_PROBE_NORMAL:
+    ancf_point_position(&pr->d1, q, a);
+    ancf_point_position(&pr->d2, q, b);
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+    unit(out);
+    break;
+  case ANCF_PROBE_REACTION:
+    reaction(cs, pr, q, lambda, t, scratch, out);
+    break;
+  default:
+    ancf_point_position(&pr->point, q, out);
+    for (int k = 0; k < 3; k++)
+      out[3 + k] = out[k] - pr->point.p0[k];
+  }
+  return n;
+}
