@@ -24,7 +24,15 @@ docs/case-format.md ("probes") against closed forms and identities:
      (tests/cases/cantilever_tip_load_pinned.yaml): the pin carries the
      whole load (the tip cannot move, the clamp carries nothing), so the
      force the joint applies to the beam is (0, +P, 0);
-  5. bad input: a normal of a beam, a reaction of an unknown joint, an
+  5. nearest: {body, nearest: [x, y, z]} is the material point nearest to
+     a position: on the semicircle (centre c = (0, R), R = 0.5, nodes every
+     18 deg from -90 deg) a point on the inner normal of node 3 (-36 deg),
+     c + 0.2 (cos, sin), has that node as its nearest point (the curve
+     passes through the node with the arc's exact tangent and curvature
+     radius R > 0.3), to the precision a minimisation of the distance
+     has in double precision: d^2 changes by (1 - D/R) s^2 for a shift s,
+     so s ~ D sqrt(eps / (1 - D/R)) = 7e-9 m for D = 0.3: bound 1e-8 m;
+  6. bad input: a normal of a beam, a reaction of an unknown joint, an
      unknown kind: exit 2 at the probe's position.
 """
 import csv
@@ -68,7 +76,8 @@ semi = with_probes("cases/paper/semicircle_beam.yaml",
                    "  tip_dir: {kind: tangent, body: beam, node: last}\n"
                    "  mid_dir: {kind: tangent, body: beam, element: 9, xi: [0.5]}\n"
                    "  mid_a: {body: beam, element: 9, xi: [0.4999]}\n"
-                   "  mid_b: {body: beam, element: 9, xi: [0.5001]}\n",
+                   "  mid_b: {body: beam, element: 9, xi: [0.5001]}\n"
+                   "  near: {body: beam, nearest: [0.1618033988749895, 0.3824429495415054, 0]}\n",
                    "semicircle_tangents")
 rows = run(semi, os.path.join(out, "semicircle"))
 worst_angle = worst_fd = 0.0
@@ -84,6 +93,14 @@ for row in rows:
     n = math.sqrt(sum(x * x for x in d))
     m = vec(row, "mid_dir", ["tx", "ty", "tz"])
     worst_fd = max(worst_fd, max(abs(x / n - y) for x, y in zip(d, m)))
+if rows:
+    R, th = 0.5, math.radians(-36.0)
+    want = (R * math.cos(th), R + R * math.sin(th), 0.0)
+    got = vec(rows[0], "near", "xyz")
+    d = math.dist(got, want)
+    print(f"nearest point: {d:.2e} m from node 3 (bound 1e-8)")
+    if d > 1e-8:
+        fail.append(f"nearest point {got} is {d:.2e} m from node 3 {want}")
 print(f"tangent at the tip vs the closed form: largest angle "
       f"{worst_angle:.2e} rad over {len(rows)} rows (bound 1e-2)")
 print(f"tangent inside an element vs central difference of positions: "

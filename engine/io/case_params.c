@@ -109,13 +109,75 @@ static void point_frame(const ancf_scene *m, int node, ancf_point_ref *P) {
     P->frame0[k] = m->q_ref[P->frame + k];
 }
 
+/* |r0(xi) - x|^2 on element e in the reference configuration */
+static double distance2(const ancf_scene *m, int e, const double *xi,
+                        const double x[3], double *S, double *e0) {
+  const ancf_element_type *T = m->element_type[e];
+  if (T->material_point(ancf_scene_element_data(m, e), xi, S) != ANCF_OK)
+    return INFINITY;
+  ancf_scene_gather(m, e, m->q_ref, e0);
+  double r[3] = {0, 0, 0}, d = 0.0;
+  for (int b = 0; b < T->ndof / 3; b++)
+    for (int k = 0; k < 3; k++)
+      r[k] += S[b] * e0[3 * b + k];
+  for (int k = 0; k < 3; k++)
+    d += (r[k] - x[k]) * (r[k] - x[k]);
+  return d;
+}
+
+/* {body: B, nearest: [x, y, z]}: the material point of B nearest to x in
+ * the reference configuration: the best of a 16-per-direction grid over
+ * every element, then a pattern search that halves its step down to
+ * 1e-12 of the element (the distance is smooth in xi; no derivative of
+ * the shape functions is needed). *k: the element within B. */
+static int nearest_point(loader *L, cnode *xn, int body, int *k, double *xi,
+                         double *dist) {
+  const ancf_scene *m = L->m;
+  const ancf_body *bd = &m->bodies[body];
+  double x[3], S[ANCF_POINT_MAX_BLOCKS], e0[3 * ANCF_POINT_MAX_BLOCKS];
+  ANCF_CALL(case_read_vec3(L, xn, "nearest", x));
+  int dim = bd->type->dim, ng = 16;
+  double best = INFINITY;
+  if (dim > 2 || bd->type->ndof / 3 > ANCF_POINT_MAX_BLOCKS)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: nearest: is for beams and shells; give a rigid "
+                     "body's point as local: [X, Y, Z]",
+                     case_where(L, xn));
+  for (int j = 0; j < bd->nelements; j++)
+    for (int a = 0; a <= ng; a++)
+      for (int b = 0; b <= (dim == 2 ? ng : 0); b++) {
+        double t[3] = {(double)a / ng, (double)b / ng, 0.0};
+        double d = distance2(m, bd->first_element + j, t, x, S, e0);
+        if (d < best)
+          best = d, *k = j, xi[0] = t[0], xi[1] = t[1];
+      }
+  int e = bd->first_element + *k;
+  for (double h = 1.0 / ng; h > 1e-12; h *= 0.5)
+    for (int moved = 1; moved;) {
+      moved = 0;
+      for (int c = 0; c < dim; c++)
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+          double t[3] = {xi[0], xi[1], 0.0};
+          t[c] = fmin(1.0, fmax(0.0, t[c] + sgn * h));
+          double d = distance2(m, e, t, x, S, e0);
+          if (d < best)
+            best = d, xi[0] = t[0], xi[1] = t[1], moved = 1;
+        }
+    }
+  *dist = sqrt(best);
+  return ANCF_OK;
+}
+
 /* A point inside an element: {body: B, element: K, xi: [..]} (an ANCF
- * body), or {body: B, local: [X, Y, Z]} (a rigid body: its one element,
- * body-frame coordinates); the weights from the element's material_point. */
+ * body), {body: B, nearest: [x, y, z]} (the material point nearest to a
+ * position), or {body: B, local: [X, Y, Z]} (a rigid body: its one
+ * element, body-frame coordinates); the weights from the element's
+ * material_point. */
 static int point_in_element(loader *L, cnode *n, ancf_point_ref *P) {
   const ancf_scene *m = L->m;
   cnode *bn = cn_get(n, "body"), *loc = cn_get(n, "local"),
-        *el = cn_get(n, "element"), *xn = cn_get(n, "xi");
+        *el = cn_get(n, "element"), *xn = cn_get(n, "xi"),
+        *near = cn_get(n, "nearest");
   int body, k = 0;
   double xi[3] = {0, 0, 0};
   if (!bn)
@@ -126,8 +188,17 @@ static int point_in_element(loader *L, cnode *n, ancf_point_ref *P) {
   ANCF_CALL(case_find_body(L, bn, &body));
   const ancf_body *bd = &m->bodies[body];
   const ancf_element_type *T = bd->type;
-  ANCF_CALL(cn_check_unused(n, "a point", "body, local, element, xi", L->err));
-  if (loc) {
+  ANCF_CALL(cn_check_unused(n, "a point",
+                            "body, local, element, xi, nearest", L->err));
+  if (near) {
+    double dist;
+    if (loc || el || xn)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: give nearest: alone (not with element:, xi: or "
+                       "local:)",
+                       case_where(L, near));
+    ANCF_CALL(nearest_point(L, near, body, &k, xi, &dist));
+  } else if (loc) {
     if (T->dim != 3)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: local: is a point of a rigid body; body '%s' is "
@@ -186,7 +257,8 @@ void case_point_of_node(const ancf_scene *m, int node, ancf_point_ref *P) {
 }
 
 int case_is_element_point(cnode *n) {
-  return n->kind == CN_MAP && (cn_get(n, "local") || cn_get(n, "xi"));
+  return n->kind == CN_MAP &&
+         (cn_get(n, "local") || cn_get(n, "xi") || cn_get(n, "nearest"));
 }
 
 int case_read_point(loader *L, cnode *n, const char *what, ancf_point_ref *P) {
