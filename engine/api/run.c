@@ -293,15 +293,7 @@ int ancf_run_open_output(ancf_output *out, const ancf_case *c,
                                               1.0, restart, err)
                    : ancf_output_open(out, c, dir, progress, dynamic, 1.0,
                                       err);
-  if (rc != ANCF_OK) {
-    free(out->last_q);
-    free(out->last_lambda);
-    if (out->probes)
-      fclose(out->probes);
-    if (out->pvd)
-      fclose(out->pvd);
-  }
-  return rc;
+  return rc; /* on failure nothing stays open (ancf_output_open) */
 }
 
 int ancf_run_close_output(ancf_output *out, int rc, int restart,

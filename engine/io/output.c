@@ -315,17 +315,36 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
   return ANCF_OK;
 }
 
+/* What output_open made before it failed. */
+static void output_discard(ancf_output *out) {
+  free(out->last_q);
+  free(out->last_lambda);
+  free(out->probe_scratch);
+  out->last_q = out->last_lambda = out->probe_scratch = NULL;
+  if (out->probes)
+    fclose(out->probes);
+  if (out->pvd)
+    fclose(out->pvd);
+  out->probes = out->pvd = NULL;
+}
+
 int ancf_output_open(ancf_output *out, const ancf_case *cs, const char *dir,
                      int progress, int monitors, double t_end,
                      ancf_error *err) {
-  return output_open(out, cs, dir, progress, monitors, t_end, NULL, err);
+  int rc = output_open(out, cs, dir, progress, monitors, t_end, NULL, err);
+  if (rc != ANCF_OK)
+    output_discard(out);
+  return rc;
 }
 
 int ancf_output_open_restart(ancf_output *out, const ancf_case *cs,
                              const char *dir, int progress, int monitors,
                              double t_end, const ancf_checkpoint *c,
                              ancf_error *err) {
-  return output_open(out, cs, dir, progress, monitors, t_end, c, err);
+  int rc = output_open(out, cs, dir, progress, monitors, t_end, c, err);
+  if (rc != ANCF_OK)
+    output_discard(out);
+  return rc;
 }
 
 int ancf_output_checkpoint_due(const ancf_output *out, double t) {
