@@ -151,6 +151,15 @@ add_test(NAME double_shell_pendulum_mesh_sequence
                  ${PROJECT_SOURCE_DIR} ${OUT}/double_pendulum)
 set_tests_properties(double_shell_pendulum_mesh_sequence PROPERTIES
                      LABELS "dynamics;slow" TIMEOUT 1800)
+# ... and 6x4 over 0.1 s in the Release pass: IDA (GGL, index 3) against
+# generalized-alpha within the runs' own error estimates, generalized-
+# alpha's energy balance at rho_inf = 1 (order 2 in h), IDA's energy change
+# falling with rtol (tests/check_double_shell_pendulum.py)
+add_test(NAME double_shell_pendulum_ida_vs_ga
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_double_shell_pendulum.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/double_shell_pendulum_6x4)
+set_tests_properties(double_shell_pendulum_ida_vs_ga PROPERTIES
+                     LABELS "dynamics;reference")
 
 add_test(NAME sigint_ends_run_cleanly
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_sigint.py ${ANCF}

@@ -71,11 +71,12 @@ solver:
   t_end: 1.0
   output_interval: 0.01
   generalized_alpha: {h: 5e-4, rho_inf: 0.8}
-  # IDA (measured): the number of steps depends on whether the error test
-  # resolves the shells' high-frequency vibrations; 12x8 at rtol 1e-4: 632
-  # steps, 23 s, F.uz within 1.7e-3 m of generalized-alpha up to 0.8 s and
-  # 1.1e-2 m at 1 s; at 1e-3 only 232 steps but 0.09 m off at 1 s. 6x4 at
-  # 1e-4 takes 53000 steps (36 s).
+  # IDA (measured, docs/dynamics.md): at rtol 1e-4 its BDF formulas damp
+  # the shells' vibrations (12x8 over 1 s: GGL 13247 steps, -12.7% of the
+  # peak kinetic energy, F.uz within 9.7e-3 m of generalized-alpha; index 3
+  # 369 steps, -4.2%, 5.9e-3 m); at rtol 1e-6 over 0.1 s (6x4) both agree
+  # with generalized-alpha within their error estimates (ctest
+  # double_shell_pendulum_ida_vs_ga).
   ida: {formulation: ggl, rtol: 1e-4}
 output:
   vtk_every: 5
