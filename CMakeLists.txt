@@ -65,6 +65,10 @@ endif()
 find_package(Threads REQUIRED)
 # zlib: the compressed binary VTU output (engine/io/vtu_writer.c)
 find_package(ZLIB REQUIRED)
+# ARPACK-ng: the Lanczos eigensolver of solver.type: modal
+# (engine/solvers/modal.c, its C interface arpack/arpack.h)
+find_library(ARPACK_LIBRARY arpack REQUIRED)
+find_path(ARPACK_INCLUDE_DIR arpack/arpack.h REQUIRED)
 # The dependencies, per target. In the build tree every target that links
 # the library sees the engine's headers (the source root: "engine/...") and
 # the dependencies' headers they include. Installed, the shared library
@@ -82,12 +86,14 @@ set(ANCF_DEPENDENCIES
   PkgConfig::YAML
   Threads::Threads
   ZLIB::ZLIB
+  ${ARPACK_LIBRARY}
   m)
 # (include/ too: the library's own sources may include <ancf/ancf.h> as
 # its users do.)
 target_include_directories(ancf_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ancf_objects PUBLIC ${ANCF_DEPENDENCIES})
+target_include_directories(ancf_objects PRIVATE ${ARPACK_INCLUDE_DIR})
 foreach(target ancf ancf_static)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -158,7 +164,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ancfConfig.cmake
 # shared-library user's `pkg-config --cflags ancf` fail without libyaml-dev.
 set(ANCF_PC_LIBS_PRIVATE "-lsundials_kinsol -lsundials_ida \
 -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial \
--lklu${ANCF_PC_LIBS_PRIVATE} -lyaml -lz -lpthread -lm")
+-lklu${ANCF_PC_LIBS_PRIVATE} -lyaml -lz -larpack -lpthread -lm")
 file(RELATIVE_PATH ANCF_PC_TO_PREFIX
      ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" ANCF_PC_TO_PREFIX "${ANCF_PC_TO_PREFIX}")

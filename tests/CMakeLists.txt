@@ -446,3 +446,20 @@ add_test(NAME probe_kinds
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_probe_kinds.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/probe_kinds)
 set_tests_properties(probe_kinds PROPERTIES LABELS "unit;reference")
+
+# solver.type: modal (ARPACK shift-invert): cantilever and free-free beam
+# against Euler-Bernoulli at two meshes (order-4 convergence, Richardson),
+# a prestressed string about its static state, generalized-alpha's free
+# vibration period, bad input (tests/check_modal.py)
+add_test(NAME modal
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_modal.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/modal)
+set_tests_properties(modal PROPERTIES LABELS modal)
+
+# `ancf bench` on the flexible pendulum (0.2 s): every solver's sweep in
+# bench.csv, generalized-alpha's error of order 2 in h, the plot's error
+# definition, ticks and labels (tests/check_bench.py)
+add_test(NAME bench_work_precision
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_bench.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/bench)
+set_tests_properties(bench_work_precision PROPERTIES LABELS "unit;dynamics")

@@ -7,7 +7,8 @@ set -eu
 # python3-cffi python3-numpy python3-pytest: the Python package python/ancf
 # (cffi ABI mode over libancf.so, docs/python.md) and its tests
 # zlib1g-dev: the compressed binary VTU output (engine/io/vtu_writer.c)
-packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev zlib1g-dev gnuplot-nox python3-cffi python3-numpy python3-pytest"
+# libarpack2-dev: ARPACK-ng, the eigensolver of solver.type: modal
+packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev zlib1g-dev libarpack2-dev gnuplot-nox python3-cffi python3-numpy python3-pytest"
 for option in "$@"; do
   case "$option" in
     # what the full test suite needs (tools/test-all.sh): clang with its

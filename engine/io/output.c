@@ -281,6 +281,8 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
     remove(old);
     snprintf(old, sizeof old, "%s/checkpoint.prev.bin", out->directory);
     remove(old);
+    snprintf(old, sizeof old, "%s/modes.csv", out->directory);
+    remove(old); /* a modal run's: written again only by one */
     remove_old_vtk(out->directory, cs->name);
     out->probes = fopen(path, "w");
     if (!out->probes)
@@ -326,6 +328,8 @@ static void output_discard(ancf_output *out) {
   if (out->pvd)
     fclose(out->pvd);
   out->probes = out->pvd = NULL;
+  free(out->mode_hz);
+  out->mode_hz = NULL;
 }
 
 int ancf_output_open(ancf_output *out, const ancf_case *cs, const char *dir,
@@ -499,6 +503,102 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
   return ANCF_OK;
 }
 
+/* ---- modes (solver.type: modal) ----------------------------------------- */
+static const char modes_head[] =
+    "mode,frequency_hz,generalized_mass,participation_x,participation_y,"
+    "participation_z\n";
+
+/* modes.csv and, with output.vtk, vtk/CASE_modes.pvd: at the first mode. */
+static int mode_files_open(ancf_output *out, ancf_error *err) {
+  char path[1200];
+  snprintf(path, sizeof path, "%s/modes.csv", out->directory);
+  out->modes_csv = fopen(path, "w");
+  if (!out->modes_csv)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                     strerror(errno));
+  fputs(modes_head, out->modes_csv);
+  ANCF_CALL(ancf_file_flush(out->modes_csv, path, 0, err));
+  if (!out->cs->output.vtk)
+    return ANCF_OK;
+  snprintf(path, sizeof path, "%s/vtk/%s_modes.pvd", out->directory,
+           out->cs->name);
+  out->modes_pvd = fopen(path, "w");
+  if (!out->modes_pvd)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", path,
+                     strerror(errno));
+  fputs(pvd_head, out->modes_pvd);
+  return ancf_file_flush(out->modes_pvd, path, 0, err);
+}
+
+/* The frequency for summary.json's "modes". */
+static int mode_keep(ancf_output *out, double frequency_hz, ancf_error *err) {
+  if (out->nmodes == out->modes_capacity) {
+    int cap = out->modes_capacity ? 2 * out->modes_capacity : 16;
+    double *p = realloc(out->mode_hz, (size_t)cap * sizeof *p);
+    if (!p)
+      return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    out->mode_hz = p;
+    out->modes_capacity = cap;
+  }
+  out->mode_hz[out->nmodes++] = frequency_hz;
+  return ANCF_OK;
+}
+
+int ancf_output_mode(ancf_output *out, int index, double frequency_hz,
+                     double generalized_mass, const double participation[3],
+                     const double *q_shape, ancf_error *err) {
+  if (!out->modes_csv)
+    ANCF_CALL(mode_files_open(out, err));
+  char path[1200];
+  snprintf(path, sizeof path, "%s/modes.csv", out->directory);
+  fprintf(out->modes_csv, "%d,%.12g,%.12g,%.12g,%.12g,%.12g\n", index,
+          frequency_hz, generalized_mass, participation[0], participation[1],
+          participation[2]);
+  ANCF_CALL(ancf_file_flush(out->modes_csv, path, 0, err));
+  ANCF_CALL(mode_keep(out, frequency_hz, err));
+  if (!out->modes_pvd)
+    return ANCF_OK;
+  char name[300];
+  snprintf(name, sizeof name, "%s_mode_%03d", out->cs->name, index);
+  ANCF_CALL(ancf_output_write_vtu_named(out, name, (double)index, q_shape,
+                                        NULL, err));
+  fprintf(out->modes_pvd,
+          "<DataSet timestep=\"%d\" part=\"0\" file=\"%s.vtu\"/>\n", index,
+          name);
+  snprintf(path, sizeof path, "%s/vtk/%s_modes.pvd", out->directory,
+           out->cs->name);
+  ANCF_CALL(ancf_file_flush(out->modes_pvd, path, 0, err));
+  out->vtk_files++;
+  return ANCF_OK;
+}
+
+/* Closes modes.csv and the modes' PVD (ends it); the first failure into
+ * *rc / *e unless one is there already. */
+static void mode_files_close(ancf_output *out, int *rc, ancf_error *e) {
+  char path[1200];
+  ancf_error here;
+  if (out->modes_csv) {
+    snprintf(path, sizeof path, "%s/modes.csv", out->directory);
+    if (ancf_file_close(out->modes_csv, path, 0, &here) != ANCF_OK &&
+        *rc == ANCF_OK) {
+      *rc = here.code;
+      *e = here;
+    }
+    out->modes_csv = NULL;
+  }
+  if (out->modes_pvd) {
+    fprintf(out->modes_pvd, "</Collection>\n</VTKFile>\n");
+    snprintf(path, sizeof path, "%s/vtk/%s_modes.pvd", out->directory,
+             out->cs->name);
+    if (ancf_file_close(out->modes_pvd, path, 0, &here) != ANCF_OK &&
+        *rc == ANCF_OK) {
+      *rc = here.code;
+      *e = here;
+    }
+    out->modes_pvd = NULL;
+  }
+}
+
 int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
                       const char *message, ancf_error *err) {
   if (out->progress == ANCF_PROGRESS_TERMINAL)
@@ -525,6 +625,7 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
     }
     out->pvd = NULL;
   }
+  mode_files_close(out, &close_rc, &close_err);
   if (close_rc != ANCF_OK && status == ANCF_OK) {
     status = close_rc;
     message = close_err.message;
@@ -537,9 +638,11 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
   free(out->last_q);
   free(out->last_lambda);
   free(out->probe_scratch);
+  free(out->mode_hz);
   out->last_q = NULL;
   out->last_lambda = NULL;
   out->probe_scratch = NULL;
+  out->mode_hz = NULL;
   return rc;
 }
 
@@ -558,6 +661,13 @@ static int io_step(void *ctx, long step, double t, const double *q,
                    ancf_error *err) {
   return ancf_output_step(ctx, step, t, q, v, lambda, mon, newton_iterations,
                           err);
+}
+
+static int io_mode(void *ctx, int index, double frequency_hz,
+                   double generalized_mass, const double participation[3],
+                   const double *q_shape, ancf_error *err) {
+  return ancf_output_mode(ctx, index, frequency_hz, generalized_mass,
+                          participation, q_shape, err);
 }
 
 static int io_checkpoint_due(void *ctx, double t) {
@@ -597,6 +707,7 @@ void ancf_output_solver_io(ancf_output *out, ancf_solver_io *io) {
   io->checkpoint = io_checkpoint;
   io->interrupted = io_interrupted;
   io->interrupt_name = io_interrupt_name;
+  io->mode = io_mode;
   io->checkpoints = out->checkpoint_every > 0.0;
   if (out->restart) {
     io->resume_state = out->restart->solver_state;

@@ -71,6 +71,11 @@ typedef struct ancf_output {
   int vtk_grid_files;
   int pvd_by_step;         /* PVD timestep = step number, not t (set by
                               arc-length statics, whose t is not monotone) */
+  /* `solver.type: modal` (ancf_output_mode): modes.csv, the
+   * vtk/CASE_modes.pvd series, and the frequencies for summary.json */
+  FILE *modes_csv, *modes_pvd;
+  int nmodes, modes_capacity;
+  double *mode_hz;         /* [nmodes]                                      */
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress
@@ -107,9 +112,21 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
 int ancf_output_close(ancf_output *out, const ancf_run_stats *stats,
                       int status, const char *message, ancf_error *err);
 
+/* One mode of a modal run (solver.h, io->mode): a row of modes.csv,
+ * vtk/CASE_mode_NNN.vtu of q_shape in vtk/CASE_modes.pvd (timestep: the
+ * mode's index), its frequency in summary.json's "modes". */
+int ancf_output_mode(ancf_output *out, int index, double frequency_hz,
+                     double generalized_mass, const double participation[3],
+                     const double *q_shape, ancf_error *err);
+
 /* The parts of the outputs in their own files (vtk.c, summary.c). */
 int ancf_output_write_vtu(ancf_output *out, long step, double t,
                           const double *q, const double *v, ancf_error *err);
+/* The same frame as vtk/NAME.vtu (NAME without its extension), added to
+ * no series: the caller lists it. */
+int ancf_output_write_vtu_named(ancf_output *out, const char *name, double t,
+                                const double *q, const double *v,
+                                ancf_error *err);
 int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
                               int status, const char *message,
                               ancf_error *err);

@@ -349,6 +349,16 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
     json_number(f, out->restart ? out->restart->t : NAN);
     fprintf(f, "}");
   }
+  if (out->nmodes) {
+    fprintf(f, ",\n  \"modes\": [");
+    for (int i = 0; i < out->nmodes; i++) {
+      fprintf(f, "%s\n    {\"index\": %d, \"frequency_hz\": ", i ? "," : "",
+              i + 1);
+      json_number(f, out->mode_hz[i]);
+      fprintf(f, "}");
+    }
+    fprintf(f, "\n  ]");
+  }
   json_timings(f, cs, st, out->steps_before);
   fprintf(f, ",\n  \"t\": ");
   json_number(f, out->last_t);

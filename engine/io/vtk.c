@@ -291,8 +291,9 @@ static int write_file(vtk_frame *F, double t, const char *path,
   return ANCF_OK;
 }
 
-int ancf_output_write_vtu(ancf_output *out, long step, double t,
-                          const double *q, const double *v, ancf_error *err) {
+/* The frame of q, v written to path. */
+static int write_frame(ancf_output *out, const char *path, double t,
+                       const double *q, const double *v, ancf_error *err) {
   const ancf_case *cs = out->cs;
   vtk_frame F;
   memset(&F, 0, sizeof F);
@@ -315,12 +316,26 @@ int ancf_output_write_vtu(ancf_output *out, long step, double t,
            k < body->first_element + body->nelements; k++)
         fill_element(&F, k);
   }
+  rc = write_file(&F, t, path, err);
+  frame_free(&F);
+  return rc;
+}
+
+int ancf_output_write_vtu_named(ancf_output *out, const char *name, double t,
+                                const double *q, const double *v,
+                                ancf_error *err) {
+  char path[1400];
+  snprintf(path, sizeof path, "%s/vtk/%s.vtu", out->directory, name);
+  return write_frame(out, path, t, q, v, err);
+}
+
+int ancf_output_write_vtu(ancf_output *out, long step, double t,
+                          const double *q, const double *v, ancf_error *err) {
+  const ancf_case *cs = out->cs;
   char name[256], path[1400];
   snprintf(name, sizeof name, "%s_%06ld.vtu", cs->name, step);
   snprintf(path, sizeof path, "%s/vtk/%s", out->directory, name);
-  rc = write_file(&F, t, path, err);
-  frame_free(&F);
-  ANCF_CALL(rc);
+  ANCF_CALL(write_frame(out, path, t, q, v, err));
   /* a load factor that goes down (arc length) is no time axis for a
    * viewer, which sorts by timestep: use the increment number there */
   fprintf(out->pvd, "<DataSet timestep=\"%.12g\" part=\"0\" file=\"%s\"/>\n",

@@ -89,6 +89,16 @@ typedef struct ancf_solver_io {
    * which signal, for the message. */
   int (*interrupted)(void *ctx);
   const char *(*interrupt_name)(void *ctx);
+  /* a mode of `solver.type: modal` (may be NULL: not reported): index
+   * from 1, frequency in Hz (0 for a rigid-body mode), the generalized
+   * mass phi^T M phi and the participation factors phi^T M r_d / phi^T M
+   * phi of the unit rigid translations along x, y, z for the shape phi
+   * scaled to a largest nodal displacement of 1; q_shape [ncoord] the
+   * linearisation state plus phi at 0.1 of the model size (modal.c,
+   * docs/modal.md). Non-zero: an output error. */
+  int (*mode)(void *ctx, int index, double frequency_hz,
+              double generalized_mass, const double participation[3],
+              const double *q_shape, ancf_error *err);
   /* 1 if checkpoint_due can ever return 1 (a solver keeps what a
    * checkpoint needs only then) */
   int checkpoints;

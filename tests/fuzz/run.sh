@@ -83,7 +83,7 @@ for f in $(ls engine/*/*.c engine/*/*/*.c elements/*.c constraints/*.c | grep -v
   fi
   objs="$objs $o"
 done
-libs="-lsundials_kinsol -lsundials_ida -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lklu -lyaml -lz -lpthread -lm"
+libs="-lsundials_kinsol -lsundials_ida -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lklu -larpack -lyaml -lz -lpthread -lm"
 for t in case_loader set checkpoint compare; do
   clang $cflags -fsanitize=fuzzer "tests/fuzz/fuzz_$t.c" $objs -o "$out/fuzz_$t" $libs
 done
