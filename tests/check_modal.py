@@ -33,6 +33,10 @@ forms. Usage: check_modal.py ANCF SOURCE_DIR OUT_DIR
    slope over all), within 0.1%.
 5. bad input: an unknown key, modes: 0, a material without rho: exit 2 with
    file:line:column.
+6. a square cantilever plate (cases/modal/cantilever_plate.yaml) against
+   Leissa, Vibration of Plates, NASA SP-160 (1969), Table 4.20: converged
+   in the mesh and below Leissa's Ritz upper bounds by at most 1% (a
+   chosen bound: the table states no error).
 """
 import csv
 import math
@@ -181,6 +185,29 @@ print("     generalized-alpha: %d zero crossings, f %.6f Hz; modal %.6f Hz "
       "(rel %.2e)" % (n, f_ga, f16[0], rel))
 check(n >= 10 and abs(rel) < 1e-3,
       "generalized-alpha's free vibration period = modal f_1 within 0.1%")
+
+# 6. cantilever plate against Leissa 1969 (tests/reference/
+# leissa1969_cantilever_plate.csv): the shell mesh converges (16 -> 32 per
+# side changes each of the 5 frequencies by less than 0.2%), and the
+# converged values lie below Leissa's, which are Rayleigh-Ritz upper
+# bounds of the exact eigenvalues (Barton 1951, few terms), by at most 1%:
+# a bound this test sets for that truncation (a stated choice: the table
+# gives no error estimate)
+LEISSA = [3.492, 8.525, 21.43, 27.33, 31.11]
+D_PLATE = 2.1e11 * 0.01**3 / (12 * (1 - 0.3**2))
+LAMBDA = 2 * math.pi / math.sqrt(D_PLATE / (7850.0 * 0.01))  # a = 1 m
+p16 = modes("cantilever_plate.yaml", "plate16", "parameters.n=16")
+p32 = modes("cantilever_plate.yaml", "plate32", "parameters.n=32")
+for i, ref in enumerate(LEISSA):
+    lam16, lam32 = p16[i] * LAMBDA, p32[i] * LAMBDA
+    change = abs(lam32 - lam16) / lam32
+    below = (ref - lam32) / ref
+    print("     plate mode %d: lambda 16x16 %.4f, 32x32 %.4f (change %.1e), "
+          "Leissa %.4g (ours %.2f%% below)" % (i + 1, lam16, lam32, change,
+                                              ref, 100 * below))
+    check(change < 2e-3 and 0 <= below <= 1e-2,
+          "plate mode %d: converged, below Leissa's upper bound within 1%%"
+          % (i + 1))
 
 # 5. bad input
 with open(os.path.join(CASES, "cantilever.yaml")) as f:
