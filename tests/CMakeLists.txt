@@ -112,6 +112,23 @@ ancf_reference_test(liu2012_table1_plate_50x15
   ${CASES}/paper/parallelogram_plate_50x15.yaml ${REF}/liu2012_table1_plate_50x15.csv
   --set output.vtk=false)
 set_tests_properties(reference_liu2012_table1_plate_50x15 PROPERTIES LABELS "reference;slow")
+# Table 1 is held to its print precision (tolerances derived in the tables'
+# headers): E x 1.001, which moves C by about 0.1%, must fail at 20x6 and
+# 50x15 (exit 3)
+add_test(NAME reference_liu2012_table1_plate_20x6_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3
+                 ${ANCF} compare ${CASES}/paper/parallelogram_plate_20x6.yaml
+                 ${REF}/liu2012_table1_plate_20x6.csv -o ${OUT}/plate_20x6_perturbed
+                 --set materials.steel.E=1.001*E --set output.vtk=false)
+set_tests_properties(reference_liu2012_table1_plate_20x6_perturbed_E_fails
+                     PROPERTIES LABELS reference)
+add_test(NAME reference_liu2012_table1_plate_50x15_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3
+                 ${ANCF} compare ${CASES}/paper/parallelogram_plate_50x15.yaml
+                 ${REF}/liu2012_table1_plate_50x15.csv -o ${OUT}/plate_50x15_perturbed
+                 --set materials.steel.E=1.001*E --set output.vtk=false)
+set_tests_properties(reference_liu2012_table1_plate_50x15_perturbed_E_fails
+                     PROPERTIES LABELS "reference;slow")
 
 # Pull-out of an open-ended cylinder (Sze et al. 2004 test 3.5; seed Sect. 6.3)
 ancf_reference_test(sze2004_pullout_8x12

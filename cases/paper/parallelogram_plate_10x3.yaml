@@ -14,9 +14,16 @@
 #   - the forces are normal to the plate (+z), F = 20 N in total, 10 N at each
 #     of B and C (dead loads);
 #   - nu = 0.3 (steel).
-#   This reading reproduces the paper's ANCF values of Table 1 at all three
-#   meshes (C: 0.6% / 0.2% / 0.3% at 10x3, <= 0.08% at 20x6, <= 0.03% at
-#   50x15 in ux / uy / uz). The readings tried and rejected: 20 N at each
+#   The load split (F/2 at each corner) and nu = 0.3 are not in the text:
+#   they were chosen because they fit Table 1 (the other readings tried,
+#   below, do not), so they are a fit, not data.
+#   Quadrature: 5 x 5 Gauss points for the stiffness (gauss_points: 5;
+#   5 and 6 differ by < 1.3e-6 relative). With it this reading reproduces
+#   the paper's ANCF values of Table 1 at all three meshes within their
+#   print precision (4 digits); with the element's default 3 x 3 it differs
+#   by up to 0.56% (10x3 ux), 0.087% (20x6 uy), 0.024% (50x15 uy): the
+#   paper's integration was evidently the finer one.
+#   Readings tried and rejected: 20 N at each
 #   corner (uz(C) 0.357 m at 20x6 against 0.268), nu = 0 (uz 0.279), the long
 #   edges inclined instead of the short ones (uy of the wrong sign and size),
 #   cos(theta) = -0.6 (B and C swap roles; uy negative).
@@ -40,6 +47,7 @@ bodies:
     lengths: [L, W]
     angle_deg: acos(cos_theta)*180/pi
     elements: [10, 3]
+    gauss_points: 5    # the stiffness integrated to convergence: see the top
 node_sets:
   B: {body: plate, corner: i1j0}
   C: {body: plate, corner: i1j1}
