@@ -33,6 +33,8 @@ typedef struct ancf_element_params {
   double center[3];         /* centre of mass                             */
   double second_moment[9];  /* Int X X^T dm about the origin, row-major   */
   double size;              /* a length: tolerances and drawing           */
+  int bending_exact; /* beam: 0 = Eq. (19) of the paper (`bending: paper`),
+                        1 = Reissner's extensible rod (`bending: exact`)  */
 } ancf_element_params;
 
 typedef struct ancf_element_type {

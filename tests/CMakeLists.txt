@@ -480,3 +480,11 @@ add_test(NAME bench_work_precision
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_bench.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/bench)
 set_tests_properties(bench_work_precision PROPERTIES LABELS "unit;dynamics")
+
+# bending: exact against Reissner's extensible elastica (shooting, RK4): a
+# cantilever under a dead tip load, EA L^2/EI = 1e3, 16/32/64 elements;
+# bending: paper's mesh-independent difference (tests/check_extensible_elastica.py)
+add_test(NAME reference_extensible_elastica
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_extensible_elastica.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/extensible_elastica)
+set_tests_properties(reference_extensible_elastica PROPERTIES LABELS reference)

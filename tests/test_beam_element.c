@@ -24,6 +24,13 @@
  *   7. element energy = independent energy at random states.
  *   8. bad input is rejected (parameters, gauss_points, degenerate element,
  *      zero tangent, non-finite coordinates).
+ *   1, 2 are repeated with bending_exact = 1 (Reissner's extensible rod,
+ *   eps = |r'| - 1, kappa = |r' x r''| / |r'|^2), same tolerances, and
+ *   9. bending: exact: energy = an independent evaluation of the rod's
+ *      definition (cross product of r' and r'' in arc length), strains()
+ *      integrating to energy(), reference state, uniform stretch
+ *      (U = EA l (lambda - 1)^2 / 2), the measures' relation to the paper's
+ *      on a straight reference, bending_exact = 2 rejected.
  * Also prints a Gauss-point convergence table and timings (not pass/fail).
  */
 #define _POSIX_C_SOURCE 199309L
@@ -152,6 +159,41 @@ static double exact_energy(const double *e, const double *e0, double l, int n,
   return U;
 }
 
+/* bending: exact, recomputed from its definition (Reissner's extensible
+ * rod): ' = d/dS = |r0_xi|^-1 d/dxi, eps = |r'| - 1, kappa = |r' x r''| /
+ * |r'|^2, U = Int EA/2 eps^2 + EI/2 (kappa - kappa0)^2 dS, n points,
+ * unregularised. r'' is formed with the d|r0_xi|/dxi term, which the cross
+ * product with r' removes: an independent route to the element's kx. */
+static double exact_rod_energy(const double *e, const double *e0, double l,
+                               int n, double EA, double EI) {
+  double x[MAX_POINTS], w[MAX_POINTS], U = 0.0;
+  gauss_rule(n, x, w);
+  for (int i = 0; i < n; ++i) {
+    double dS[4], d2S[4], a[3], b[3], a0[3], b0[3];
+    double r1[3], r2[3], r01[3], r02[3], c[3], c0[3];
+    shape_derivatives(x[i], l, dS, d2S);
+    combine(dS, e, a);
+    combine(d2S, e, b);
+    combine(dS, e0, a0);
+    combine(d2S, e0, b0);
+    double J0 = norm(a0, 3), dJ0 = ancf_dot3(a0, b0) / J0; /* dJ0/dxi */
+    for (int k = 0; k < 3; ++k) {
+      r1[k] = a[k] / J0;
+      r2[k] = (b[k] - dJ0 / J0 * a[k]) / (J0 * J0);
+      r01[k] = a0[k] / J0;
+      r02[k] = (b0[k] - dJ0 / J0 * a0[k]) / (J0 * J0);
+    }
+    ancf_cross3(r1, r2, c);
+    ancf_cross3(r01, r02, c0);
+    double eps = norm(r1, 3) - 1.0;
+    double kappa = norm(c, 3) / ancf_dot3(r1, r1);
+    double kappa0 = norm(c0, 3) / ancf_dot3(r01, r01);
+    U += w[i] * J0 * (0.5 * EA * eps * eps +
+                      0.5 * EI * (kappa - kappa0) * (kappa - kappa0));
+  }
+  return U;
+}
+
 /* ---- test fixtures ------------------------------------------------------ */
 
 typedef struct fixture {
@@ -267,15 +309,17 @@ static double fd_jacobian_ratio(const void *data, const double *e, double l,
 
 /* ---- the checks ---------------------------------------------------------- */
 
-static void test_fd(const fixture *fx, void *data, int *failures) {
+static void test_fd(const fixture *fx, void *data, int *failures,
+                    int bending_exact) {
   static const struct { const char *name; double A, I; } stiffness[3] = {
       {"balanced EA=1 EI=1e-2", 1.0, 1e-2},
       {"axial    EA=1 EI=1e-12", 1.0, 1e-12},
       {"bending  EA=1e-12 EI=1", 1e-12, 1.0}};
-  printf("\n1. FD checks, %s reference (l = %.15g), rel. step 1e-6\n", fx->name,
-         fx->length);
+  printf("\n1. FD checks, %s reference (l = %.15g), bending: %s, rel. step "
+         "1e-6\n", fx->name, fx->length, bending_exact ? "exact" : "paper");
   for (int s = 0; s < 3; ++s) {
     ancf_element_params p = params(1.0, stiffness[s].A, stiffness[s].I, 1.0, 0);
+    p.bending_exact = bending_exact;
     init_or_die(data, fx->e0, &p);
     prng g = {12345u + (uint64_t)s};
     double worst_f = 0.0, worst_K = 0.0, worst_same = 0.0, worst_sym = 0.0;
@@ -309,8 +353,10 @@ static void test_fd(const fixture *fx, void *data, int *failures) {
   }
 }
 
-static void test_rigid(const fixture *fx, void *data, int *failures) {
+static void test_rigid(const fixture *fx, void *data, int *failures,
+                       int bending_exact) {
   ancf_element_params p = params(1.0, 1.0, 1e-2, 1.0, 0);
+  p.bending_exact = bending_exact;
   init_or_die(data, fx->e0, &p);
   prng g = {777u};
   double axis[3] = {prng_uniform(&g), prng_uniform(&g), prng_uniform(&g)};
@@ -343,8 +389,8 @@ static void test_rigid(const fixture *fx, void *data, int *failures) {
     worst_f = fmax(worst_f, diff_norm(fq, Qf, NDOF) / norm(f, NDOF));
     worst_K = fmax(worst_K, diff_norm(Kq, QKQ, NDOF * NDOF) / norm(K, NDOF * NDOF));
   }
-  printf("\n2. Rigid motion (2.5 rad about a random axis + shift), %s reference\n",
-         fx->name);
+  printf("\n2. Rigid motion (2.5 rad about a random axis + shift), %s reference, "
+         "bending: %s\n", fx->name, bending_exact ? "exact" : "paper");
   check(failures, "|U(Qe+c) - U(e)| / |U(e)|", worst_U, 1e-12);
   check(failures, "||f(Qe+c) - Q f(e)|| / ||f||", worst_f, 1e-10);
   check(failures, "||K(Qe+c) - Q K(e) Q^T|| / ||K||", worst_K, 1e-10);
@@ -592,6 +638,104 @@ static void test_bad_input(const fixture *fx, void *data, int *failures) {
                  beam->elastic_jacobian(data, e, NULL, K) != ANCF_OK);
 }
 
+/* bending: exact beyond the FD and rigid-motion checks: its energy against
+ * the independent exact_rod_energy, the exact axial energy of a uniform
+ * stretch (EA l (lambda - 1)^2 / 2), the reference state, strains() at the
+ * Gauss points integrating to energy(), and the exact measures' relation to
+ * the paper's (eps: Green strain -> stretch - 1; kappa: divided by |r'|). */
+static void test_exact_rod(const fixture *straight, const fixture *curved,
+                           void *data, int *failures) {
+  const double EA = 1.0, EI = 1e-2;
+  const fixture *fx_all[2] = {straight, curved};
+  printf("\n9. bending: exact (Reissner's extensible rod)\n");
+  for (int f_i = 0; f_i < 2; ++f_i) {
+    const fixture *fx = fx_all[f_i];
+    double worst = 0.0, worst_density = 0.0;
+    for (int n = 3; n <= 7; n += 2) {
+      ancf_element_params p = params(1.0, EA, EI, 1.0, n);
+      p.bending_exact = 1;
+      init_or_die(data, fx->e0, &p);
+      prng g = {999u};
+      double xg[MAX_POINTS], wg[MAX_POINTS];
+      gauss_rule(n, xg, wg);
+      for (int trial = 0; trial < 5; ++trial) {
+        double e[NDOF], U, sum = 0.0;
+        random_state(&g, fx, e);
+        beam->energy(data, e, &U);
+        double Ux = exact_rod_energy(e, fx->e0, fx->length, n, EA, EI);
+        worst = fmax(worst, fabs(U - Ux) / fabs(Ux));
+        for (int i = 0; i < n; ++i) {
+          double out[2], density, dS[4], d2S[4], a0[3];
+          beam->strains(data, e, &xg[i], out, &density);
+          shape_derivatives(xg[i], fx->length, dS, d2S);
+          combine(dS, fx->e0, a0);
+          sum += wg[i] * norm(a0, 3) * density;
+        }
+        worst_density = fmax(worst_density, fabs(sum - U) / fabs(U));
+      }
+    }
+    char what[100];
+    snprintf(what, sizeof what, "%s: max |U - U_rod_indep| / U (3, 5, 7 points)",
+             fx->name);
+    check(failures, what, worst, 1e-10);
+    snprintf(what, sizeof what, "%s: |Int density dl - U| / U (strains())",
+             fx->name);
+    check(failures, what, worst_density, 1e-12);
+    ancf_element_params p = params(1.0, EA, EI, 1.0, 0);
+    p.bending_exact = 1;
+    init_or_die(data, fx->e0, &p);
+    double f[NDOF], K[NDOF * NDOF], U;
+    int rc = beam->energy(data, fx->e0, &U) |
+             beam->elastic_jacobian(data, fx->e0, f, K);
+    snprintf(what, sizeof what, "%s reference state: calls succeed", fx->name);
+    check_true(failures, what, rc == 0);
+    check(failures, "  |U| / (EA l)", fabs(U) / (EA * fx->length), 1e-24);
+    check(failures, "  ||f|| / EA", norm(f, NDOF) / EA, 1e-12);
+  }
+  /* uniform stretch of the straight reference: eps = lambda - 1 exactly */
+  ancf_element_params p = params(1.0, EA, EI, 1.0, 0);
+  p.bending_exact = 1;
+  init_or_die(data, straight->e0, &p);
+  const double stretch = 1.3;
+  double e[NDOF], U, out[2], density, half = 0.5;
+  straight_state(straight->length, stretch, e);
+  beam->energy(data, e, &U);
+  beam->strains(data, e, &half, out, &density);
+  double expected = 0.5 * EA * straight->length * (stretch - 1) * (stretch - 1);
+  printf("      stretch 1.3: U = %.15g, EA l (lambda-1)^2/2 = %.15g, "
+         "axial_strain = %.15g\n", U, expected, out[0]);
+  check(failures, "  |U - EA l (lambda - 1)^2/2| / U", fabs(U - expected) / expected,
+        1e-13);
+  check(failures, "  |axial_strain - (lambda - 1)|", fabs(out[0] - 0.3), 1e-15);
+  /* the two options' measures at one point of a random state: with s =
+   * |r'| = sqrt(1 + 2 eps_paper), eps_exact = s - 1 and kappa_exact =
+   * kappa_paper / s (straight reference, kbar0 = 0) */
+  prng g = {55u};
+  double worst_ratio = 0.0;
+  ancf_element_params pp = params(1.0, EA, EI, 1.0, 0);
+  for (int trial = 0; trial < 5; ++trial) {
+    double ee[NDOF], op[2], ox[2], dp, dx, xi = 0.5 * (1.0 + prng_uniform(&g));
+    random_state(&g, straight, ee);
+    pp.bending_exact = 0;
+    init_or_die(data, straight->e0, &pp);
+    beam->strains(data, ee, &xi, op, &dp);
+    pp.bending_exact = 1;
+    init_or_die(data, straight->e0, &pp);
+    beam->strains(data, ee, &xi, ox, &dx);
+    /* straight reference: paper kappa = kbar/R0, exact = kbar/(J0 sqrt(R));
+     * paper eps = (s^2 - 1)/2, exact eps = s - 1 with the same s */
+    double s_from_paper = sqrt(1.0 + 2.0 * op[0]);
+    worst_ratio = fmax(worst_ratio, fabs(ox[1] * s_from_paper / op[1] - 1.0));
+    worst_ratio = fmax(worst_ratio, fabs((ox[0] + 1.0) / s_from_paper - 1.0));
+  }
+  check(failures, "straight ref: exact = paper measures mapped (s, kappa s)",
+        worst_ratio, 1e-12);
+  ancf_error err = {0, ""};
+  pp.bending_exact = 2;
+  check_true(failures, "bending_exact = 2 rejected",
+             beam->init_reference(data, straight->e0, &pp, &err) == ANCF_ERR_INPUT);
+}
+
 static void gauss_table(const fixture *fx, void *data) {
   const double EA = 1.0, EI = 1e-2;
   double e[NDOF], f_ref[NDOF], U_ref;
@@ -646,10 +790,15 @@ int main(void) {
              beam->ndof == 12 && beam->nodes == 2 && beam->coords_per_node == 6 &&
                  beam->dim == 1);
 
-  test_fd(&straight, data, &failures);
-  test_fd(&curved, data, &failures);
-  test_rigid(&straight, data, &failures);
-  test_rigid(&curved, data, &failures);
+  test_fd(&straight, data, &failures, 0);
+  test_fd(&curved, data, &failures, 0);
+  test_rigid(&straight, data, &failures, 0);
+  test_rigid(&curved, data, &failures, 0);
+  test_fd(&straight, data, &failures, 1);
+  test_fd(&curved, data, &failures, 1);
+  test_rigid(&straight, data, &failures, 1);
+  test_rigid(&curved, data, &failures, 1);
+  test_exact_rod(&straight, &curved, data, &failures);
   test_straight_current(&straight, &curved, data, &failures);
   test_curved_straightened(&curved, data, &failures);
   test_reference_state(&straight, data, &failures);

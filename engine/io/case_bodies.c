@@ -209,11 +209,25 @@ static int meshed(loader *L, const ancf_body *body, int rc) {
                                    "out of memory meshing '%s'", body->name);
 }
 
-/* beams: `elements: n` and a section */
+/* beams: `elements: n`, a section and the optional curvature measure
+ * `bending: paper | exact` (elements/beam.c, docs/beam-element.md) */
 static int beam_common(loader *L, cnode *b, ancf_element_params *p, int *n) {
   cnode *v;
   ANCF_CALL(case_need(L, b, "elements", "a body", &v));
   ANCF_CALL(case_read_int(L, v, "elements", 1, ANCF_MAX_ELEMENTS_PER_BODY, n));
+  p->bending_exact = 0; /* paper: Eq. (19), the default */
+  if ((v = cn_get(b, "bending"))) {
+    ANCF_CALL(case_expect_kind(L, v, CN_SCALAR, "bending"));
+    if (strcmp(v->scalar, "exact") == 0)
+      p->bending_exact = 1;
+    else if (strcmp(v->scalar, "paper") != 0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: unknown bending '%s' (paper: the strains of Eq. "
+                       "(19) of Liu et al. 2012, the default; exact: those of "
+                       "Reissner's extensible rod, eps = |r'| - 1, kappa = "
+                       "|r' x r''| / |r'|^2)",
+                       case_where(L, v), v->scalar);
+  }
   ANCF_CALL(case_need(L, b, "section", "a beam body", &v));
   return case_load_section(L, v, p);
 }
@@ -237,7 +251,7 @@ static int mesh_beam_line(loader *L, cnode *b, const ancf_body *body,
                      case_where(L, v), body->name);
   ANCF_CALL(cn_check_unused(b, "a beam_line body",
                             "name, type, material, section, elements, "
-                            "start, end, gauss_points, element",
+                            "start, end, gauss_points, element, bending",
                             L->err));
   ANCF_CALL(case_check_thin(L, b, body->name, "section depth sqrt(12 I/A)",
                             sqrt(12.0 * p->inertia / p->area), 0.0, d,
@@ -261,7 +275,7 @@ static int mesh_beam_arc(loader *L, cnode *b, const ancf_body *body,
   ANCF_CALL(cn_check_unused(b, "a beam_arc body",
                             "name, type, material, section, elements, "
                             "center, radius, angles_deg, plane, "
-                            "gauss_points, element",
+                            "gauss_points, element, bending",
                             L->err));
   double arc = R * fabs(ang[1] - ang[0]) * M_PI / 180.0;
   ANCF_CALL(case_check_thin(L, b, body->name, "section depth sqrt(12 I/A)",
