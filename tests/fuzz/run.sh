@@ -75,7 +75,10 @@ covered="$(echo engine/io/case*.c) engine/io/yaml_tree.c engine/io/expr.c engine
 objs=""
 for f in $(ls engine/*/*.c engine/*/*/*.c elements/*.c constraints/*.c | grep -v engine/cli/) engine/cli/compare.c; do
   o="$out/$(echo "$f" | tr / _).o"
-  if [ ! -e "$o" ] || [ "$f" -nt "$o" ] || [ tests/fuzz/run.sh -nt "$o" ]; then
+  # rebuilt when its source, any header (a changed struct layout would
+  # otherwise mix two layouts in one binary) or this script is newer
+  if [ ! -e "$o" ] || [ "$f" -nt "$o" ] || [ tests/fuzz/run.sh -nt "$o" ] ||
+     [ -n "$(find engine elements constraints include -name '*.h' -newer "$o" -print -quit)" ]; then
     case " $covered " in
       *" $f "*) clang $cflags -fsanitize=fuzzer-no-link -c "$f" -o "$o" ;;
       *) clang $cflags -c "$f" -o "$o" ;;
