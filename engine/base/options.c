@@ -1,6 +1,7 @@
 /* options.c - typed, range-checked reading of a solver's options. */
 #include "engine/base/options.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,7 +42,10 @@ int ancf_options_get_int(ancf_options *o, const char *key, int def, int lo,
     *out = def;
     return ANCF_OK;
   }
-  if (!it->is_number || it->number != (double)(long)it->number)
+  /* whole: no cast to an integer type before the range test (a huge value
+   * would overflow it) */
+  if (!it->is_number || !isfinite(it->number) ||
+      it->number != floor(it->number))
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "%s: %s.%s must be a whole number, not '%s'", it->where,
                      o->block, key, it->value);
