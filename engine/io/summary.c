@@ -245,18 +245,12 @@ static void json_timings(FILE *f, const ancf_case *cs,
   fprintf(f, "\n  }");
 }
 
-int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
-                              int status, const char *message,
-                              ancf_error *err) {
+/* "case" .. "elements": what ran, its status and the scene's sizes. */
+static void write_header(FILE *f, const ancf_output *out,
+                         const ancf_run_stats *st, int status,
+                         const char *message) {
   const ancf_scene *m = out->model;
   const ancf_case *cs = out->cs;
-  char path[1200], tmp[1300];
-  snprintf(path, sizeof path, "%s/summary.json", out->directory);
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
-  FILE *f = fopen(tmp, "w");
-  if (!f)
-    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", tmp,
-                     strerror(errno));
   fprintf(f, "{\n  \"case\": ");
   json_string(f, cs->name);
   fprintf(f, ",\n  \"case_file\": ");
@@ -283,7 +277,12 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
     json_string(f, names[i]);
     fprintf(f, ": %d", counts[i]);
   }
-  fprintf(f, "},\n  \"steps\": %ld,\n  \"failed_steps\": %ld,\n"
+  fprintf(f, "}");
+}
+
+/* "steps" .. "step_size": the solver's counters. */
+static void write_counters(FILE *f, const ancf_run_stats *st) {
+  fprintf(f, ",\n  \"steps\": %ld,\n  \"failed_steps\": %ld,\n"
              "  \"newton_iterations\": %ld,\n  \"jacobian_evaluations\": %ld,\n"
              "  \"residual_evaluations\": %ld,\n  \"error_test_failures\": %ld,\n"
              "  \"convergence_failures\": %ld,\n  \"factorizations\": %ld,\n"
@@ -297,7 +296,13 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
   json_number(f, st->steps ? st->min_step : NAN);
   fprintf(f, ", \"max\": ");
   json_number(f, st->steps ? st->max_step : NAN);
-  fprintf(f, ", \"rejected\": %ld},\n  \"probes\": {", st->failed_steps);
+  fprintf(f, ", \"rejected\": %ld}", st->failed_steps);
+}
+
+/* "probes": each probe's values at the last written step (probe.h). */
+static void write_probes(FILE *f, const ancf_output *out) {
+  const ancf_case *cs = out->cs;
+  fprintf(f, ",\n  \"probes\": {");
   for (int p = 0; p < cs->nprobes; p++) {
     int n;
     const char *const *keys = ancf_probe_columns(cs->probes[p].kind, &n);
@@ -313,31 +318,33 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
     fprintf(f, "}");
   }
   fprintf(f, "%s}", cs->nprobes ? "\n  " : "");
-  if (out->monitors) {
-    static const char *const names[6] = {"kinetic", "strain", "gravity",
-                                         "total"};
-    const double *lo = &out->extreme_min.kinetic,
-                 *hi = &out->extreme_max.kinetic;
-    fprintf(f, ",\n  \"energy\": {");
-    for (int i = 0; i < 4; i++) {
-      fprintf(f, "%s\"%s\": {\"min\": ", i ? ", " : "", names[i]);
-      json_number(f, lo[i]);
-      fprintf(f, ", \"max\": ");
-      json_number(f, hi[i]);
-      fprintf(f, "}");
-    }
-    fprintf(f, "},\n  \"constraint_violation\": {\"position_max\": ");
-    json_number(f, hi[4]);
-    fprintf(f, ", \"velocity_max\": ");
-    json_number(f, hi[5]);
+}
+
+/* "energy", "constraint_violation": extremes of the dynamic monitors. */
+static void write_monitors(FILE *f, const ancf_output *out) {
+  if (!out->monitors)
+    return;
+  static const char *const names[6] = {"kinetic", "strain", "gravity",
+                                       "total"};
+  const double *lo = &out->extreme_min.kinetic,
+               *hi = &out->extreme_max.kinetic;
+  fprintf(f, ",\n  \"energy\": {");
+  for (int i = 0; i < 4; i++) {
+    fprintf(f, "%s\"%s\": {\"min\": ", i ? ", " : "", names[i]);
+    json_number(f, lo[i]);
+    fprintf(f, ", \"max\": ");
+    json_number(f, hi[i]);
     fprintf(f, "}");
   }
-  if (write_joints(f, out) != ANCF_OK) {
-    fclose(f);
-    remove(tmp);
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory writing %s", path);
-  }
-  write_stability(f, out);
+  fprintf(f, "},\n  \"constraint_violation\": {\"position_max\": ");
+  json_number(f, hi[4]);
+  fprintf(f, ", \"velocity_max\": ");
+  json_number(f, hi[5]);
+  fprintf(f, "}");
+}
+
+/* "checkpoints" (when written or restarted from) and "modes" (modal). */
+static void write_checkpoints_and_modes(FILE *f, const ancf_output *out) {
   if (out->checkpoint_every > 0.0 || out->restart) {
     fprintf(f, ",\n  \"checkpoints\": {\"every\": ");
     json_number(f, out->checkpoint_every);
@@ -359,7 +366,30 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
     }
     fprintf(f, "\n  ]");
   }
-  json_timings(f, cs, st, out->steps_before);
+}
+
+int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
+                              int status, const char *message,
+                              ancf_error *err) {
+  char path[1200], tmp[1300];
+  snprintf(path, sizeof path, "%s/summary.json", out->directory);
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (!f)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s: %s", tmp,
+                     strerror(errno));
+  write_header(f, out, st, status, message);
+  write_counters(f, st);
+  write_probes(f, out);
+  write_monitors(f, out);
+  if (write_joints(f, out) != ANCF_OK) {
+    fclose(f);
+    remove(tmp);
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory writing %s", path);
+  }
+  write_stability(f, out);
+  write_checkpoints_and_modes(f, out);
+  json_timings(f, out->cs, st, out->steps_before);
   fprintf(f, ",\n  \"t\": ");
   json_number(f, out->last_t);
   fprintf(f, "\n}\n");
