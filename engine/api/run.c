@@ -6,6 +6,7 @@
 
 #include "engine/api/ancf.h"
 #include "engine/io/checkpoint.h"
+#include "engine/solvers/capture_io.h"
 
 int ancf_run(const ancf_case *c, const char *dir, int progress,
              ancf_run_stats *stats, ancf_error *err) {
@@ -77,58 +78,14 @@ static void initial_static_loads(const ancf_case *c, ancf_load *loads,
   }
 }
 
-/* The solver's view of a static solve that writes no files: it keeps
- * the last converged state (ancf_run_initial_static with dir NULL). */
-typedef struct quiet_run {
-  const ancf_scene *scene;
-  double *q; /* [ncoord] */
-  const volatile sig_atomic_t *interrupt;
-} quiet_run;
-
-static void quiet_begin(void *ctx, double t_end, int t_monotone) {
-  (void)ctx, (void)t_end, (void)t_monotone;
-}
-
-static int quiet_step(void *ctx, long step, double t, const double *q,
-                      const double *v, const double *lambda,
-                      const ancf_monitors *mon, int newton_iterations,
-                      ancf_error *err) {
-  (void)step, (void)t, (void)v, (void)lambda, (void)mon;
-  (void)newton_iterations, (void)err;
-  quiet_run *Q = ctx;
-  memcpy(Q->q, q, (size_t)Q->scene->ncoord * sizeof *q);
-  return ANCF_OK; /* a signal: the solvers poll interrupted() */
-}
-
-static int quiet_checkpoint_due(void *ctx, double t) {
-  (void)ctx, (void)t;
-  return 0;
-}
-
-static int quiet_interrupted(void *ctx) {
-  quiet_run *Q = ctx;
-  return Q->interrupt && *Q->interrupt;
-}
-
-static const char *quiet_interrupt_name(void *ctx) {
-  quiet_run *Q = ctx;
-  int s = Q->interrupt ? (int)*Q->interrupt : 0;
-  return s == SIGTERM ? "SIGTERM" : s == SIGHUP ? "SIGHUP" : "SIGINT";
-}
-
 /* The static solve of view on pre without files; *q its last state. */
 static int initial_static_quiet(const ancf_case *view, const ancf_scene *pre,
                                 const volatile sig_atomic_t *interrupt,
                                 double *q, ancf_error *err) {
-  quiet_run Q = {pre, q, interrupt};
+  /* no files: keep the last state (capture_io.h) */
+  ancf_capture_io Q = {pre, q, NULL, 0.0, NULL, interrupt};
   ancf_solver_io io;
-  memset(&io, 0, sizeof io);
-  io.ctx = &Q;
-  io.begin = quiet_begin;
-  io.step = quiet_step;
-  io.checkpoint_due = quiet_checkpoint_due;
-  io.interrupted = quiet_interrupted;
-  io.interrupt_name = quiet_interrupt_name;
+  ancf_capture_io_make(&Q, &io);
   ancf_run_stats st;
   memset(&st, 0, sizeof st);
   int rc = view->solver->run(pre, view->solver_config, &view->numerics, &io,

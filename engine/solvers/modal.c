@@ -51,6 +51,7 @@
 #include "engine/core/assembly.h"
 #include "engine/core/constraint_set.h"
 #include "engine/linalg/lu.h"
+#include "engine/solvers/capture_io.h"
 #include "engine/solvers/saddle.h"
 #include "engine/solvers/solver.h"
 
@@ -125,58 +126,15 @@ static int modal_configure(ancf_options *o, void **config, ancf_error *err) {
 /* ---- the linearisation state ------------------------------------------- */
 
 /* The solver's view of the static pre-solve: keeps its last state. */
-typedef struct modal_quiet {
-  const ancf_scene *scene;
-  double *q, *lambda, t;   /* [ncoord], [nmultipliers]                     */
-  ancf_solver_io *outer;   /* for the interruption                         */
-} modal_quiet;
-
-static void quiet_begin(void *ctx, double t_end, int t_monotone) {
-  (void)ctx, (void)t_end, (void)t_monotone;
-}
-
-static int quiet_step(void *ctx, long step, double t, const double *q,
-                      const double *v, const double *lambda,
-                      const ancf_monitors *mon, int newton_iterations,
-                      ancf_error *err) {
-  (void)step, (void)v, (void)mon, (void)newton_iterations, (void)err;
-  modal_quiet *Q = ctx;
-  memcpy(Q->q, q, (size_t)Q->scene->ncoord * sizeof *q);
-  if (lambda && Q->scene->nmultipliers)
-    memcpy(Q->lambda, lambda, (size_t)Q->scene->nmultipliers * sizeof *lambda);
-  Q->t = t;
-  return ANCF_OK;
-}
-
-static int quiet_checkpoint_due(void *ctx, double t) {
-  (void)ctx, (void)t;
-  return 0;
-}
-
-static int quiet_interrupted(void *ctx) {
-  modal_quiet *Q = ctx;
-  return Q->outer->interrupted(Q->outer->ctx);
-}
-
-static const char *quiet_interrupt_name(void *ctx) {
-  modal_quiet *Q = ctx;
-  return Q->outer->interrupt_name(Q->outer->ctx);
-}
-
 /* q[ncoord], lambda[nm], *t <- the static equilibrium (about: static). */
 static int modal_static_state(const ancf_scene *s, const modal_config *c,
                               const ancf_numerics *num, ancf_solver_io *io,
                               double *q, double *lambda, double *t,
                               ancf_error *err) {
-  modal_quiet Q = {s, q, lambda, 0.0, io};
+  /* no files: keep the converged state (capture_io.h) */
+  ancf_capture_io Q = {s, q, lambda, 0.0, io, NULL};
   ancf_solver_io qio;
-  memset(&qio, 0, sizeof qio);
-  qio.ctx = &Q;
-  qio.begin = quiet_begin;
-  qio.step = quiet_step;
-  qio.checkpoint_due = quiet_checkpoint_due;
-  qio.interrupted = quiet_interrupted;
-  qio.interrupt_name = quiet_interrupt_name;
+  ancf_capture_io_make(&Q, &qio);
   ancf_run_stats st;
   memset(&st, 0, sizeof st);
   int rc = ancf_static_solver.run(s, c->static_config, num, &qio, &st, err);
