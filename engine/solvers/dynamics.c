@@ -46,6 +46,7 @@ void ancf_dynamics_free(ancf_dynamics *d) {
   free(d->work);
   free(d->phi_t);
   free(d->phi_tt);
+  free(d->phi);
   free(d);
 }
 
@@ -204,7 +205,8 @@ int ancf_dynamics_create(const ancf_scene *m, const ancf_numerics *num,
   d->work = malloc((size_t)(d->n + d->m + 1) * sizeof(double));
   d->phi_t = calloc((size_t)d->m + 1, sizeof(double));
   d->phi_tt = calloc((size_t)d->m + 1, sizeof(double));
-  if (!d->mass || !d->q || !d->work || !d->phi_t || !d->phi_tt) {
+  d->phi = calloc((size_t)d->m + 1, sizeof(double));
+  if (!d->mass || !d->q || !d->work || !d->phi_t || !d->phi_tt || !d->phi) {
     ancf_dynamics_free(d);
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   }
@@ -293,11 +295,11 @@ static int initial_velocities_check(const ancf_dynamics *d, const double *w,
   return ANCF_OK;
 }
 
-static int initial_positions(ancf_dynamics *d, ancf_saddle *s, double t0,
-                             double *u, double *phi, ancf_error *err) {
+int ancf_dynamics_project_positions(ancf_dynamics *d, ancf_saddle *s,
+                                    double t0, double *u, ancf_error *err) {
   ancf_constraint_set *cs = d->cs;
   int n = d->n, nm = d->m, linear = cs->linear;
-  double *x = d->work;
+  double *x = d->work, *phi = d->phi;
   ANCF_CALL(initial_factor(d, s, err));
   for (int it = 0; nm > 0 && it < (linear ? 2 : 50); it++) {
     ancf_constraint_set_residual(cs, u, t0, phi, NULL, NULL);
@@ -324,70 +326,80 @@ static int initial_positions(ancf_dynamics *d, ancf_saddle *s, double t0,
   return ANCF_OK;
 }
 
+/* Velocities: w += dw, [M Phi^T; Phi 0][dw; mu] = [0; -(Phi_u w + Phi_t)];
+ * check: refuse velocities that violate the joints (the case's initial
+ * velocities without initial_state: {velocities: project}). */
+static int project_velocities(ancf_dynamics *d, ancf_saddle *s, double t0,
+                              const double *u, double *w, int check,
+                              ancf_error *err) {
+  ancf_constraint_set *cs = d->cs;
+  int n = d->n, nm = d->m;
+  double *x = d->work, *phi = d->phi;
+  if (nm == 0)
+    return ANCF_OK;
+  ancf_constraint_set_residual(cs, u, t0, NULL, d->phi_t, d->phi_tt);
+  ancf_constraint_set_times(cs, w, phi);
+  if (check)
+    ANCF_CALL(initial_velocities_check(d, w, phi, d->phi_t, err));
+  memset(x, 0, (size_t)n * sizeof *x);
+  for (int r = 0; r < nm; r++)
+    x[n + r] = -(phi[r] + d->phi_t[r]);
+  ANCF_CALL(ancf_lu_solve(s->lu, x, err));
+  for (int i = 0; i < n; i++)
+    w[i] += x[i];
+  return ANCF_OK;
+}
+
+int ancf_dynamics_project_velocities(ancf_dynamics *d, ancf_saddle *s,
+                                     double t0, const double *u, double *w,
+                                     ancf_error *err) {
+  return project_velocities(d, s, t0, u, w, 0, err);
+}
+
+int ancf_dynamics_accelerations(ancf_dynamics *d, ancf_saddle *s, double t0,
+                                const double *u, const double *w, double *acc,
+                                double *lambda, ancf_error *err) {
+  ancf_constraint_set *cs = d->cs;
+  int n = d->n, nm = d->m;
+  double *x = d->work, *phi = d->phi;
+  /* [M Phi^T; Phi 0][a; lambda] = [Q - F - C w; -Phi_tt - (Phi_u w)_u w] */
+  ANCF_CALL(ancf_assembly_static_residual(d->a, u, t0, x, err));
+  for (int i = 0; i < n; i++)
+    x[i] = -x[i];
+  if (d->damping) {
+    ancf_dynamics_pattern_times(d, d->damping, w, acc);
+    for (int i = 0; i < n; i++)
+      x[i] -= acc[i];
+  }
+  ancf_constraint_set_residual(cs, u, t0, NULL, d->phi_t, d->phi_tt);
+  for (int r = 0; r < nm; r++)
+    x[n + r] = -d->phi_tt[r];
+  memset(phi, 0, (size_t)nm * sizeof *phi);
+  ancf_constraint_set_add_quadratic(cs, w, phi);
+  for (int r = 0; r < nm; r++)
+    x[n + r] -= phi[r];
+  ANCF_CALL(ancf_lu_solve(s->lu, x, err));
+  memcpy(acc, x, (size_t)n * sizeof *acc);
+  if (nm)
+    memcpy(lambda, x + n, (size_t)nm * sizeof *lambda);
+  return ANCF_OK;
+}
+
 int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *shared, double t0,
                           double *u, double *w, double *acc, double *lambda,
                           ancf_error *err) {
   const ancf_scene *m = d->model;
-  ancf_constraint_set *cs = d->cs;
-  int n = d->n, nm = d->m, rc;
   ancf_scene_restrict(m, m->q_init ? m->q_init : m->q_ref, u);
   ancf_scene_restrict(m, m->v_init, w);
-  ancf_constraint_set_update(cs, u, t0);
+  ancf_constraint_set_update(d->cs, u, t0);
   ancf_saddle *s = shared;
   if (!s)
     ANCF_CALL(ancf_dynamics_saddle(d, &s, err));
-  double *x = d->work, *phi = malloc((size_t)(nm + 1) * sizeof *phi);
-  rc = phi ? initial_positions(d, s, t0, u, phi, err)
-           : ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  if (rc != ANCF_OK) {
-    free(phi);
-    if (!shared)
-      ancf_saddle_free(s);
-    return rc;
-  }
-  /* velocities: w += dw, [M Phi^T; Phi 0][dw; mu] = [0; -(Phi_u w + Phi_t)] */
-  if (nm > 0) {
-    ancf_constraint_set_residual(cs, u, t0, NULL, d->phi_t, d->phi_tt);
-    ancf_constraint_set_times(cs, w, phi);
-    rc = m->project_velocities
-             ? ANCF_OK
-             : initial_velocities_check(d, w, phi, d->phi_t, err);
-  }
-  if (rc == ANCF_OK && nm > 0) {
-    memset(x, 0, (size_t)n * sizeof *x);
-    for (int r = 0; r < nm; r++)
-      x[n + r] = -(phi[r] + d->phi_t[r]);
-    rc = ancf_lu_solve(s->lu, x, err);
-    for (int i = 0; rc == ANCF_OK && i < n; i++)
-      w[i] += x[i];
-  }
-  /* accelerations and multipliers:
-   * [M Phi^T; Phi 0][a; lambda] = [Q - F - C w; -Phi_tt - (Phi_u w)_u w] */
+  int rc = ancf_dynamics_project_positions(d, s, t0, u, err);
   if (rc == ANCF_OK)
-    rc = ancf_assembly_static_residual(d->a, u, t0, x, err);
-  if (rc == ANCF_OK) {
-    for (int i = 0; i < n; i++)
-      x[i] = -x[i];
-    if (d->damping) {
-      ancf_dynamics_pattern_times(d, d->damping, w, acc);
-      for (int i = 0; i < n; i++)
-        x[i] -= acc[i];
-    }
-    ancf_constraint_set_residual(cs, u, t0, NULL, d->phi_t, d->phi_tt);
-    for (int r = 0; r < nm; r++)
-      x[n + r] = -d->phi_tt[r];
-    memset(phi, 0, (size_t)nm * sizeof *phi);
-    ancf_constraint_set_add_quadratic(cs, w, phi);
-    for (int r = 0; r < nm; r++)
-      x[n + r] -= phi[r];
-    rc = ancf_lu_solve(s->lu, x, err);
-  }
-  if (rc == ANCF_OK) {
-    memcpy(acc, x, (size_t)n * sizeof *acc);
-    if (nm)
-      memcpy(lambda, x + n, (size_t)nm * sizeof *lambda);
-  }
-  free(phi);
+    rc = project_velocities(d, s, t0, u, w, !m->project_velocities, err);
+  if (rc == ANCF_OK)
+    rc = ancf_dynamics_accelerations(d, s, t0, u, w, acc, lambda, err);
   if (!shared)
     ancf_saddle_free(s);
   return rc;

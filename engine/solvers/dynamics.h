@@ -38,6 +38,7 @@ typedef struct ancf_dynamics {
   double *q;           /* [ncoord] scratch                                  */
   double *work;        /* [n + m] scratch                                   */
   double *phi_t, *phi_tt; /* [m]                                            */
+  double *phi;            /* [m] scratch                                    */
   double length_scale;
 } ancf_dynamics;
 
@@ -69,6 +70,22 @@ int ancf_dynamics_saddle(const ancf_dynamics *d, ancf_saddle **out,
 int ancf_dynamics_initial(ancf_dynamics *d, ancf_saddle *s, double t0,
                           double *u, double *w, double *acc, double *lambda,
                           ancf_error *err);
+
+/* The pieces of ancf_dynamics_initial, for a method that projects its
+ * state (explicit_rk.c). The constraint set must be updated to (u, t0).
+ * Positions onto Phi(u, t0) = 0 by Newton with M-orthogonal steps,
+ * leaving s factored with M and Phi_u at the projected u: */
+int ancf_dynamics_project_positions(ancf_dynamics *d, ancf_saddle *s,
+                                    double t0, double *u, ancf_error *err);
+/* velocities onto Phi_u w + Phi_t = 0, M-orthogonally (s factored at u): */
+int ancf_dynamics_project_velocities(ancf_dynamics *d, ancf_saddle *s,
+                                     double t0, const double *u, double *w,
+                                     ancf_error *err);
+/* accelerations acc [n] and multipliers lambda [m] at (u, w) (s factored
+ * at u). */
+int ancf_dynamics_accelerations(ancf_dynamics *d, ancf_saddle *s, double t0,
+                                const double *u, const double *w, double *acc,
+                                double *lambda, ancf_error *err);
 
 /* Energies and constraint violation at a state, for probes.csv. */
 int ancf_dynamics_monitors(ancf_dynamics *d, const double *u, const double *w,

@@ -28,14 +28,12 @@
  * increments < 0.7), a step needs at most 6 iterations, and h is unchanged
  * (measured on the 12x8 double shell pendulum: 310 instead of 931
  * factorizations, 15.9 instead of 27.8 s, F unchanged to 1e-9 m, at 9052
- * instead of 6222 Newton iterations); a failed step is halved (at most
- * max_halvings times in a row, never below h / 2^max_halvings) and h grows
- * back by doubling after 5 good steps. Steps land exactly on the output
- * times.
+ * instead of 6222 Newton iterations). The step size, output times,
+ * rejection, checkpoints and interrupts are the driver's (stepper.h).
  *
  * One step is the phases of the method, each its own function: ga_predict,
- * ga_newton (ga_iteration_matrix, ga_residual, ga_correct), then ga_accept
- * (output, step growth, checkpoint) or ga_reject (step control).
+ * ga_newton (ga_iteration_matrix, ga_residual, ga_correct); the driver
+ * then calls ga_accept or ga_reject.
  */
 #include <math.h>
 #include <stdio.h>
@@ -44,52 +42,38 @@
 
 #include "engine/solvers/dynamics.h"
 #include "engine/solvers/solver.h"
+#include "engine/solvers/stepper.h"
 
 typedef struct ga_config {
-  ancf_dynamic_times times;
-  double h;              /* nominal step                                    */
+  ancf_stepper_config base; /* times and step control (stepper.h)        */
   double rho_inf;
   double tolerance;      /* Newton: |du| / L_ref and |Phi| / L_ref          */
   int max_iterations;
-  int max_halvings;
   int jacobian_reuse;
 } ga_config;
 
-static const char *const ga_keys[] = {"t_end",          "output_interval",
-                                      "h",              "rho_inf",
-                                      "tolerance",      "max_iterations",
-                                      "max_halvings",   "jacobian_reuse",
+static const char *const ga_keys[] = {ANCF_STEPPER_KEYS,
+                                      ANCF_STEPPER_ONE_STEP_KEYS,
+                                      "rho_inf",
+                                      "tolerance",
+                                      "max_iterations",
+                                      "jacobian_reuse",
                                       NULL};
+
+static const ancf_step_method ga_method;
 
 static int ga_configure(ancf_options *o, void **config, ancf_error *err) {
   ga_config *c = calloc(1, sizeof *c);
   if (!c)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   *config = c;
-  ANCF_CALL(ancf_dynamic_times_read(o, &c->times, err));
-  ANCF_CALL(ancf_options_get_double(o, "h", c->times.output_interval / 10.0,
-                                    1e-12, c->times.output_interval, &c->h,
-                                    err));
-  double n = c->times.output_interval / c->h;
-  if (c->times.t_end / c->h > 1e10)
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "%s: solver.t_end / h = %.3g steps, more than the limit "
-                     "of 1e10 (days of computing even for a tiny model): use "
-                     "a larger h or a shorter t_end",
-                     o->where, c->times.t_end / c->h);
-  if (fabs(n - floor(n + 0.5)) > 1e-9 * n)
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "%s: solver.output_interval = %g is not a whole number of "
-                     "steps h = %g",
-                     o->where, c->times.output_interval, c->h);
+  ANCF_CALL(ancf_stepper_configure(o, &ga_method, &c->base, err));
   ANCF_CALL(ancf_options_get_double(o, "rho_inf", 0.9, 0.0, 1.0, &c->rho_inf,
                                     err));
   ANCF_CALL(ancf_options_get_double(o, "tolerance", 1e-9, 1e-15, 1e-2,
                                     &c->tolerance, err));
   ANCF_CALL(ancf_options_get_int(o, "max_iterations", 12, 1, 1000,
                                  &c->max_iterations, err));
-  ANCF_CALL(ancf_options_get_int(o, "max_halvings", 10, 0, 40,
-                                 &c->max_halvings, err));
   ANCF_CALL(ancf_options_get_bool(o, "jacobian_reuse", 1, &c->jacobian_reuse,
                                   err));
   return ancf_options_check_unused(o, ga_keys, err);
@@ -128,20 +112,20 @@ static void ga_copy_state(ga_state *dst, const ga_state *src, int n, int m) {
     memcpy(dst->lambda, src->lambda, (size_t)m * sizeof(double));
 }
 
-/* The integrator's position in time and its step control: what a
- * checkpoint holds besides the state vectors (checkpoint layout below). */
-typedef struct ga_resume {
-  double t, h, h_factored, next_out;
-  long step, out_index, good_steps;
-  int halvings, jac_valid, last_full, n, nm;
+/* What the Jacobian reuse keeps across steps (checkpointed with the
+ * state): the step size the factorization was made for, whether it is
+ * valid, and whether the last factorization chose new pivots. */
+typedef struct ga_kept {
+  double h_factored;
+  int jac_valid, last_full, n, nm;
   int64_t saddle_nnz;
-} ga_resume;
+} ga_kept;
 
 /* One run: the method's constants, the state and the work space. */
 typedef struct ga_run_data {
+  ancf_stepper *drv;
   const ancf_scene *m;
   const ga_config *c;
-  ancf_solver_io *io;
   ancf_run_stats *st;
   ancf_dynamics *d;
   ancf_saddle *S;
@@ -149,52 +133,39 @@ typedef struct ga_run_data {
   double am, af, gamma, beta, L;
   ga_state cur, nxt;
   double *K, *B, *r, *phi, *tmp;
-  double *v;            /* [ncoord] the velocities in q-space (io->step) */
   /* for checkpoints: the matrix whose full factorization chose the pivots
    * and the last one factored with them (ga_checkpoint) */
   double *values_full, *values_cur;
-  ga_resume pos;   /* t, h, step counters, Jacobian validity             */
-  long nout;
+  ga_kept kept;
   /* the last Newton iteration of a step, for a failure message */
   int worst_dof, worst_row;
-  int stopped;          /* a signal came inside a step (ga_newton)       */
   double worst_du, worst_phi;
 } ga_run_data;
 
-static int ga_output(ga_run_data *G, long index, double t, int newton,
-                     ancf_error *err) {
-  ancf_monitors mon;
-  ANCF_CALL(ancf_dynamics_monitors(G->d, G->cur.u, G->cur.w, t, &mon, err));
-  ancf_scene_expand(G->m, G->cur.u, G->d->q);
-  for (int i = 0; i < G->m->ncoord; i++) { /* fixed coordinates: at rest */
-    int dof = G->m->dof_of_coord[i];
-    G->v[i] = dof >= 0 ? G->cur.w[dof] : 0.0;
-  }
-  return G->io->step(G->io->ctx, index, t, G->d->q, G->v,
-                     G->nm ? G->cur.lambda : NULL, &mon, newton, err);
-}
-
-/* A checkpoint (engine/io/checkpoint.h) holds the whole state of the
+/* A checkpoint block (engine/io/checkpoint.h) holds the whole state of the
  * integrator, so that a restart continues bit for bit. The reused
  * factorization enters the iterates, so it also holds the matrix whose full
  * factorization chose the pivots (values_full) and the last matrix factored
  * with them (values_cur): a restart factors the first and refactors the
- * second, which rebuilds the same factors. Layout: ga_resume, then u, w,
+ * second, which rebuilds the same factors. Layout: ga_kept, then u, w,
  * acc, abar [n], lambda [m], values_full, values_cur [saddle_nnz]. */
-static int ga_checkpoint(ga_run_data *G, ancf_error *err) {
-  ga_resume r;
-  memcpy(&r, &G->pos, sizeof r); /* padding too: checkpoints compare */
-  r.n = G->n;
-  r.nm = G->nm;
-  r.saddle_nnz = G->S->A.nnz;
-  size_t n = (size_t)r.n, nm = (size_t)r.nm, nz = (size_t)r.saddle_nnz;
-  size_t bytes = sizeof r + (4 * n + nm + 2 * nz) * sizeof(double);
-  unsigned char *b = calloc(1, bytes);
-  if (!b)
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for a checkpoint");
-  unsigned char *p = b;
-  memcpy(p, &r, sizeof r);
-  p += sizeof r;
+static size_t ga_checkpoint_bytes(void *method) {
+  ga_run_data *G = method;
+  size_t n = (size_t)G->n, nm = (size_t)G->nm, nz = (size_t)G->S->A.nnz;
+  return sizeof(ga_kept) + (4 * n + nm + 2 * nz) * sizeof(double);
+}
+
+static void ga_checkpoint_write(void *method, unsigned char *p) {
+  ga_run_data *G = method;
+  ga_kept k;
+  memset(&k, 0, sizeof k); /* padding too: checkpoints compare */
+  k = G->kept;
+  k.n = G->n;
+  k.nm = G->nm;
+  k.saddle_nnz = G->S->A.nnz;
+  size_t n = (size_t)k.n, nm = (size_t)k.nm, nz = (size_t)k.saddle_nnz;
+  memcpy(p, &k, sizeof k);
+  p += sizeof k;
   const double *parts[7] = {G->cur.u,     G->cur.w,        G->cur.acc,
                             G->cur.abar,  G->cur.lambda,   G->values_full,
                             G->values_cur};
@@ -203,27 +174,26 @@ static int ga_checkpoint(ga_run_data *G, ancf_error *err) {
     memcpy(p, parts[i], sizes[i] * sizeof(double));
     p += sizes[i] * sizeof(double);
   }
-  int rc = G->io->checkpoint(G->io->ctx, r.t, r.out_index, G->st, b, bytes,
-                             err);
-  free(b);
-  return rc;
 }
 
-/* Restores the state written by ga_checkpoint and rebuilds the factors. */
-static int ga_restore(ga_run_data *G, ancf_error *err) {
-  const ancf_solver_io *io = G->io;
-  ga_resume *r = &G->pos;
+/* Restores the state written by ga_checkpoint_write and rebuilds the
+ * factors. */
+static int ga_checkpoint_read(void *method, double t, const unsigned char *p,
+                              size_t bytes, ancf_error *err) {
+  (void)t;
+  ga_run_data *G = method;
+  ga_kept *k = &G->kept;
   size_t n = (size_t)G->n, nm = (size_t)G->nm, nz = (size_t)G->S->A.nnz;
-  if (io->resume_bytes < sizeof *r)
-    return ancf_fail(err, ANCF_ERR_INPUT, "--restart: the checkpoint holds "
-                                          "no generalized-alpha state");
-  memcpy(r, io->resume_state, sizeof *r);
-  if (r->n != G->n || r->nm != G->nm || r->saddle_nnz != G->S->A.nnz ||
-      io->resume_bytes != sizeof *r + (4 * n + nm + 2 * nz) * sizeof(double))
+  if (bytes != ga_checkpoint_bytes(G))
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "--restart: the checkpoint's generalized-alpha state "
                      "does not fit this model (written by another version?)");
-  const unsigned char *p = (const unsigned char *)io->resume_state + sizeof *r;
+  memcpy(k, p, sizeof *k);
+  if (k->n != G->n || k->nm != G->nm || k->saddle_nnz != G->S->A.nnz)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "--restart: the checkpoint's generalized-alpha state "
+                     "does not fit this model (written by another version?)");
+  p += sizeof *k;
   double *parts[7] = {G->cur.u,    G->cur.w,      G->cur.acc,
                       G->cur.abar, G->cur.lambda, G->values_full,
                       G->values_cur};
@@ -237,7 +207,7 @@ static int ga_restore(ga_run_data *G, ancf_error *err) {
   ancf_saddle *S = G->S;
   memcpy(S->values, G->values_full, nz * sizeof(double));
   ANCF_CALL(ancf_lu_factor(S->lu, S->values, err));
-  if (!r->last_full) {
+  if (!k->last_full) {
     memcpy(S->values, G->values_cur, nz * sizeof(double));
     ANCF_CALL(ancf_lu_factor(S->lu, S->values, err));
     if (ancf_lu_last_was_full(S->lu))
@@ -252,9 +222,9 @@ static void ga_track_factor(ga_run_data *G) {
   if (!G->values_full)
     return;
   size_t bytes = (size_t)G->S->A.nnz * sizeof(double);
-  G->pos.last_full = ancf_lu_last_was_full(G->S->lu);
+  G->kept.last_full = ancf_lu_last_was_full(G->S->lu);
   memcpy(G->values_cur, G->S->values, bytes);
-  if (G->pos.last_full)
+  if (G->kept.last_full)
     memcpy(G->values_full, G->S->values, bytes);
 }
 
@@ -304,7 +274,10 @@ static void ga_where(const ga_run_data *G, char *buf, size_t size) {
   }
 }
 
-static void ga_free(ga_run_data *G) {
+static void ga_destroy(void *method) {
+  ga_run_data *G = method;
+  if (!G)
+    return;
   ga_free_state(&G->cur);
   ga_free_state(&G->nxt);
   free(G->K);
@@ -312,16 +285,23 @@ static void ga_free(ga_run_data *G) {
   free(G->r);
   free(G->phi);
   free(G->tmp);
-  free(G->v);
   free(G->values_full);
   free(G->values_cur);
   ancf_saddle_free(G->S);
-  ancf_dynamics_free(G->d);
+  free(G);
 }
 
-static int ga_setup(ga_run_data *G, const ancf_numerics *num,
-                    ancf_error *err) {
-  ANCF_CALL(ancf_dynamics_create(G->m, num, &G->d, err));
+static int ga_create(ancf_stepper *drv, const void *config, void **method,
+                     ancf_error *err) {
+  ga_run_data *G = calloc(1, sizeof *G);
+  *method = G;
+  if (!G)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  G->drv = drv;
+  G->m = ancf_stepper_scene(drv);
+  G->c = config;
+  G->st = ancf_stepper_stats(drv);
+  G->d = ancf_stepper_dynamics(drv);
   int n = G->n = G->d->n, nm = G->nm = G->d->m;
   int64_t nnz = G->d->a->nnz;
   G->K = malloc((size_t)nnz * sizeof *G->K);
@@ -329,12 +309,11 @@ static int ga_setup(ga_run_data *G, const ancf_numerics *num,
   G->r = malloc((size_t)(n + nm + 1) * sizeof *G->r);
   G->phi = malloc((size_t)(nm + 1) * sizeof *G->phi);
   G->tmp = malloc((size_t)(n + 1) * sizeof *G->tmp);
-  G->v = malloc((size_t)(G->m->ncoord + 1) * sizeof *G->v);
-  if (!G->K || !G->B || !G->r || !G->phi || !G->tmp || !G->v ||
+  if (!G->K || !G->B || !G->r || !G->phi || !G->tmp ||
       ga_alloc_state(&G->cur, n, nm) || ga_alloc_state(&G->nxt, n, nm))
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   ANCF_CALL(ancf_dynamics_saddle(G->d, &G->S, err));
-  if (G->io->checkpoints || G->io->resume_state) {
+  if (ancf_stepper_keeps_checkpoints(drv)) {
     G->values_full = malloc((size_t)(G->S->A.nnz + 1) * sizeof(double));
     G->values_cur = malloc((size_t)(G->S->A.nnz + 1) * sizeof(double));
     if (!G->values_full || !G->values_cur)
@@ -346,37 +325,44 @@ static int ga_setup(ga_run_data *G, const ancf_numerics *num,
   G->gamma = 0.5 + G->af - G->am;
   G->beta = 0.25 * (G->gamma + 0.5) * (G->gamma + 0.5);
   G->L = G->d->length_scale;
-  G->nout = (long)floor(G->c->times.t_end / G->c->times.output_interval + 0.5);
+  G->st->multipliers = nm;
+  G->kept.h_factored = -1.0;
+  G->kept.last_full = 1;
   return ANCF_OK;
 }
 
-/* The state at t = 0 (consistent initial values, output row 0) or at the
- * checkpoint a restart continues from. */
-static int ga_start(ga_run_data *G, ancf_error *err) {
-  ga_resume *p = &G->pos;
-  if (G->io->resume_state)
-    return ga_restore(G, err);
-  memset(p, 0, sizeof *p);
-  p->h = G->c->h;
-  p->h_factored = -1.0;
-  p->out_index = 1;
-  p->last_full = 1;
-  p->next_out = G->c->times.output_interval;
-  G->st->min_step = INFINITY;
-  G->st->max_step = 0.0;
-  int rc = ancf_dynamics_initial(G->d, G->S, 0.0, G->cur.u, G->cur.w,
+/* Consistent initial values at t0 (abar = acc). */
+static int ga_initial(void *method, double t0, ancf_error *err) {
+  ga_run_data *G = method;
+  int rc = ancf_dynamics_initial(G->d, G->S, t0, G->cur.u, G->cur.w,
                                  G->cur.acc, G->cur.lambda, err);
   if (rc != ANCF_OK) {
     char which[300];
     ga_describe_column(G->m, ancf_lu_singular_column(G->S->lu), which,
                        sizeof which);
     ancf_error e = *err;
-    return ancf_fail(err, rc, "generalized-alpha stopped at t = 0: %s%s",
-                     e.message, which);
+    return ancf_fail(err, rc, "generalized-alpha stopped at t = %.9g: %s%s",
+                     t0, e.message, which);
   }
   ga_track_factor(G);
   memcpy(G->cur.abar, G->cur.acc, (size_t)G->n * sizeof(double));
-  return ga_output(G, 0, 0.0, 0, err);
+  return ANCF_OK;
+}
+
+static void ga_state_of(void *method, const double **u, const double **w,
+                        const double **lambda) {
+  ga_run_data *G = method;
+  *u = G->cur.u;
+  *w = G->cur.w;
+  *lambda = G->cur.lambda;
+}
+
+static void ga_trial_state(void *method, const double **u, const double **w,
+                           const double **lambda) {
+  ga_run_data *G = method;
+  *u = G->nxt.u;
+  *w = G->nxt.w;
+  *lambda = G->nxt.lambda;
 }
 
 /* Predictor of a step of length he: abar+ from the acceleration relation
@@ -421,8 +407,8 @@ static int ga_iteration_matrix(ga_run_data *G, double t1, double he,
     return rc;
   }
   ga_track_factor(G);
-  G->pos.jac_valid = 1;
-  G->pos.h_factored = he;
+  G->kept.jac_valid = 1;
+  G->kept.h_factored = he;
   return ANCF_OK;
 }
 
@@ -504,8 +490,8 @@ static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
    * only (next_out - t): keep the factorization then (it was refactored
    * twice per output time: 10 of the 11 factorizations of the 16x16
    * plate of cases/peers) */
-  if (fabs(he - G->pos.h_factored) > 1e-9 * he)
-    G->pos.jac_valid = 0;
+  if (fabs(he - G->kept.h_factored) > 1e-9 * he)
+    G->kept.jac_valid = 0;
   /* The velocities follow the positions, w+ = ... + gamma/(beta h) du:
    * a position error e left by Newton is a velocity error gamma e/(beta
    * h), made again in every step, so that with a kept Jacobian (linear
@@ -529,16 +515,9 @@ static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
   }
   int it;
   for (it = 1; it <= c->max_iterations; it++) {
-    /* a signal: stop before the step changes anything (the state, the
-     * kept factorization), so that a checkpoint of it continues exactly
-     * as the uninterrupted run */
-    if (it == 1 && G->io->interrupted(G->io->ctx)) {
-      G->stopped = 1;
-      break;
-    }
     G->st->residual_evaluations++;
     ancf_constraint_set_update(cs, G->nxt.u, t1);
-    if (!G->pos.jac_valid || !c->jacobian_reuse)
+    if (!G->kept.jac_valid || !c->jacobian_reuse)
       ANCF_CALL(ga_iteration_matrix(G, t1, he, err));
     else
       ANCF_CALL(ancf_assembly_static_residual(G->d->a, G->nxt.u, t1, G->r,
@@ -558,172 +537,69 @@ static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
     }
     /* keep the Jacobian while Newton contracts well */
     if (du > 0.7 * prev_norm)
-      G->pos.jac_valid = 0;
+      G->kept.jac_valid = 0;
     prev_norm = du;
   }
   *iterations = it;
   return ANCF_OK;
 }
 
-/* A converged step to t1: the new state, counters, the output row if t1
- * is an output time, step growth, a checkpoint after an output row. */
-static int ga_accept(ga_run_data *G, double t1, double he, int it,
-                     ancf_error *err) {
-  ga_resume *p = &G->pos;
-  ancf_run_stats *st = G->st;
-  for (int i = 0; i < G->n; i++)
-    G->nxt.abar[i] += (1.0 - G->af) / (1.0 - G->am) * G->nxt.acc[i];
-  ga_copy_state(&G->cur, &G->nxt, G->n, G->nm);
-  p->t = t1;
-  p->step++;
-  st->steps = p->step;
-  st->t_reached = t1;
-  st->min_step = fmin(st->min_step, he);
-  st->max_step = fmax(st->max_step, he);
-  p->halvings = 0;
-  if (it > 6)
-    p->jac_valid = 0;
-  int wrote = 0, out_rc = ANCF_OK;
-  if (p->t == p->next_out) {
-    out_rc = ga_output(G, p->out_index, p->t, it, err);
-    if (out_rc != ANCF_OK && !G->io->interrupted(G->io->ctx))
-      return out_rc;
-    wrote = 1;
-    p->out_index++;
-    p->next_out = p->out_index * G->c->times.output_interval;
-  }
-  /* grow back towards the nominal step on its grid */
-  if (p->h < G->c->h && ++p->good_steps >= 5) {
-    double k = p->t / (2.0 * p->h);
-    if (fabs(k - floor(k + 0.5)) < 1e-6) {
-      p->h = fmin(2.0 * p->h, G->c->h);
-      p->good_steps = 0;
-    }
-  }
-  /* checkpoint after an output row (also when interrupted there) */
-  if (wrote && G->io->checkpoint_due(G->io->ctx, p->t)) {
-    ancf_error ck_err;
-    int rc = ga_checkpoint(G, &ck_err);
-    if (rc != ANCF_OK) {
-      *err = ck_err;
-      return rc;
-    }
-  }
-  return out_rc;
-}
-
-/* A step that did not converge: halve it, or stop with what went wrong,
- * where, and what to try. */
-static int ga_reject(ga_run_data *G, double he, int step_rc,
-                     const ancf_error *step_err, ancf_error *err) {
-  ga_resume *p = &G->pos;
-  const ga_config *c = G->c;
-  G->st->failed_steps++;
-  G->st->convergence_failures++;
-  p->jac_valid = 0;
-  p->good_steps = 0;
-  /* also never below h / 2^max_halvings: failures that alternate with
-   * successes (a state the step cannot pass) must not shrink the step
-   * without end */
-  const double h_min = c->h * ldexp(1.0, -c->max_halvings);
-  if (++p->halvings > c->max_halvings || p->h / 2.0 < h_min * (1.0 - 1e-12)) {
-    char where[600] = "";
-    if (step_rc == ANCF_OK)
-      ga_where(G, where, sizeof where);
-    return ancf_fail(err, ANCF_ERR_SOLVE,
-                     "generalized-alpha stopped at t = %.9g (the last "
-                     "converged step; trying t = %.9g): Newton %s with the "
-                     "step halved %d times (h = %.3g)%s%s%s. Try a smaller "
-                     "h, more max_iterations (now %d) or max_halvings (now "
-                     "%d), a looser tolerance, rho_inf < 1 for damping of "
-                     "high frequencies, or check the loads and prescribed "
-                     "motions for a jump at this time",
-                     p->t, p->t + he,
-                     step_rc == ANCF_OK
-                         ? "did not converge within max_iterations"
-                         : "failed",
-                     p->halvings - 1, he, step_err->message[0] ? ": " : "",
-                     step_err->message, where, c->max_iterations,
-                     c->max_halvings);
-  }
-  /* the largest h0 / 2^k not above he / 2: he can be a step shortened or
-   * stretched to land on an output time, and a halved h off the h0 / 2^k
-   * ladder never passes the grid test of the grow-back (without it the
-   * step stayed at h0/8 for the rest of a long run after early failures) */
-  double half = he / 2.0;
-  p->h = c->h;
-  while (p->h > half * (1.0 + 1e-12))
-    p->h *= 0.5;
+/* One step of he to t1 from the current state into the trial state. */
+static int ga_step(void *method, double t1, double he, ancf_step_attempt *a,
+                   ancf_error *err) {
+  ga_run_data *G = method;
+  ga_predict(G, he);
+  a->error = -1.0;
+  a->why[0] = '\0';
+  ANCF_CALL(ga_newton(G, t1, he, &a->converged, &a->iterations, err));
+  if (!a->converged)
+    ga_where(G, a->why, sizeof a->why);
   return ANCF_OK;
 }
 
-/* A signal inside the step to t1: the run ends at the last converged
- * state (t), with a checkpoint of it when checkpoints are on, so that a
- * restart goes on exactly as the uninterrupted run. */
-static int ga_stop_within_step(ga_run_data *G, double t1, ancf_error *err) {
-  if (G->io->checkpoint_due(G->io->ctx, G->pos.t)) {
-    ancf_error ck_err;
-    int rc = ga_checkpoint(G, &ck_err);
-    if (rc != ANCF_OK) {
-      *err = ck_err;
-      return rc;
-    }
-  }
-  return ancf_fail(err, ANCF_ERR_SOLVE,
-                   "interrupted (%s) at t = %.9g, inside the step to t = "
-                   "%.9g: the output rows up to it are written%s",
-                   G->io->interrupt_name(G->io->ctx), G->pos.t, t1,
-                   G->io->checkpoints ? "; a checkpoint of this state is "
-                                        "written: continue with --restart"
-                                      : "");
+/* The trial state becomes the current one. */
+static void ga_accept(void *method, double t1, double he, int iterations) {
+  (void)t1;
+  (void)he;
+  ga_run_data *G = method;
+  for (int i = 0; i < G->n; i++)
+    G->nxt.abar[i] += (1.0 - G->af) / (1.0 - G->am) * G->nxt.acc[i];
+  ga_copy_state(&G->cur, &G->nxt, G->n, G->nm);
+  if (iterations > 6)
+    G->kept.jac_valid = 0;
 }
 
-static int ga_run(const ancf_scene *m, const void *config,
-                  const ancf_numerics *num, ancf_solver_io *io,
-                  ancf_run_stats *st, ancf_error *err) {
-  ga_run_data G;
-  memset(&G, 0, sizeof G);
-  G.m = m;
-  G.c = config;
-  G.io = io;
-  G.st = st;
-  io->begin(io->ctx, G.c->times.t_end, 1);
-  int rc = ga_setup(&G, num, err);
-  if (rc == ANCF_OK) {
-    st->mass_matrix = 1;
-    st->multipliers = G.nm;
-    rc = ga_start(&G, err);
-  }
-  while (rc == ANCF_OK && G.pos.out_index <= G.nout) {
-    /* land exactly on the next output time; a step that would stop short
-     * of it by less than 1e-3 h is stretched instead, so that no sliver
-     * step follows (after halvings t can sit off the grid of h by the
-     * tolerance of the grow-back test; slivers as short as 1.6e-12 s were
-     * seen at h = 1e-2) */
-    double h = G.pos.h, he = h, t1 = G.pos.t + h;
-    if (t1 >= G.pos.next_out - 1e-3 * h) {
-      t1 = G.pos.next_out;
-      he = G.pos.next_out - G.pos.t;
-    }
-    ga_predict(&G, he);
-    ancf_error step_err;
-    step_err.message[0] = '\0';
-    int converged = 0, it = 0;
-    int step_rc = ga_newton(&G, t1, he, &converged, &it, &step_err);
-    if (G.stopped)
-      rc = ga_stop_within_step(&G, t1, err);
-    else if (converged)
-      rc = ga_accept(&G, t1, he, it, err);
-    else
-      rc = ga_reject(&G, he, step_rc, &step_err, err);
-  }
-  if (G.d) {
-    st->timings = G.d->a->timings;
-    st->timings.linear_timed = 1;
-  }
-  ga_free(&G);
-  return rc;
+static void ga_reject(void *method) {
+  ga_run_data *G = method;
+  G->kept.jac_valid = 0;
 }
+
+static void ga_failure_hint(void *method, char *buf, size_t size) {
+  ga_run_data *G = method;
+  snprintf(buf, size,
+           "a smaller h, more max_iterations (now %d) or max_halvings (now "
+           "%d), a looser tolerance, rho_inf < 1 for damping of high "
+           "frequencies",
+           G->c->max_iterations, G->c->base.control.max_halvings);
+}
+
+static const ancf_step_method ga_method = {
+    .name = "generalized-alpha",
+    .solver = "generalized_alpha",
+    .order = 2,
+    .create = ga_create,
+    .destroy = ga_destroy,
+    .initial = ga_initial,
+    .state = ga_state_of,
+    .step = ga_step,
+    .accept = ga_accept,
+    .reject = ga_reject,
+    .trial_state = ga_trial_state,
+    .checkpoint_bytes = ga_checkpoint_bytes,
+    .checkpoint_write = ga_checkpoint_write,
+    .checkpoint_read = ga_checkpoint_read,
+    .failure_hint = ga_failure_hint,
+};
 
 /* `ancf bench`: h = h0 ... h0/16 at rho_inf 0.9 and 0.5 (h0 the case's). */
 static int ga_bench_sweep(const void *config, ancf_bench_sweep *runs,
@@ -734,7 +610,7 @@ static int ga_bench_sweep(const void *config, ancf_bench_sweep *runs,
   for (int a = 0; a < 2; a++)
     for (int j = 0; j < 5 && k < max; j++, k++) {
       ancf_bench_sweep *r = &runs[k];
-      double h = c->h / (double)(1 << j);
+      double h = c->base.control.h / (double)(1 << j);
       memset(r, 0, sizeof *r);
       snprintf(r->series, sizeof r->series, "generalized_alpha rho %.1f",
                rhos[a]);
@@ -757,7 +633,7 @@ static int ga_bench_reference(const void *config, ancf_bench_sweep runs[2],
   const ga_config *c = config;
   for (int k = 0; k < 2; k++) {
     ancf_bench_sweep *r = &runs[k];
-    double h = c->h / (k ? 32.0 : 64.0);
+    double h = c->base.control.h / (k ? 32.0 : 64.0);
     memset(r, 0, sizeof *r);
     snprintf(r->series, sizeof r->series, "reference");
     snprintf(r->setting, sizeof r->setting, "h=%g", h);
@@ -775,13 +651,14 @@ static int ga_bench_reference(const void *config, ancf_bench_sweep runs[2],
 }
 
 const ancf_solver_type ancf_generalized_alpha_solver = {
-    "generalized_alpha",
-    ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS | ANCF_SOLVER_HANDLES_JOINTS |
-        ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
-    80.0, 256.0,
-    ga_keys,
-    ga_configure,
-    ga_free_config,
-    ga_run,
-    ga_bench_sweep,
-    ga_bench_reference};
+    .name = "generalized_alpha",
+    .flags = ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS |
+             ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
+    .memory_per_entry = 80.0,
+    .memory_per_coordinate = 256.0,
+    .option_keys = ga_keys,
+    .configure = ga_configure,
+    .free_config = ga_free_config,
+    .run = ancf_stepper_run,
+    .bench_sweep = ga_bench_sweep,
+    .bench_reference = ga_bench_reference};

@@ -34,21 +34,18 @@
 #include "engine/linalg/sunlinsol_ancf.h"
 #include "engine/solvers/dynamics.h"
 #include "engine/solvers/solver.h"
+#include "engine/solvers/stepper.h"
 
 typedef struct ida_config {
-  ancf_dynamic_times times;
+  ancf_stepper_config base; /* times, rtol and atol_* (stepper.h)        */
   int ggl;
-  double rtol;
-  double atol_position, atol_gradient; /* < 0: derived from rtol          */
-  double atol_velocity;                /* < 0: atol_position/output_interval */
   int max_steps;
 } ida_config;
 
-static const char *const ida_keys[] = {"t_end",         "output_interval",
-                                       "formulation",   "rtol",
-                                       "atol_position", "atol_gradient",
-                                       "atol_velocity", "max_steps",
-                                       NULL};
+static const char *const ida_keys[] = {ANCF_STEPPER_KEYS, "formulation",
+                                       "max_steps", NULL};
+
+static const ancf_step_method ida_method;
 
 static int ida_configure(ancf_options *o, void **config, ancf_error *err) {
   ida_config *c = calloc(1, sizeof *c);
@@ -56,16 +53,8 @@ static int ida_configure(ancf_options *o, void **config, ancf_error *err) {
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   *config = c;
   static const char *const forms[] = {"index3", "ggl", NULL};
-  ANCF_CALL(ancf_dynamic_times_read(o, &c->times, err));
+  ANCF_CALL(ancf_stepper_configure(o, &ida_method, &c->base, err));
   ANCF_CALL(ancf_options_get_choice(o, "formulation", 1, forms, &c->ggl, err));
-  ANCF_CALL(ancf_options_get_double(o, "rtol", 1e-6, 1e-14, 1e-1, &c->rtol,
-                                    err));
-  ANCF_CALL(ancf_options_get_double(o, "atol_position", -1.0, -1.0, 1e6,
-                                    &c->atol_position, err));
-  ANCF_CALL(ancf_options_get_double(o, "atol_gradient", -1.0, -1.0, 1e6,
-                                    &c->atol_gradient, err));
-  ANCF_CALL(ancf_options_get_double(o, "atol_velocity", -1.0, -1.0, 1e9,
-                                    &c->atol_velocity, err));
   ANCF_CALL(ancf_options_get_int(o, "max_steps", 1000000, 1, 2000000000,
                                  &c->max_steps, err));
   return ancf_options_check_unused(o, ida_keys, err);
@@ -83,15 +72,28 @@ typedef struct ida_positions {
   int64_t *h_mu, *h_vel;      /* [nhess] ggl: (Phi_u^T mu)_u, (Phi_u w)_u   */
 } ida_positions;
 
+/* The SUNDIALS objects of one run. */
+typedef struct ida_sundials {
+  SUNContext ctx;
+  void *mem;
+  N_Vector y, yp, id, atol;
+  SUNMatrix A;
+  SUNLinearSolver LS;
+  int lin_timed; /* LS is the project's LU (timed), not SUNDIALS' KLU */
+} ida_sundials;
+
 typedef struct ida_run {
+  ancf_stepper *drv;   /* polled for a signal inside IDASolve             */
   ancf_dynamics *d;
-  ancf_solver_io *io;  /* polled for a signal inside IDASolve             */
   const ida_config *c;
+  ancf_run_stats *st;
+  ancf_run_stats base; /* the counters a restart continues from          */
   int n, m, N;
+  ida_sundials S;
+  long nni_prev;       /* Newton iterations at the last output row        */
   ancf_csc J;          /* pattern of dG/dy + cj dG/dy'                     */
   ida_positions pos;
   double *K, *tmp;
-  double *v;           /* [ncoord] the velocities in q-space (io->step)    */
   ancf_error cb_err;
   int cb_failed;
   long jacobians;
@@ -106,7 +108,7 @@ static int ida_residual(double t, N_Vector yy, N_Vector yp, N_Vector rr,
   double *r = N_VGetArrayPointer(rr);
   const double *u = y, *w = y + n, *lambda = y + 2 * n, *mu = y + 2 * n + m;
   ancf_error e;
-  if (R->io && R->io->interrupted(R->io->ctx))
+  if (ancf_stepper_interrupted(R->drv))
     return -1; /* a signal: unrecoverable, IDASolve returns at tn */
   if (ancf_assembly_static_residual(d->a, u, t, r + n, &e) != ANCF_OK) {
     if (!R->cb_failed)
@@ -304,31 +306,35 @@ static int ida_pattern(ida_run *R, ancf_error *err) {
   return rc;
 }
 
-static void ida_free_run(ida_run *R) {
+static void ida_sundials_free(ida_sundials *S) {
+  if (S->mem)
+    IDAFree(&S->mem);
+  if (S->LS)
+    SUNLinSolFree(S->LS);
+  if (S->A)
+    SUNMatDestroy(S->A);
+  N_VDestroy(S->y);
+  N_VDestroy(S->yp);
+  N_VDestroy(S->id);
+  N_VDestroy(S->atol);
+  if (S->ctx)
+    SUNContext_Free(&S->ctx);
+}
+
+static void ida_destroy(void *method) {
+  ida_run *R = method;
+  if (!R)
+    return;
   ida_positions *P = &R->pos;
   int64_t *arrays[11] = {P->uu,   P->uw,  P->K,    P->M,       P->phit, P->phi,
                          P->mu_t, P->phi_w, P->h_force, P->h_mu, P->h_vel};
   for (int i = 0; i < 11; i++)
     free(arrays[i]);
+  ida_sundials_free(&R->S);
   ancf_csc_free(&R->J);
   free(R->K);
   free(R->tmp);
-  free(R->v);
-  ancf_dynamics_free(R->d);
-}
-
-static int ida_output(ida_run *R, ancf_solver_io *io, long index, double t,
-                      const double *y, int newton, ancf_error *err) {
-  ancf_monitors mon;
-  ANCF_CALL(ancf_dynamics_monitors(R->d, y, y + R->n, t, &mon, err));
-  const ancf_scene *s = R->d->model;
-  ancf_scene_expand(s, y, R->d->q);
-  for (int i = 0; i < s->ncoord; i++) { /* fixed coordinates: at rest */
-    int dof = s->dof_of_coord[i];
-    R->v[i] = dof >= 0 ? y[R->n + dof] : 0.0;
-  }
-  return io->step(io->ctx, index, t, R->d->q, R->v,
-                  R->m ? y + 2 * R->n : NULL, &mon, newton, err);
+  free(R);
 }
 
 /* What an IDA failure means for this model, and what to try. */
@@ -361,10 +367,15 @@ static const char *ida_reason(int flag) {
   }
 }
 
-/* IDA's counters on top of base (the counters of the run a restart
- * continues; zero otherwise). */
-static void ida_fill_stats(void *mem, const ida_run *R,
-                           const ancf_run_stats *base, ancf_run_stats *st) {
+/* IDA's counters on top of the counters of the run a restart continues
+ * (zero otherwise). */
+static void ida_fill_stats(void *method, ancf_run_stats *st) {
+  ida_run *R = method;
+  void *mem = R->S.mem;
+  const ancf_run_stats *base = &R->base;
+  st->timings.linear_timed = R->S.lin_timed;
+  if (!mem)
+    return;
   long v = 0;
   IDAGetNumSteps(mem, &v);
   st->steps = base->steps + v;
@@ -382,139 +393,67 @@ static void ida_fill_stats(void *mem, const ida_run *R,
   st->failed_steps = st->error_test_failures + st->convergence_failures;
 }
 
-/* A checkpoint of IDA (engine/io/checkpoint.h): y, y' at an output time. A
- * restart begins a new IDA history there (order 1, its own first step), so
- * it agrees with the uninterrupted run within the integration tolerances,
- * not bit for bit. Layout: this header, then y [N], y' [N]. */
+/* A checkpoint block of IDA (engine/io/checkpoint.h): y, y' at an output
+ * time. A restart begins a new IDA history there (order 1, its own first
+ * step), so it agrees with the uninterrupted run within the integration
+ * tolerances, not bit for bit. Layout: this header, then y [N], y' [N]. */
 typedef struct ida_resume {
-  double t;
-  long next_output;
   int n, m, N, ggl;
 } ida_resume;
 
-static int ida_checkpoint(ancf_solver_io *io, const ida_run *R, double t,
-                          long next_output, const double *y, const double *yp,
-                          const ancf_run_stats *st, ancf_error *err) {
+static size_t ida_checkpoint_bytes(void *method) {
+  ida_run *R = method;
+  return sizeof(ida_resume) + 2 * (size_t)R->N * sizeof(double);
+}
+
+static void ida_checkpoint_write(void *method, unsigned char *b) {
+  ida_run *R = method;
   ida_resume h;
   memset(&h, 0, sizeof h);
-  h.t = t;
-  h.next_output = next_output;
   h.n = R->n;
   h.m = R->m;
   h.N = R->N;
   h.ggl = R->c->ggl;
-  size_t bytes = sizeof h + 2 * (size_t)R->N * sizeof(double);
-  unsigned char *b = malloc(bytes);
-  if (!b)
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for a checkpoint");
+  /* the counters are in the checkpoint's stats: fill them first */
+  ida_fill_stats(R, R->st);
   memcpy(b, &h, sizeof h);
-  memcpy(b + sizeof h, y, (size_t)R->N * sizeof(double));
-  memcpy(b + sizeof h + (size_t)R->N * sizeof(double), yp,
+  memcpy(b + sizeof h, N_VGetArrayPointer(R->S.y),
          (size_t)R->N * sizeof(double));
-  int rc = io->checkpoint(io->ctx, t, next_output, st, b, bytes, err);
-  free(b);
-  return rc;
+  memcpy(b + sizeof h + (size_t)R->N * sizeof(double),
+         N_VGetArrayPointer(R->S.yp), (size_t)R->N * sizeof(double));
 }
 
-static int ida_restore(const ancf_solver_io *io, const ida_run *R,
-                       ida_resume *h, double *y, double *yp, ancf_error *err) {
-  size_t bytes = sizeof *h + 2 * (size_t)R->N * sizeof(double);
-  if (io->resume_bytes != bytes)
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "--restart: the checkpoint holds no IDA state of this "
-                     "model (another solver or formulation?)");
-  const unsigned char *s = io->resume_state;
-  memcpy(h, s, sizeof *h);
-  if (h->n != R->n || h->m != R->m || h->N != R->N || h->ggl != R->c->ggl)
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "--restart: the checkpoint's IDA state does not fit "
-                     "this model");
-  memcpy(y, s + sizeof *h, (size_t)R->N * sizeof(double));
-  memcpy(yp, s + sizeof *h + (size_t)R->N * sizeof(double),
-         (size_t)R->N * sizeof(double));
-  return ANCF_OK;
-}
-
-/* The SUNDIALS objects of one run. */
-typedef struct ida_sundials {
-  SUNContext ctx;
-  void *mem;
-  N_Vector y, yp, id, atol;
-  SUNMatrix A;
-  SUNLinearSolver LS;
-  int lin_timed; /* LS is the project's LU (timed), not SUNDIALS' KLU */
-} ida_sundials;
-
-static void ida_sundials_free(ida_sundials *S) {
-  if (S->mem)
-    IDAFree(&S->mem);
-  if (S->LS)
-    SUNLinSolFree(S->LS);
-  if (S->A)
-    SUNMatDestroy(S->A);
-  N_VDestroy(S->y);
-  N_VDestroy(S->yp);
-  N_VDestroy(S->id);
-  N_VDestroy(S->atol);
-  if (S->ctx)
-    SUNContext_Free(&S->ctx);
-}
-
-/* y, y' at the start: consistent initial values (u' = w, w' = a), or the
- * checkpoint's. */
-static int ida_initial(ida_run *R, const ancf_solver_io *io, ida_sundials *S,
-                       ida_resume *res, ancf_error *err) {
-  int n = R->n;
-  double *yv = N_VGetArrayPointer(S->y), *ypv = N_VGetArrayPointer(S->yp);
-  N_VConst(0.0, S->y);
-  N_VConst(0.0, S->yp);
-  memset(res, 0, sizeof *res);
-  res->next_output = 1;
-  if (io->resume_state)
-    /* y, y' as IDA returned them at the checkpoint's output time:
-     * consistent to within the tolerances */
-    return ida_restore(io, R, res, yv, ypv, err);
-  double *acc = malloc((size_t)(n + 1) * sizeof(double));
-  if (!acc)
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  int rc = ancf_dynamics_initial(R->d, NULL, 0.0, yv, yv + n, acc,
-                                 yv + 2 * n, err);
-  if (rc != ANCF_OK) {
-    ancf_error e = *err;
-    rc = ancf_fail(err, rc, "IDA stopped at t = 0: %s", e.message);
-  } else {
-    memcpy(ypv, yv + n, (size_t)n * sizeof(double));
-    memcpy(ypv + n, acc, (size_t)n * sizeof(double));
-  }
-  free(acc);
-  return rc;
-}
-
-/* Tolerances in physical units; id: 1 differential, 0 algebraic. */
+/* Tolerances in physical units (the driver's: stepper.h); id: 1
+ * differential, 0 algebraic. */
 static void ida_tolerances(const ida_run *R, ida_sundials *S) {
   const ida_config *c = R->c;
   const ancf_dynamics *d = R->d;
-  const ancf_scene *m = d->model;
   int n = R->n, nm = R->m;
-  double L = d->length_scale, dt = c->times.output_interval;
-  double ap = c->atol_position > 0 ? c->atol_position : c->rtol * L;
-  double ag = c->atol_gradient > 0 ? c->atol_gradient : c->rtol;
-  /* velocities: atol_velocity for positions' rates, the same ratio for the
-   * gradients' rates */
-  double av = c->atol_velocity > 0 ? c->atol_velocity : ap / dt;
+  double L = d->length_scale, rtol = c->base.control.rtol;
   double F = ancf_assembly_load_scale(d->a, L);
   double *at = N_VGetArrayPointer(S->atol), *idv = N_VGetArrayPointer(S->id);
   for (int i = 0; i < n; i++) {
-    int is_pos = ancf_scene_is_position(m, m->coord_of_dof[i]);
-    at[i] = is_pos ? ap : ag;
-    at[n + i] = at[i] * av / ap;
+    ancf_stepper_atol(R->drv, i, &at[i], &at[n + i]);
     idv[i] = 1.0;
     idv[n + i] = c->ggl ? 1.0 : 0.0;
   }
   for (int j = 2 * n; j < R->N; j++) {
-    at[j] = j < 2 * n + nm ? c->rtol * F : c->rtol * L;
+    at[j] = j < 2 * n + nm ? rtol * F : rtol * L;
     idv[j] = 0.0;
   }
+}
+
+/* The events of the driver as IDA's root functions. */
+static int ida_roots(double t, N_Vector yy, N_Vector yp, realtype *g,
+                     void *user) {
+  (void)yp;
+  ida_run *R = user;
+  int ne;
+  const ancf_event *ev = ancf_stepper_events(R->drv, &ne);
+  const double *y = N_VGetArrayPointer(yy);
+  for (int e = 0; e < ne; e++)
+    g[e] = ev[e].value(ev[e].ctx, t, y, y + R->n);
+  return 0;
 }
 
 /* IDA with its linear solver: SUNDIALS' KLU (with AMD: its default COLAMD
@@ -524,17 +463,18 @@ static void ida_tolerances(const ida_run *R, ida_sundials *S) {
  * (20 factorizations for 191 solves on the 12x8 double shell pendulum over
  * 0.2 s), and UMFPACK's factorization took 0.86 s against KLU's 0.43 s
  * there (the run 1.26 s against 0.88 s). */
-static int ida_create(ida_run *R, int linear_solver, double t_start,
-                      ida_sundials *S, ancf_error *err) {
+static int ida_start_sundials(ida_run *R, double t_start, ancf_error *err) {
   const ida_config *c = R->c;
-  int kind = linear_solver == ANCF_LINEAR_AUTO ? ANCF_LINEAR_KLU
-                                               : linear_solver;
+  ida_sundials *S = &R->S;
+  int ls = ancf_stepper_numerics(R->drv)->linear_solver;
+  int kind = ls == ANCF_LINEAR_AUTO ? ANCF_LINEAR_KLU : ls;
+  ida_tolerances(R, S);
   S->mem = IDACreate(S->ctx);
   ANCF_CALL(ancf_sunlinsol_create(&R->J, kind, S->y, S->A, &R->d->a->timings,
                                   &S->lin_timed, S->ctx, &S->LS, err));
   if (!S->mem ||
       IDAInit(S->mem, ida_residual, t_start, S->y, S->yp) != IDA_SUCCESS ||
-      IDASVtolerances(S->mem, c->rtol, S->atol) != IDA_SUCCESS ||
+      IDASVtolerances(S->mem, c->base.control.rtol, S->atol) != IDA_SUCCESS ||
       IDASetUserData(S->mem, R) != IDA_SUCCESS ||
       IDASetId(S->mem, S->id) != IDA_SUCCESS ||
       IDASetSuppressAlg(S->mem, SUNTRUE) != IDA_SUCCESS ||
@@ -551,20 +491,100 @@ static int ida_create(ida_run *R, int linear_solver, double t_start,
    * formulations, at rtol <= 1e-7. Starting from 1e-4 of the output
    * interval lets the error test choose the steps from there (it ran at
    * 1e-8 ... 1e-6 s there; 1e-6 s on the 0.01 s intervals elsewhere). */
-  IDASetInitStep(S->mem, 1e-4 * c->times.output_interval);
+  IDASetInitStep(S->mem, 1e-4 * c->base.times.output_interval);
   IDASetMaxNumSteps(S->mem, c->max_steps);
-  IDASetStopTime(S->mem, c->times.t_end);
+  IDASetStopTime(S->mem, c->base.times.t_end);
+  int ne;
+  const ancf_event *ev = ancf_stepper_events(R->drv, &ne);
+  if (ne > 0) {
+    int dir[64];
+    if (ne > 64)
+      return ancf_fail(err, ANCF_ERR_INPUT, "IDA: at most 64 events");
+    for (int e = 0; e < ne; e++)
+      dir[e] = ev[e].direction;
+    if (IDARootInit(S->mem, ne, ida_roots) != IDA_SUCCESS ||
+        IDASetRootDirection(S->mem, dir) != IDA_SUCCESS)
+      return ancf_fail(err, ANCF_ERR_INTERNAL, "setting up IDA's roots failed");
+  }
   return ANCF_OK;
 }
 
-/* The solver objects: the Jacobian pattern, vectors, matrix, IDA. */
-static int ida_setup(ida_run *R, const ancf_numerics *num, ida_sundials *S,
-                     ancf_error *err) {
+static int ida_checkpoint_read(void *method, double t, const unsigned char *s,
+                               size_t bytes, ancf_error *err) {
+  ida_run *R = method;
+  ida_resume h;
+  if (bytes != ida_checkpoint_bytes(R))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "--restart: the checkpoint holds no IDA state of this "
+                     "model (another solver or formulation?)");
+  memcpy(&h, s, sizeof h);
+  if (h.n != R->n || h.m != R->m || h.N != R->N || h.ggl != R->c->ggl)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "--restart: the checkpoint's IDA state does not fit "
+                     "this model");
+  /* y, y' as IDA returned them at the checkpoint's output time:
+   * consistent to within the tolerances */
+  memcpy(N_VGetArrayPointer(R->S.y), s + sizeof h,
+         (size_t)R->N * sizeof(double));
+  memcpy(N_VGetArrayPointer(R->S.yp), s + sizeof h + (size_t)R->N * sizeof(double),
+         (size_t)R->N * sizeof(double));
+  return ida_start_sundials(R, t, err);
+}
+
+/* y, y' at t0: consistent initial values (u' = w, w' = a). */
+static int ida_initial(void *method, double t0, ancf_error *err) {
+  ida_run *R = method;
+  int n = R->n;
+  double *yv = N_VGetArrayPointer(R->S.y), *ypv = N_VGetArrayPointer(R->S.yp);
+  double *acc = malloc((size_t)(n + 1) * sizeof(double));
+  if (!acc)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  int rc = ancf_dynamics_initial(R->d, NULL, t0, yv, yv + n, acc, yv + 2 * n,
+                                 err);
+  if (rc != ANCF_OK) {
+    ancf_error e = *err;
+    rc = ancf_fail(err, rc, "IDA stopped at t = %.9g: %s", t0, e.message);
+  } else {
+    memcpy(ypv, yv + n, (size_t)n * sizeof(double));
+    memcpy(ypv + n, acc, (size_t)n * sizeof(double));
+  }
+  free(acc);
+  if (rc == ANCF_OK)
+    rc = ida_start_sundials(R, t0, err);
+  return rc;
+}
+
+static void ida_state_of(void *method, const double **u, const double **w,
+                         const double **lambda) {
+  ida_run *R = method;
+  const double *y = N_VGetArrayPointer(R->S.y);
+  *u = y;
+  *w = y + R->n;
+  *lambda = y + 2 * R->n;
+}
+
+/* The solver objects: the Jacobian pattern, vectors, matrix (IDA itself
+ * starts in ida_initial or ida_checkpoint_read). */
+static int ida_create(ancf_stepper *drv, const void *config, void **method,
+                      ancf_error *err) {
+  ida_run *R = calloc(1, sizeof *R);
+  *method = R;
+  if (!R)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  R->drv = drv;
+  R->c = config;
+  R->d = ancf_stepper_dynamics(drv);
+  R->st = ancf_stepper_stats(drv);
+  R->base = *R->st;
+  R->n = R->d->n;
+  R->m = R->d->m;
+  R->N = 2 * R->n + (R->c->ggl ? 2 : 1) * R->m;
+  R->st->multipliers = (R->c->ggl ? 2 : 1) * R->m;
   int N = R->N;
+  ida_sundials *S = &R->S;
   R->K = malloc((size_t)(R->d->a->nnz + 1) * sizeof(double));
   R->tmp = malloc((size_t)(R->n + 1) * sizeof(double));
-  R->v = malloc((size_t)(R->d->model->ncoord + 1) * sizeof(double));
-  if (!R->K || !R->tmp || !R->v)
+  if (!R->K || !R->tmp)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   ANCF_CALL(ida_pattern(R, err));
   if (SUNContext_Create(NULL, &S->ctx) != 0)
@@ -576,126 +596,76 @@ static int ida_setup(ida_run *R, const ancf_numerics *num, ida_sundials *S,
   S->A = SUNSparseMatrix(N, N, (sunindextype)R->J.nnz, CSC_MAT, S->ctx);
   if (!S->y || !S->yp || !S->id || !S->atol || !S->A)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for IDA");
-  (void)num;
+  N_VConst(0.0, S->y);
+  N_VConst(0.0, S->yp);
   return ANCF_OK;
 }
 
-/* Output rows first_output .. nout: one IDASolve per output time, then the
- * row and (if due) a checkpoint. */
-static int ida_integrate(ida_run *R, ancf_solver_io *io, ida_sundials *S,
-                         long first_output, const ancf_run_stats *base,
-                         ancf_run_stats *st, ancf_error *err) {
-  const ida_config *c = R->c;
-  double *yv = N_VGetArrayPointer(S->y), *ypv = N_VGetArrayPointer(S->yp);
-  long nout = (long)floor(c->times.t_end / c->times.output_interval + 0.5);
-  long nni_prev = 0;
-  int rc = ANCF_OK;
-  for (long k = first_output; k <= nout; k++) {
-    double tout = k == nout ? c->times.t_end : k * c->times.output_interval;
-    double tret = 0.0;
-    int flag = IDASolve(S->mem, tout, &tret, S->y, S->yp, IDA_NORMAL);
-    long nst = 0, nni = 0;
-    IDAGetNumSteps(S->mem, &nst);
-    IDAGetNumNonlinSolvIters(S->mem, &nni);
-    st->steps = base->steps + nst;
-    double hl = 0.0;
-    if (IDAGetLastStep(S->mem, &hl) == IDA_SUCCESS && hl > 0.0) {
-      st->min_step = fmin(st->min_step, hl);
-      st->max_step = fmax(st->max_step, hl);
-    }
-    if (flag < 0 && io->interrupted(io->ctx)) {
-      /* a signal inside IDASolve: y, y' hold the last converged state at
-       * tret; a checkpoint of it continues the run */
-      if (io->checkpoint_due(io->ctx, tret)) {
-        ida_fill_stats(S->mem, R, base, st);
-        ANCF_CALL(ida_checkpoint(io, R, tret, k, yv, ypv, st, err));
-      }
-      return ancf_fail(err, ANCF_ERR_SOLVE,
-                       "interrupted (%s) at t = %.9g, inside the output "
-                       "interval to t = %.9g: the output rows up to it are "
-                       "written%s",
-                       io->interrupt_name(io->ctx), tret, tout,
-                       io->checkpoints ? "; a checkpoint of this state is "
-                                         "written: continue with --restart"
-                                       : "");
-    }
-    if (flag < 0) {
-      const char *lsmsg = ancf_sunlinsol_message(S->LS);
-      return ancf_fail(err, ANCF_ERR_SOLVE,
-                       "IDA stopped at t = %.9g (flag %d; the last output row "
-                       "is t = %.9g): %s; %s",
-                       tret, flag, st->t_reached,
-                       R->cb_err.message[0] ? R->cb_err.message
-                       : lsmsg[0]           ? lsmsg
-                                            : "no message",
-                       ida_reason(flag));
-    }
-    st->t_reached = tret;
-    rc = ida_output(R, io, k, tret, yv, (int)(nni - nni_prev), err);
-    if (rc != ANCF_OK && !io->interrupted(io->ctx))
-      return rc;
-    nni_prev = nni;
-    /* checkpoint after an output row (also when interrupted there) */
-    if (io->checkpoint_due(io->ctx, tret)) {
-      ancf_error ck_err;
-      ida_fill_stats(S->mem, R, base, st);
-      int ck_rc = ida_checkpoint(io, R, tret, k + 1, yv, ypv, st, &ck_err);
-      if (ck_rc != ANCF_OK) {
-        *err = ck_err;
-        rc = ck_rc;
-      }
-    }
-    if (rc != ANCF_OK)
-      return rc;
+/* Integrates to tout (IDA's own steps; one IDASolve), or to an event's
+ * zero. */
+static int ida_advance(void *method, double tout, double *t_reached,
+                       int *event, int *iterations, ancf_error *err) {
+  ida_run *R = method;
+  ida_sundials *S = &R->S;
+  ancf_run_stats *st = R->st;
+  double tret = *t_reached;
+  int flag = IDASolve(S->mem, tout, &tret, S->y, S->yp, IDA_NORMAL);
+  long nst = 0, nni = 0;
+  IDAGetNumSteps(S->mem, &nst);
+  IDAGetNumNonlinSolvIters(S->mem, &nni);
+  st->steps = R->base.steps + nst;
+  double hl = 0.0;
+  if (IDAGetLastStep(S->mem, &hl) == IDA_SUCCESS && hl > 0.0) {
+    st->min_step = fmin(st->min_step, hl);
+    st->max_step = fmax(st->max_step, hl);
+  }
+  *t_reached = tret;
+  *event = -1;
+  *iterations = (int)(nni - R->nni_prev);
+  R->nni_prev = nni;
+  if (flag == IDA_ROOT_RETURN) {
+    int ne, found[64];
+    ancf_stepper_events(R->drv, &ne);
+    IDAGetRootInfo(S->mem, found);
+    for (int e = 0; e < ne && *event < 0; e++)
+      if (found[e])
+        *event = e;
+    return ANCF_OK;
+  }
+  if (flag < 0 && ancf_stepper_interrupted(R->drv)) {
+    /* a signal inside IDASolve: y, y' hold the last converged state at
+     * tret; the driver writes a checkpoint of it */
+    ida_fill_stats(R, st);
+    return ANCF_OK;
+  }
+  if (flag < 0) {
+    const char *lsmsg = ancf_sunlinsol_message(S->LS);
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "IDA stopped at t = %.9g (flag %d; the last output row "
+                     "is t = %.9g): %s; %s",
+                     tret, flag, st->t_reached,
+                     R->cb_err.message[0] ? R->cb_err.message
+                     : lsmsg[0]           ? lsmsg
+                                          : "no message",
+                     ida_reason(flag));
   }
   return ANCF_OK;
 }
 
-static int ida_run_model(const ancf_scene *m, const void *config,
-                         const ancf_numerics *num, ancf_solver_io *io,
-                         ancf_run_stats *st, ancf_error *err) {
-  const ida_config *c = config;
-  ida_run R;
-  memset(&R, 0, sizeof R);
-  R.c = c;
-  R.io = io;
-  io->begin(io->ctx, c->times.t_end, 1);
-  int rc = ancf_dynamics_create(m, num, &R.d, err);
-  if (rc != ANCF_OK)
-    return rc;
-  R.n = R.d->n;
-  R.m = R.d->m;
-  R.N = 2 * R.n + (c->ggl ? 2 : 1) * R.m;
-  st->mass_matrix = 1;
-  st->multipliers = (c->ggl ? 2 : 1) * R.m;
-  ida_sundials S;
-  memset(&S, 0, sizeof S);
-  ida_resume res;
-  const ancf_run_stats base = *st;
-  rc = ida_setup(&R, num, &S, err);
-  if (rc == ANCF_OK)
-    rc = ida_initial(&R, io, &S, &res, err);
-  if (rc == ANCF_OK) {
-    ida_tolerances(&R, &S);
-    rc = ida_create(&R, num->linear_solver, io->resume_state ? res.t : 0.0,
-                    &S, err);
-  }
-  if (rc == ANCF_OK && !io->resume_state) {
-    rc = ida_output(&R, io, 0, 0.0, N_VGetArrayPointer(S.y), 0, err);
-    st->min_step = INFINITY;
-    st->max_step = 0.0;
-  }
-  if (rc == ANCF_OK)
-    rc = ida_integrate(&R, io, &S, res.next_output, &base, st, err);
-  if (S.mem) {
-    ida_fill_stats(S.mem, &R, &base, st);
-    st->timings = R.d->a->timings;
-    st->timings.linear_timed = S.lin_timed;
-  }
-  ida_sundials_free(&S);
-  ida_free_run(&R);
-  return rc;
-}
+static const ancf_step_method ida_method = {
+    .name = "IDA",
+    .solver = "ida",
+    .order = 5,
+    .create = ida_create,
+    .destroy = ida_destroy,
+    .initial = ida_initial,
+    .state = ida_state_of,
+    .advance = ida_advance,
+    .checkpoint_bytes = ida_checkpoint_bytes,
+    .checkpoint_write = ida_checkpoint_write,
+    .checkpoint_read = ida_checkpoint_read,
+    .fill_stats = ida_fill_stats,
+};
 
 /* `ancf bench`: rtol 1e-3 ... 1e-8 in both formulations. */
 static int ida_bench_sweep(const void *config, ancf_bench_sweep *runs,
@@ -719,13 +689,15 @@ static int ida_bench_sweep(const void *config, ancf_bench_sweep *runs,
 }
 
 const ancf_solver_type ancf_ida_solver = {
-    "ida",
-    ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS | ANCF_SOLVER_HANDLES_JOINTS |
-        ANCF_SOLVER_MULTIPLIERS_IN_MATRIX | ANCF_SOLVER_UNSYMMETRIC_MATRIX,
-    200.0, 512.0,
-    ida_keys,
-    ida_configure,
-    ida_free_config,
-    ida_run_model,
-    ida_bench_sweep,
-    NULL};
+    .name = "ida",
+    .flags = ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS |
+             ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
+             ANCF_SOLVER_UNSYMMETRIC_MATRIX,
+    .memory_per_entry = 200.0,
+    .memory_per_coordinate = 512.0,
+    .option_keys = ida_keys,
+    .configure = ida_configure,
+    .free_config = ida_free_config,
+    .run = ancf_stepper_run,
+    .bench_sweep = ida_bench_sweep,
+    .bench_reference = NULL};

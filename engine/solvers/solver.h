@@ -1,7 +1,9 @@
 /* solver.h - the one small interface every solver implements.
  *
  * A solver is one file in engine/solvers/ (static_load.c with
- * static_arc_length.c, ida.c, generalized_alpha.c) that fills an
+ * static_arc_length.c, modal.c; the dynamic methods ida.c,
+ * generalized_alpha.c behind the time-stepping driver of stepper.h) that
+ * fills an
  * ancf_solver_type and is listed in solver_registry.c under the name the
  * case file's `solver.type` uses. What a solver can do is told by its
  * flags, which the case loader and `ancf bench` read: nothing elsewhere
