@@ -441,6 +441,15 @@ target_link_libraries(test_sim_api PRIVATE ancf Threads::Threads)
 add_test(NAME sim_api COMMAND test_sim_api ${PROJECT_SOURCE_DIR} ${OUT}/sim_api)
 set_tests_properties(sim_api PROPERTIES LABELS unit)
 
+# The time-stepping driver (engine/solvers/stepper.h, tests/test_stepper.c):
+# generalized-alpha's local error estimate against the true local error of
+# a closed-form motion, events (terminal and not) in generalized-alpha and
+# IDA against a closed-form crossing time
+add_executable(test_stepper test_stepper.c)
+target_link_libraries(test_stepper PRIVATE ancf)
+add_test(NAME stepper_closed_form COMMAND test_stepper)
+set_tests_properties(stepper_closed_form PROPERTIES LABELS "unit;dynamics")
+
 # The element op strains() (elements/element.h): Int density = energy(),
 # closed forms, rigid-motion invariance (tests/test_element_strains.c)
 add_executable(test_element_strains test_element_strains.c)

@@ -38,9 +38,11 @@ solver:
   t_end: 2.0
   output_interval: 0.01
   # h and the Newton tolerance for a tip error below 1e-6 m (measured
-  # 3.4e-7 m against the reference) and an energy drift below 1e-5 of the
-  # peak kinetic energy (3.8e-6) over 2 s
-  generalized_alpha: {h: 5e-5, rho_inf: 1.0, tolerance: 1e-11}
+  # 3.3e-7 m against the reference) and an energy drift below 1e-5 of the
+  # peak kinetic energy (6.1e-6) over 2 s: 40000 steps at rho_inf = 1,
+  # where Newton's errors of one sign add up in the velocities
+  # (docs/dynamics.md, "Newton's stopping test")
+  generalized_alpha: {h: 5e-5, rho_inf: 1.0, tolerance: 1e-13}
   ida: {formulation: ggl, rtol: 1e-9}
 output:
   vtk: false

@@ -19,13 +19,13 @@
  * linear joints). Scaling (docs/solver-stack.md): the force rows are
  * multiplied by beta h^2 and the multipliers divided by it, which takes
  * the condition number from ~h^-4 to O(1); convergence is tested on the
- * unscaled quantities: the position increment relative to the element size,
- * |Phi|, and the velocity increment gamma/(beta h) |du| relative to the
- * velocities (ga_newton: without it, errors left by Newton accumulate in
- * the velocities over many small steps).
+ * unscaled corrections of positions and velocities with SUNDIALS'
+ * contraction-rate test in a weighted RMS norm (ga_newton), and the
+ * predictor carries the acceleration over (ga_predict). The local error
+ * estimate (ga_error_estimate) drives the driver's adaptive steps.
  * The Jacobian (and its factorization; symbolic analysis once) is kept
  * across iterations and steps while Newton contracts (ratio of successive
- * increments < 0.7), a step needs at most 6 iterations, and h is unchanged
+ * corrections < 0.5), a step needs at most 6 iterations, and h is unchanged
  * (measured on the 12x8 double shell pendulum: 310 instead of 931
  * factorizations, 15.9 instead of 27.8 s, F unchanged to 1e-9 m, at 9052
  * instead of 6222 Newton iterations). The step size, output times,
@@ -76,6 +76,19 @@ static int ga_configure(ancf_options *o, void **config, ancf_error *err) {
                                  &c->max_iterations, err));
   ANCF_CALL(ancf_options_get_bool(o, "jacobian_reuse", 1, &c->jacobian_reuse,
                                   err));
+  /* at rho_inf near 1 the index-3 accelerations carry an oscillation that
+   * is not damped (Arnold & Bruls 2007, Sect. 4), of a size that does not
+   * fall with h; the error estimate, made of them, then stays near 1
+   * whatever the step, and h shrinks without end (measured on the rigid
+   * double pendulum at rho_inf = 1: h -> 7e-10 s at rtol = 1e-4) */
+  if (c->base.control.adaptive && c->rho_inf > 0.99)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: solver.generalized_alpha.adaptive needs rho_inf <= "
+                     "0.99 (now %g): at rho_inf = 1 the accelerations carry "
+                     "an undamped oscillation that the local error estimate "
+                     "cannot tell from the truncation error; use rho_inf = "
+                     "0.9 (the default), or a fixed h",
+                     o->where, c->rho_inf);
   return ancf_options_check_unused(o, ga_keys, err);
 }
 
@@ -117,6 +130,7 @@ static void ga_copy_state(ga_state *dst, const ga_state *src, int n, int m) {
  * valid, and whether the last factorization chose new pivots. */
 typedef struct ga_kept {
   double h_factored;
+  double h_abar;   /* the step the current abar belongs to (0: at t = 0)  */
   int jac_valid, last_full, n, nm;
   int64_t saddle_nnz;
 } ga_kept;
@@ -133,6 +147,11 @@ typedef struct ga_run_data {
   double am, af, gamma, beta, L;
   ga_state cur, nxt;
   double *K, *B, *r, *phi, *tmp;
+  double *abar0;        /* [n] abar for this step's length (ga_abar_for)   */
+  double *aq;           /* [n] absolute tolerance of each coordinate       */
+  double *inv_length;   /* [n] 1 / element size (positions), 1 (gradients) */
+  double *nw_u, *nw_w;  /* [n] weights of the Newton test (ga_newton)      */
+  double c_err;         /* the local error constant (ga_error_estimate)    */
   /* for checkpoints: the matrix whose full factorization chose the pivots
    * and the last one factored with them (ga_checkpoint) */
   double *values_full, *values_cur;
@@ -285,6 +304,11 @@ static void ga_destroy(void *method) {
   free(G->r);
   free(G->phi);
   free(G->tmp);
+  free(G->abar0);
+  free(G->aq);
+  free(G->inv_length);
+  free(G->nw_u);
+  free(G->nw_w);
   free(G->values_full);
   free(G->values_cur);
   ancf_saddle_free(G->S);
@@ -309,7 +333,13 @@ static int ga_create(ancf_stepper *drv, const void *config, void **method,
   G->r = malloc((size_t)(n + nm + 1) * sizeof *G->r);
   G->phi = malloc((size_t)(nm + 1) * sizeof *G->phi);
   G->tmp = malloc((size_t)(n + 1) * sizeof *G->tmp);
-  if (!G->K || !G->B || !G->r || !G->phi || !G->tmp ||
+  G->abar0 = malloc((size_t)(n + 1) * sizeof *G->abar0);
+  G->aq = malloc((size_t)(n + 1) * sizeof *G->aq);
+  G->inv_length = malloc((size_t)(n + 1) * sizeof *G->inv_length);
+  G->nw_u = malloc((size_t)(n + 1) * sizeof *G->nw_u);
+  G->nw_w = malloc((size_t)(n + 1) * sizeof *G->nw_w);
+  if (!G->K || !G->B || !G->r || !G->phi || !G->tmp || !G->abar0 || !G->aq ||
+      !G->inv_length || !G->nw_u || !G->nw_w ||
       ga_alloc_state(&G->cur, n, nm) || ga_alloc_state(&G->nxt, n, nm))
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   ANCF_CALL(ancf_dynamics_saddle(G->d, &G->S, err));
@@ -325,6 +355,13 @@ static int ga_create(ancf_stepper *drv, const void *config, void **method,
   G->gamma = 0.5 + G->af - G->am;
   G->beta = 0.25 * (G->gamma + 0.5) * (G->gamma + 0.5);
   G->L = G->d->length_scale;
+  G->c_err = G->beta - 0.5 * G->gamma + 1.0 / 12.0;
+  for (int i = 0; i < n; i++) {
+    double av;
+    ancf_stepper_atol(drv, i, &G->aq[i], &av);
+    int is_pos = ancf_scene_is_position(G->m, G->m->coord_of_dof[i]);
+    G->inv_length[i] = is_pos ? 1.0 / G->L : 1.0;
+  }
   G->st->multipliers = nm;
   G->kept.h_factored = -1.0;
   G->kept.last_full = 1;
@@ -365,19 +402,44 @@ static void ga_trial_state(void *method, const double **u, const double **w,
   *lambda = G->nxt.lambda;
 }
 
-/* Predictor of a step of length he: abar+ from the acceleration relation
- * with acc+ = 0, u+ and w+ from it; lambda+ = lambda. */
+/* abar belongs to the step it was made with: abar_n = a(t_n + (alpha_m -
+ * alpha_f) h) + O(h^2) (the relation (1 - alpha_m) abar+ + alpha_m abar =
+ * (1 - alpha_f) acc+ + alpha_f acc is met by it to first order; Arnold &
+ * Bruls 2007, Sect. 3), so abar - acc = (alpha_m - alpha_f) h a' +
+ * O(h^2). A step of another length he reads abar as acc + (he / h)(abar -
+ * acc), which keeps the method second order when h changes (an unscaled
+ * abar makes an O(h^2 dh) error at each change). abar0 gets the values
+ * for he. */
+static void ga_abar_for(ga_run_data *G, double he) {
+  const ga_state *cur = &G->cur;
+  double h = G->kept.h_abar, ratio = h > 0.0 ? he / h : 1.0;
+  if (fabs(ratio - 1.0) <= 1e-9) {
+    memcpy(G->abar0, cur->abar, (size_t)G->n * sizeof(double));
+    return;
+  }
+  for (int i = 0; i < G->n; i++)
+    G->abar0[i] = cur->acc[i] + ratio * (cur->abar[i] - cur->acc[i]);
+}
+
+/* Predictor of a step of length he: the acceleration carried over, acc+
+ * = acc, abar+ from the acceleration relation, u+ and w+ from them;
+ * lambda+ = lambda. nxt->abar keeps the part of abar+ without acc+
+ * ((alpha_f acc - alpha_m abar)/(1 - alpha_m)), to which ga_accept adds
+ * (1 - alpha_f)/(1 - alpha_m) acc+ once Newton has corrected acc+. The
+ * first correction is then of the size of h^2 (acc+ - acc) = O(h^3),
+ * where a zero acceleration left one of the size of h^2 acc. */
 static void ga_predict(ga_run_data *G, double he) {
   const double am = G->am, af = G->af, beta = G->beta, gamma = G->gamma;
-  const double bh2 = beta * he * he;
+  const double bh2 = beta * he * he, s = (1.0 - af) / (1.0 - am);
   ga_state *cur = &G->cur, *nxt = &G->nxt;
+  const double *abar = G->abar0;
   for (int i = 0; i < G->n; i++) {
-    nxt->abar[i] = (af * cur->acc[i] - am * cur->abar[i]) / (1.0 - am);
+    nxt->abar[i] = (af * cur->acc[i] - am * abar[i]) / (1.0 - am);
+    nxt->acc[i] = cur->acc[i];
+    double abar1 = nxt->abar[i] + s * nxt->acc[i];
     nxt->u[i] = cur->u[i] + he * cur->w[i] +
-                he * he * (0.5 - beta) * cur->abar[i] + bh2 * nxt->abar[i];
-    nxt->w[i] = cur->w[i] + he * (1.0 - gamma) * cur->abar[i] +
-                he * gamma * nxt->abar[i];
-    nxt->acc[i] = 0.0;
+                he * he * (0.5 - beta) * abar[i] + bh2 * abar1;
+    nxt->w[i] = cur->w[i] + he * (1.0 - gamma) * abar[i] + he * gamma * abar1;
   }
   if (G->nm)
     memcpy(nxt->lambda, cur->lambda, (size_t)G->nm * sizeof(double));
@@ -438,10 +500,12 @@ static double ga_residual(ga_run_data *G, double t1) {
 }
 
 /* Solves the scaled system [B Phi^T; Phi 0][du; dlambda bh2] = -[bh2 r; phi]
- * and corrects the iterate; returns max |du| relative to the element size
- * (INFINITY if not finite). */
+ * and corrects the iterate; *du_out: max |du| relative to the element size
+ * (INFINITY if not finite), *norm_out: the correction of positions and
+ * velocities in the weighted RMS norm of the Newton test (ga_newton),
+ * *norm_u_out: its position part. */
 static int ga_correct(ga_run_data *G, double he, double *du_out,
-                      ancf_error *err) {
+                      double *norm_out, double *norm_u_out, ancf_error *err) {
   const double bh2 = G->beta * he * he;
   const double bp = (1.0 - G->am) / (bh2 * (1.0 - G->af));
   const double gp = G->gamma / (G->beta * he);
@@ -453,18 +517,20 @@ static int ga_correct(ga_run_data *G, double he, double *du_out,
   for (int j = 0; j < G->nm; j++)
     r[n + j] = -G->phi[j];
   ANCF_CALL(ancf_lu_solve(G->S->lu, r, err));
-  double du = 0.0;
+  double du = 0.0, sum = 0.0, sum_u = 0.0;
   for (int i = 0; i < n; i++) {
     if (!isfinite(r[i])) {
       du = INFINITY;
       break;
     }
-    int is_pos = ancf_scene_is_position(G->m, G->m->coord_of_dof[i]);
-    double dui = fabs(r[i]) / (is_pos ? G->L : 1.0);
+    double dui = fabs(r[i]) * G->inv_length[i];
     if (dui > du) {
       du = dui;
       G->worst_dof = i;
     }
+    double eu = r[i] * G->nw_u[i], ew = gp * r[i] * G->nw_w[i];
+    sum_u += eu * eu;
+    sum += eu * eu + ew * ew;
     nxt->u[i] += r[i];
     nxt->w[i] += gp * r[i];
     nxt->acc[i] += bp * r[i];
@@ -472,96 +538,171 @@ static int ga_correct(ga_run_data *G, double he, double *du_out,
   for (int j = 0; j < G->nm; j++)
     nxt->lambda[j] += r[n + j] / bh2;
   *du_out = du;
+  *norm_out = isfinite(du) && n > 0 ? sqrt(sum / (2.0 * n)) : du;
+  *norm_u_out = isfinite(du) && n > 0 ? sqrt(sum_u / (2.0 * n)) : du;
   return ANCF_OK;
+}
+
+/* The weights of the Newton test (ga_newton), nw_u and nw_w [n]:
+ * adaptive mode, the step control's (IDA's: 1 / (rtol |x| + atol) at the
+ * step's start); fixed mode, from `tolerance`: positions to tolerance x
+ * the element size (gradients to tolerance), velocities to tolerance x the
+ * element size per output interval dt. That velocity weight bounds what
+ * Newton's errors do over time: a position error e left in a step is a
+ * velocity error gamma e/(beta h) (a momentum M gamma e/(beta h) the
+ * force balance misses), which the following steps integrate into
+ * positions, about 2 e per step; over the steps of one output interval
+ * these add up to at most (dt/h) 2 e, and the test keeps that at about
+ * tolerance x the element size (errors of one sign, as with a kept
+ * Jacobian, are the worst case). A run of very many steps that must
+ * conserve energy (rho_inf = 1) needs a tolerance below the default
+ * (cases/benchmarks/rigid_double_pendulum.yaml: 1e-13 for 40000 steps). */
+static void ga_newton_weights(ga_run_data *G) {
+  const ga_config *c = G->c;
+  if (c->base.control.adaptive) {
+    ancf_stepper_weights(G->drv, G->cur.u, G->cur.w, G->nw_u, G->nw_w);
+    return;
+  }
+  const double dt = c->base.times.output_interval;
+  for (int i = 0; i < G->n; i++) {
+    G->nw_u[i] = G->inv_length[i] / c->tolerance;
+    G->nw_w[i] = G->nw_u[i] * dt;
+  }
 }
 
 /* Newton on the step to t1 = t + he from the predictor: *converged, the
  * iterations in *iterations; a failure inside (assembly, factorization) is
- * returned with its message. */
+ * returned with its message.
+ * The test is SUNDIALS' (IDA's idaNlsConvTest; Hindmarsh et al., ACM TOMS
+ * 31 (2005) 363-396, Sect. 3): with the contraction rate of the
+ * iteration, rate = (|d_m| / |d_1|)^(1/(m-1)), the error left after the
+ * correction d_m is about rate/(1 - rate) |d_m|, and Newton stops when
+ *   rate/(1 - rate) |d_m| <= eps
+ * in the weighted RMS norm of positions and velocities (ga_newton_weights),
+ * eps = 0.33 in adaptive mode (IDA's epsNewt: a third of the local error
+ * tolerance) and 1 in fixed mode (where the weights carry `tolerance`).
+ * The first correction has no rate yet: it is taken as 20 (IDA's value
+ * after a new Jacobian), so one iteration ends a step only when its
+ * correction is 20 times below the tolerance. Carrying the rate of the
+ * step before over (as IDA does) ended most cable steps after one
+ * iteration and moved the peer cable's tip by 6e-7 m, ten times its error
+ * against the converged reference.
+ * The velocities are part of the norm because they follow the positions,
+ * w+ = ... + gamma/(beta h) du: a position error e left by Newton is a
+ * velocity error gamma e/(beta h), made again in every step, so that with
+ * a kept Jacobian (linear convergence, errors of one sign) it accumulates
+ * over the T/h steps (measured on cases/benchmarks/rigid_double_pendulum.yaml,
+ * h = 1e-4, 2 s: with |du| <= 1e-9 only, the energy drifted by 1 % of the
+ * peak kinetic energy). */
 static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
                      int *iterations, ancf_error *err) {
   const ga_config *c = G->c;
   ancf_constraint_set *cs = G->d->cs;
-  double prev_norm = INFINITY;
+  const double eps = c->base.control.adaptive ? 0.33 : 1.0;
+  double prev_norm = INFINITY, first_norm = 0.0;
   *converged = 0;
   G->worst_dof = G->worst_row = -1;
   G->worst_du = G->worst_phi = 0.0;
   /* a step that lands on an output time differs from h by round-off
    * only (next_out - t): keep the factorization then (it was refactored
    * twice per output time: 10 of the 11 factorizations of the 16x16
-   * plate of cases/peers) */
-  if (fabs(he - G->kept.h_factored) > 1e-9 * he)
+   * plate of cases/peers); adaptive steps change h a little from step to
+   * step: the kept matrix then is that of a nearby h (an inexact Newton,
+   * still contracting: the rate test below refactors when it does not) */
+  const double band = c->base.control.adaptive ? 0.25 : 1e-9;
+  if (fabs(he - G->kept.h_factored) > band * he)
     G->kept.jac_valid = 0;
-  /* The velocities follow the positions, w+ = ... + gamma/(beta h) du:
-   * a position error e left by Newton is a velocity error gamma e/(beta
-   * h), made again in every step, so that with a kept Jacobian (linear
-   * convergence, errors of one sign) it accumulates over the T/h steps
-   * (measured on cases/benchmarks/rigid_double_pendulum.yaml, h = 1e-4,
-   * 2 s: with |du| <= 1e-9 only, the energy drifted by 1 % of the peak
-   * kinetic energy and the tip was 1e-4 m off at rho_inf = 1, 1e-3 m at
-   * 0.9; with this test 1.6e-6, and rho_inf = 0.9 and 1 agree to 1e-7 m.
-   * The price on the 6x4 double shell pendulum: 1.4 x the run time, its
-   * probes unchanged to 1e-9 m). So the last correction must also be
-   * small in velocity: gamma/(beta h) |du| <= tolerance x the velocity
-   * scale, the largest scaled velocity at the step's start or of the
-   * predictor (both from the state: a restart repeats the run exactly);
-   * or |du| at round-off (1e-13), for a scene at rest. */
-  const double gp = G->gamma / (G->beta * he);
-  double v_scale = 0.0;
-  for (int i = 0; i < G->n; i++) {
-    int is_pos = ancf_scene_is_position(G->m, G->m->coord_of_dof[i]);
-    double w = fmax(fabs(G->cur.w[i]), fabs(G->nxt.w[i]));
-    v_scale = fmax(v_scale, w / (is_pos ? G->L : 1.0));
-  }
+  ga_newton_weights(G);
   int it;
   for (it = 1; it <= c->max_iterations; it++) {
     G->st->residual_evaluations++;
     ancf_constraint_set_update(cs, G->nxt.u, t1);
-    if (!G->kept.jac_valid || !c->jacobian_reuse)
+    if (!G->kept.jac_valid || !c->jacobian_reuse) {
       ANCF_CALL(ga_iteration_matrix(G, t1, he, err));
-    else
+    } else {
       ANCF_CALL(ancf_assembly_static_residual(G->d->a, G->nxt.u, t1, G->r,
                                               err));
-    double phi_norm = ga_residual(G, t1), du;
+    }
+    double phi_norm = ga_residual(G, t1), du, norm, norm_u;
     G->worst_phi = phi_norm;
-    ANCF_CALL(ga_correct(G, he, &du, err));
+    ANCF_CALL(ga_correct(G, he, &du, &norm, &norm_u, err));
     G->worst_du = du;
     G->st->newton_iterations++;
     if (!isfinite(du))
       return ancf_fail(err, ANCF_ERR_SOLVE,
                        "Newton produced a value that is not finite");
-    if (du <= c->tolerance && phi_norm <= c->tolerance * G->L &&
-        (gp * du <= c->tolerance * v_scale || du <= 1e-13)) {
+    double ss = 20.0;
+    if (it == 1)
+      first_norm = norm;
+    else if (first_norm > 0.0) {
+      double rate = pow(norm / first_norm, 1.0 / (it - 1));
+      ss = rate < 1.0 ? rate / (1.0 - rate) : INFINITY;
+    }
+    /* a correction at round-off (1e-13 of the element size) cannot be
+     * made smaller: then the positions' part decides (a scene at rest, or
+     * starting from rest, has a velocity scale near 0) */
+    if (ss * norm <= eps || (du <= 1e-13 && ss * norm_u <= eps) ||
+        norm == 0.0) {
       *converged = 1;
       break;
     }
     /* keep the Jacobian while Newton contracts well */
-    if (du > 0.7 * prev_norm)
+    if (norm > 0.5 * prev_norm)
       G->kept.jac_valid = 0;
-    prev_norm = du;
+    prev_norm = norm;
   }
   *iterations = it;
   return ANCF_OK;
+}
+
+/* The local error of the positions in a step of he, in the weighted RMS
+ * norm of the step control (stepper.h):
+ *   e = he^2 (beta - gamma/2 + 1/12) (abar+ - abar).
+ * Taylor expansion of u+ = u + h w + h^2 (1/2 - beta) abar + h^2 beta
+ * abar+ with abar = a(t + (alpha_m - alpha_f) h) (ga_abar_for) against
+ * the exact u(t + h) leaves h^3 u^(3) (beta - 1/6 + (alpha_m - alpha_f)/2)
+ * = h^3 u^(3) (beta - gamma/2 + 1/12), and abar+ - abar = h u^(3) +
+ * O(h^2). For the trapezoidal rule (rho_inf = 1: beta = 1/4, gamma = 1/2)
+ * this is the estimate of Zienkiewicz & Xie, Earthquake Eng Struct Dyn 20
+ * (1991) 871-887, e = h^2 (beta - 1/6) (a+ - a); the velocities' h^2 term
+ * vanishes (gamma = 1/2 + alpha_f - alpha_m), so the positions carry the
+ * leading error. tests/test_stepper.c checks it against the true local
+ * error of a closed-form motion. */
+static double ga_error_estimate(const ga_run_data *G, double he) {
+  const double rtol = G->c->base.control.rtol;
+  const double c = G->c_err * he * he, s = (1.0 - G->af) / (1.0 - G->am);
+  const ga_state *cur = &G->cur, *nxt = &G->nxt;
+  double sum = 0.0;
+  for (int i = 0; i < G->n; i++) {
+    double abar1 = nxt->abar[i] + s * nxt->acc[i];
+    double e = c * (abar1 - G->abar0[i]);
+    double wt = rtol * fmax(fabs(cur->u[i]), fabs(nxt->u[i])) + G->aq[i];
+    sum += (e / wt) * (e / wt);
+  }
+  return G->n > 0 ? sqrt(sum / G->n) : 0.0;
 }
 
 /* One step of he to t1 from the current state into the trial state. */
 static int ga_step(void *method, double t1, double he, ancf_step_attempt *a,
                    ancf_error *err) {
   ga_run_data *G = method;
+  ga_abar_for(G, he);
   ga_predict(G, he);
   a->error = -1.0;
   a->why[0] = '\0';
   ANCF_CALL(ga_newton(G, t1, he, &a->converged, &a->iterations, err));
   if (!a->converged)
     ga_where(G, a->why, sizeof a->why);
+  else
+    a->error = ga_error_estimate(G, he);
   return ANCF_OK;
 }
 
 /* The trial state becomes the current one. */
 static void ga_accept(void *method, double t1, double he, int iterations) {
   (void)t1;
-  (void)he;
   ga_run_data *G = method;
+  G->kept.h_abar = he;
   for (int i = 0; i < G->n; i++)
     G->nxt.abar[i] += (1.0 - G->af) / (1.0 - G->am) * G->nxt.acc[i];
   ga_copy_state(&G->cur, &G->nxt, G->n, G->nm);

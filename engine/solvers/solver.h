@@ -101,6 +101,12 @@ typedef struct ancf_solver_io {
   int (*mode)(void *ctx, int index, double frequency_hz,
               double generalized_mass, const double participation[3],
               const double *q_shape, ancf_error *err);
+  /* after every accepted step of a one-step method (may be NULL: not
+   * asked for): the time reached t, the step he, the state over the free
+   * coordinates u, w [ndof] and the step's local error estimate in the
+   * weighted RMS norm of the step control (< 0: the method has none) */
+  void (*step_monitor)(void *ctx, double t, double he, const double *u,
+                       const double *w, double error);
   /* 1 if checkpoint_due can ever return 1 (a solver keeps what a
    * checkpoint needs only then) */
   int checkpoints;

@@ -87,10 +87,20 @@ double ancf_step_adaptive_next(const ancf_step_control *c, int order,
     fac = fmin(5.0, fmax(0.2, fac));
     if (p->rejected)
       fac = fmin(fac, 1.0);
+    /* a small growth is not worth a new iteration matrix: keep h (the
+     * methods keep their factorization for nearby h) */
+    if (fac >= 1.0 && fac < 1.2)
+      fac = 1.0;
     p->rejected = 0;
     p->err_prev = e;
   }
-  return fmin(c->h_max, fmax(c->h_min, he * fac));
+  double h = he * fac;
+  /* a step shortened to land on an output time (he < p->h) says nothing
+   * against the proposed h: keep it (else h shrinks towards the output
+   * time without end: every shortened step proposes a shorter one) */
+  if (accepted && he < p->h)
+    h = fmax(h, p->h);
+  return fmin(c->h_max, fmax(c->h_min, h));
 }
 
 double ancf_step_length(const ancf_step_control *c,

@@ -303,6 +303,11 @@ static int stepper_accept(ancf_stepper *S, double t1, double he,
   ancf_step_position *p = &S->pos;
   ancf_run_stats *st = S->st;
   S->M->accept(S->method, t1, he, a->iterations);
+  if (S->io->step_monitor) {
+    const double *u, *w, *lambda;
+    S->M->state(S->method, &u, &w, &lambda);
+    S->io->step_monitor(S->io->ctx, t1, he, u, w, a->error);
+  }
   p->t = t1;
   p->step++;
   st->steps = p->step;

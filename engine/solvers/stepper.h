@@ -109,15 +109,13 @@ struct ancf_step_method {
    * unchanged); a failure inside (assembly, factorization) is returned
    * with its message, a step that did not converge is attempt->converged
    * = 0. accept: the trial state becomes the current one. trial_state:
-   * the trial state, as state (for events). rescale: the next step is
-   * h_new after h_old (methods whose state depends on h adapt it). */
+   * the trial state, as state (for events). */
   int (*step)(void *method, double t1, double he, ancf_step_attempt *attempt,
               ancf_error *err);
   void (*accept)(void *method, double t1, double he, int iterations);
   void (*reject)(void *method);
   void (*trial_state)(void *method, const double **u, const double **w,
                       const double **lambda);
-  void (*rescale)(void *method, double h_old, double h_new);
 
   /* Self-stepping methods (their own step control): integrate from the
    * current time to tout, stopping early at an event's zero (*event = its
