@@ -374,6 +374,15 @@ add_test(NAME rigid_mechanisms
                  ${PROJECT_SOURCE_DIR} ${OUT}/rigid_mechanisms)
 set_tests_properties(rigid_mechanisms PROPERTIES LABELS "reference;dynamics")
 
+# The explicit Runge-Kutta method (engine/solvers/explicit_rk.c) on the
+# rigid double pendulum against its minimal-coordinate reference: order 3,
+# joints held by the projection, adaptive runs within their local
+# tolerances, restarts bit for bit (tests/check_explicit_rk.py)
+add_test(NAME explicit_rk
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_explicit_rk.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/explicit_rk)
+set_tests_properties(explicit_rk PROPERTIES LABELS "reference;dynamics")
+
 # The slider-crank with a flexible ANCF rod (Ellenbroek & Schilder 2018):
 # mesh and step convergence, the rigid limit against the rigid references,
 # IDA (ggl, index3) against generalized-alpha within their estimated

@@ -10,10 +10,11 @@ extern const ancf_solver_type ancf_static_solver;
 extern const ancf_solver_type ancf_generalized_alpha_solver;
 extern const ancf_solver_type ancf_ida_solver;
 extern const ancf_solver_type ancf_modal_solver;
+extern const ancf_solver_type ancf_explicit_rk_solver;
 
 static const ancf_solver_type *const ancf_solvers[] = {
     &ancf_static_solver, &ancf_generalized_alpha_solver, &ancf_ida_solver,
-    &ancf_modal_solver, NULL};
+    &ancf_modal_solver, &ancf_explicit_rk_solver, NULL};
 
 const ancf_solver_type *ancf_solver_find(const char *name) {
   for (int i = 0; ancf_solvers[i]; i++)
