@@ -383,6 +383,14 @@ add_test(NAME explicit_rk
                  ${PROJECT_SOURCE_DIR} ${OUT}/explicit_rk)
 set_tests_properties(explicit_rk PROPERTIES LABELS "reference;dynamics")
 
+# Adaptive generalized-alpha on the rigid double pendulum and the flexible
+# slider-crank against their references: within the sum of their local
+# tolerances, tolerance proportionality (tests/check_adaptive.py)
+add_test(NAME adaptive_generalized_alpha
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_adaptive.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/adaptive)
+set_tests_properties(adaptive_generalized_alpha PROPERTIES LABELS "reference;dynamics")
+
 # The slider-crank with a flexible ANCF rod (Ellenbroek & Schilder 2018):
 # mesh and step convergence, the rigid limit against the rigid references,
 # IDA (ggl, index3) against generalized-alpha within their estimated
