@@ -391,6 +391,14 @@ add_test(NAME adaptive_generalized_alpha
                  ${PROJECT_SOURCE_DIR} ${OUT}/adaptive)
 set_tests_properties(adaptive_generalized_alpha PROPERTIES LABELS "reference;dynamics")
 
+# solver.threads: the element loops on 1, 2, 3 threads give the same bits
+# (dynamics of shells and jointed beams, statics); summary.json's BLAS
+# (tests/check_threads.py)
+add_test(NAME threads_same_bits
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_threads.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/threads)
+set_tests_properties(threads_same_bits PROPERTIES LABELS "unit;dynamics")
+
 # The slider-crank with a flexible ANCF rod (Ellenbroek & Schilder 2018):
 # mesh and step convergence, the rigid limit against the rigid references,
 # IDA (ggl, index3) against generalized-alpha within their estimated

@@ -8,7 +8,10 @@ set -eu
 # (cffi ABI mode over libancf.so, docs/python.md) and its tests
 # zlib1g-dev: the compressed binary VTU output (engine/io/vtu_writer.c)
 # libarpack2-dev: ARPACK-ng, the eigensolver of solver.type: modal
-packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev zlib1g-dev libarpack2-dev gnuplot-nox python3-cffi python3-numpy python3-pytest"
+# libopenblas0-pthread: OpenBLAS, which Debian's alternatives then make the
+# libblas.so.3 under CHOLMOD's and UMFPACK's dense kernels (the engine sets
+# its threads: solver.blas_threads; docs/performance.md)
+packages="cmake make gcc pkg-config python3 libsundials-dev libsuitesparse-dev libyaml-dev zlib1g-dev libarpack2-dev libopenblas0-pthread gnuplot-nox python3-cffi python3-numpy python3-pytest"
 for option in "$@"; do
   case "$option" in
     # what the full test suite needs (tools/test-all.sh): clang with its

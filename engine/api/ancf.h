@@ -45,6 +45,13 @@ int ancf_run_restart(const ancf_case *c, const char *dir, int progress,
                      const volatile sig_atomic_t *interrupt,
                      ancf_run_stats *stats, ancf_error *err);
 
+/* Runs solver S of a case on scene m (its configuration and numerics
+ * from c) through io: every solve of the API goes through it, so that the
+ * run's settings that are process-wide (the BLAS's threads,
+ * solver.blas_threads) are set first. */
+int ancf_run_solver(const ancf_case *c, const ancf_scene *m,
+                    ancf_solver_io *io, ancf_run_stats *st, ancf_error *err);
+
 /* The parts of a run that ancf_run and the stepping interface (sim.c)
  * share, so that both write the same files and messages. */
 /* initial_state: static (case.h): the static solve of c's scene, its

@@ -6,7 +6,14 @@
 
 #include "engine/api/ancf.h"
 #include "engine/io/checkpoint.h"
+#include "engine/linalg/blas.h"
 #include "engine/solvers/capture_io.h"
+
+int ancf_run_solver(const ancf_case *c, const ancf_scene *m,
+                    ancf_solver_io *io, ancf_run_stats *st, ancf_error *err) {
+  ancf_blas_set_threads(c->numerics.blas_threads);
+  return c->solver->run(m, c->solver_config, &c->numerics, io, st, err);
+}
 
 int ancf_run(const ancf_case *c, const char *dir, int progress,
              ancf_run_stats *stats, ancf_error *err) {
@@ -88,8 +95,7 @@ static int initial_static_quiet(const ancf_case *view, const ancf_scene *pre,
   ancf_capture_io_make(&Q, &io);
   ancf_run_stats st;
   memset(&st, 0, sizeof st);
-  int rc = view->solver->run(pre, view->solver_config, &view->numerics, &io,
-                             &st, err);
+  int rc = ancf_run_solver(view, pre, &io, &st, err);
   if (rc != ANCF_OK) {
     ancf_error e = *err;
     rc = ancf_fail(err, rc,
@@ -140,8 +146,7 @@ int ancf_run_initial_static(const ancf_case *c, const char *dir, int progress,
     ancf_solver_io io;
     ancf_output_solver_io(&out, &io);
     double t0 = ancf_wall_seconds();
-    rc = view.solver->run(&pre, view.solver_config, &c->numerics, &io, &st,
-                          err);
+    rc = ancf_run_solver(&view, &pre, &io, &st, err);
     st.wall_seconds = ancf_wall_seconds() - t0;
     if (rc == ANCF_OK && out.last_q)
       memcpy(*q, out.last_q, (size_t)m->ncoord * sizeof **q);
@@ -234,8 +239,7 @@ static int run_locked(const ancf_case *c, const char *dir, int progress,
   ancf_solver_io io;
   ancf_output_solver_io(&out, &io);
   double t0 = ancf_wall_seconds();
-  rc = c->solver->run(c->scene, c->solver_config, &c->numerics, &io, stats,
-                      err);
+  rc = ancf_run_solver(c, c->scene, &io, stats, err);
   stats->wall_seconds = ancf_wall_seconds() - t0; /* this invocation */
   rc = ancf_run_close_output(&out, rc, restart, stats, err);
   ancf_checkpoint_free(&ck);

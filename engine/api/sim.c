@@ -415,7 +415,7 @@ static int sim_run(ancf_sim *sim) {
   sim->run_case = c;
   sim_solver_io(sim);
   sim->stats.mass_matrix = (c->solver->flags & ANCF_SOLVER_NEEDS_MASS) != 0;
-  int rc = c->solver->run(c->scene, c->solver_config, &c->numerics, &sim->io,
+  int rc = ancf_run_solver(c, c->scene, &sim->io,
                           &sim->stats, err);
   sim->wall += ancf_wall_seconds() - sim->resumed_at;
   sim->stats.wall_seconds = sim->wall;

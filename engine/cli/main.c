@@ -318,7 +318,25 @@ static int cmd_case(const cli_args *A) {
   return exit_code(rc);
 }
 
+/* OpenBLAS starts one worker thread per core when it is loaded, before
+ * main, unless OPENBLAS_NUM_THREADS says otherwise; each worker then
+ * allocates a 128 MB buffer, and where the address space is limited below
+ * that (`ulimit -v`), its allocation retries for ever and the process
+ * hangs (OpenBLAS 0.3.21; tests/check_exit_codes.py). A run sets its own
+ * count anyway (solver.blas_threads, default 1: engine/linalg/blas.c), so
+ * the command starts itself again with OPENBLAS_NUM_THREADS=1 when the
+ * variable is not set: no worker is started that no run asked for. A
+ * failed exec goes on as it is. */
+static void blas_single_threaded_start(char **argv) {
+  if (getenv("OPENBLAS_NUM_THREADS"))
+    return;
+  if (setenv("OPENBLAS_NUM_THREADS", "1", 1) != 0)
+    return;
+  execv("/proc/self/exe", argv);
+}
+
 int main(int argc, char **argv) {
+  blas_single_threaded_start(argv);
   if (argc < 2) {
     usage(stderr);
     return ANCF_ERR_INPUT;

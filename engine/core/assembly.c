@@ -14,6 +14,8 @@
 
 #include "engine/linalg/sparse.h"
 
+static void assembly_free_threads(ancf_assembly *a);
+
 /* Free index of local coordinate i of element k (or -1). */
 static void element_dofs(const ancf_scene *m, int k, int *dofs) {
   int pos = 0;
@@ -280,6 +282,8 @@ int ancf_assembly_create(const ancf_scene *m, int jacobian_finite_difference,
     assembly_fd_lengths(a);
     rc = assembly_constant_loads(a, err);
   }
+  if (rc == ANCF_OK)
+    rc = ancf_assembly_set_threads(a, 1, err);
   if (rc != ANCF_OK) {
     ancf_assembly_free(a);
     return rc;
@@ -311,6 +315,7 @@ void ancf_assembly_free(ancf_assembly *a) {
   free(a->fd_length);
   free(a->fd_plus);
   free(a->fd_minus);
+  assembly_free_threads(a);
   free(a);
 }
 
@@ -460,6 +465,181 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
   return ANCF_OK;
 }
 
+/* ---- the element loops ----------------------------------------------------
+ * On one thread: each element evaluated and scattered in turn. On the
+ * pool's threads (ancf_assembly_set_threads): batches of ASSEMBLY_BATCH
+ * elements, evaluated in parallel into their own slots, then scattered in
+ * element order on the caller's thread, so that every sum is formed in the
+ * same order as on one thread: the same bits for any thread count. A
+ * failure names the first failing element (the lowest index), as on one
+ * thread. */
+#define ASSEMBLY_BATCH 128
+
+static int element_jacobian_fd(const ancf_assembly *a, ancf_assembly_work *w,
+                               int k, double *f, double *K);
+
+/* Element k's force f (and with K its Jacobian) from the coordinates q,
+ * on the scratch w; non-zero: the element failed. */
+static int element_eval(const ancf_assembly *a, ancf_assembly_work *w, int k,
+                        double *f, double *K) {
+  const ancf_scene *m = a->scene;
+  const ancf_element_type *T = m->element_type[k];
+  ancf_scene_gather(m, k, a->q, w->e);
+  if (!K)
+    return T->elastic_force(ancf_scene_element_data(m, k), w->e, f);
+  return a->jacobian_finite_difference
+             ? element_jacobian_fd(a, w, k, f, K)
+             : T->elastic_jacobian(ancf_scene_element_data(m, k), w->e, f, K);
+}
+
+static int element_forces_serial(ancf_assembly *a, double *R) {
+  const ancf_scene *m = a->scene;
+  for (int k = 0; k < m->nelements; k++) {
+    if (element_eval(a, &a->work[0], k, a->f, NULL) != 0)
+      return k;
+    scatter_vector(m, k, a->f, R);
+  }
+  return -1;
+}
+
+static int element_jacobians_serial(ancf_assembly *a, double *values,
+                                    double *R) {
+  const ancf_scene *m = a->scene;
+  for (int k = 0; k < m->nelements; k++) {
+    if (element_eval(a, &a->work[0], k, R ? a->f : NULL, a->K) != 0)
+      return k;
+    scatter_matrix(a, k, a->K, 1.0, values);
+    if (R)
+      scatter_vector(m, k, a->f, R);
+  }
+  return -1;
+}
+
+/* One batch of elements k0 + [begin, end) on thread `worker`. */
+typedef struct assembly_batch {
+  ancf_assembly *a;
+  int k0, jacobian, with_f;
+} assembly_batch;
+
+static void assembly_batch_job(void *ctx, int worker, int begin, int end) {
+  const assembly_batch *B = ctx;
+  ancf_assembly *a = B->a;
+  ancf_assembly_work *w = &a->work[worker];
+  size_t nd = (size_t)a->scene->max_element_ndof;
+  for (int i = begin; i < end; i++) {
+    int k = B->k0 + i;
+    double *f = B->with_f ? a->chunk_f + (size_t)i * nd : NULL;
+    double *K = B->jacobian ? a->chunk_K + (size_t)i * nd * nd : NULL;
+    if (element_eval(a, w, k, f, K) != 0 && (w->bad < 0 || k < w->bad))
+      w->bad = k;
+  }
+}
+
+/* The batch [k0, k1) in parallel; the first failing element or -1. */
+static int assembly_run_batch(ancf_assembly *a, int k0, int k1, int jacobian,
+                              int with_f) {
+  assembly_batch B = {a, k0, jacobian, with_f};
+  int nt = ancf_pool_threads(a->pool), bad = -1;
+  for (int t = 0; t < nt; t++)
+    a->work[t].bad = -1;
+  ancf_pool_run(a->pool, k1 - k0, assembly_batch_job, &B);
+  for (int t = 0; t < nt; t++)
+    if (a->work[t].bad >= 0 && (bad < 0 || a->work[t].bad < bad))
+      bad = a->work[t].bad;
+  return bad;
+}
+
+static int element_forces_parallel(ancf_assembly *a, double *R) {
+  const ancf_scene *m = a->scene;
+  size_t nd = (size_t)m->max_element_ndof;
+  for (int k0 = 0; k0 < m->nelements; k0 += ASSEMBLY_BATCH) {
+    int k1 = k0 + ASSEMBLY_BATCH < m->nelements ? k0 + ASSEMBLY_BATCH
+                                                 : m->nelements;
+    int bad = assembly_run_batch(a, k0, k1, 0, 1);
+    if (bad >= 0)
+      return bad;
+    for (int k = k0; k < k1; k++)
+      scatter_vector(m, k, a->chunk_f + (size_t)(k - k0) * nd, R);
+  }
+  return -1;
+}
+
+static int element_jacobians_parallel(ancf_assembly *a, double *values,
+                                      double *R) {
+  const ancf_scene *m = a->scene;
+  size_t nd = (size_t)m->max_element_ndof;
+  for (int k0 = 0; k0 < m->nelements; k0 += ASSEMBLY_BATCH) {
+    int k1 = k0 + ASSEMBLY_BATCH < m->nelements ? k0 + ASSEMBLY_BATCH
+                                                 : m->nelements;
+    int bad = assembly_run_batch(a, k0, k1, 1, R != NULL);
+    if (bad >= 0)
+      return bad;
+    for (int k = k0; k < k1; k++) {
+      scatter_matrix(a, k, a->chunk_K + (size_t)(k - k0) * nd * nd, 1.0,
+                     values);
+      if (R)
+        scatter_vector(m, k, a->chunk_f + (size_t)(k - k0) * nd, R);
+    }
+  }
+  return -1;
+}
+
+/* Threads pay off once a loop has more work than waking them costs: at
+ * least ASSEMBLY_BATCH elements. */
+static int assembly_parallel(const ancf_assembly *a) {
+  return a->pool && ancf_pool_threads(a->pool) > 1 &&
+         a->scene->nelements >= ASSEMBLY_BATCH;
+}
+
+static void assembly_free_threads(ancf_assembly *a) {
+  ancf_pool_free(a->pool);
+  a->pool = NULL;
+  for (int t = 1; a->work && t < a->nwork; t++) {
+    free(a->work[t].e);
+    free(a->work[t].f);
+    free(a->work[t].K);
+    free(a->work[t].fd_plus);
+    free(a->work[t].fd_minus);
+  }
+  free(a->work);
+  free(a->chunk_f);
+  free(a->chunk_K);
+  a->work = NULL;
+  a->chunk_f = a->chunk_K = NULL;
+  a->nwork = 0;
+}
+
+int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
+                              ancf_error *err) {
+  assembly_free_threads(a);
+  size_t nd = (size_t)a->scene->max_element_ndof;
+  if (nthreads < 1)
+    nthreads = 1;
+  a->work = calloc((size_t)nthreads, sizeof *a->work);
+  if (!a->work)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  a->nwork = nthreads;
+  a->work[0] = (ancf_assembly_work){a->e, a->f, a->K, a->fd_plus,
+                                    a->fd_minus, -1};
+  if (nthreads == 1)
+    return ANCF_OK;
+  for (int t = 1; t < nthreads; t++) {
+    ancf_assembly_work *w = &a->work[t];
+    w->e = malloc(nd * sizeof(double));
+    w->f = malloc(nd * sizeof(double));
+    w->K = malloc(nd * nd * sizeof(double));
+    w->fd_plus = malloc(nd * sizeof(double));
+    w->fd_minus = malloc(nd * sizeof(double));
+    if (!w->e || !w->f || !w->K || !w->fd_plus || !w->fd_minus)
+      return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  a->chunk_f = malloc(ASSEMBLY_BATCH * nd * sizeof(double));
+  a->chunk_K = malloc(ASSEMBLY_BATCH * nd * nd * sizeof(double));
+  if (!a->chunk_f || !a->chunk_K)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  return ancf_pool_create(nthreads, &a->pool, err);
+}
+
 int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
                                   double *R, ancf_error *err) {
   const ancf_scene *m = a->scene;
@@ -467,13 +647,10 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
   ancf_scene_expand(m, u, a->q);
   memset(R, 0, (size_t)a->n * sizeof *R);
   double t_elements = ancf_clock();
-  for (int k = 0; k < m->nelements; k++) {
-    const ancf_element_type *T = m->element_type[k];
-    ancf_scene_gather(m, k, a->q, a->e);
-    if (T->elastic_force(ancf_scene_element_data(m, k), a->e, a->f) != 0)
-      return element_failure(m, k, t, err);
-    scatter_vector(m, k, a->f, R);
-  }
+  int bad = assembly_parallel(a) ? element_forces_parallel(a, R)
+                                 : element_forces_serial(a, R);
+  if (bad >= 0)
+    return element_failure(m, bad, t, err);
   ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, NULL, err);
   ancf_timer_add(&a->timings.residual_assembly, t_call, 1);
@@ -492,33 +669,35 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
  * the step that balances truncation (h^2 times the third derivative)
  * against round-off (eps f / h): about 1e-10 relative in K.
  * 2 ndof force calls (+1 for f). Allocation-free (scratch in a). */
-static int element_jacobian_fd(ancf_assembly *a, int k, double *f, double *K) {
+static int element_jacobian_fd(const ancf_assembly *a, ancf_assembly_work *w,
+                               int k, double *f, double *K) {
   const ancf_scene *m = a->scene;
   const ancf_element_type *T = m->element_type[k];
   const void *data = ancf_scene_element_data(m, k);
   int ndof = T->ndof, pos = 0;
   const double h_rel = 6.0554544523933395e-06; /* cbrt(DBL_EPSILON) */
-  if (f && T->elastic_force(data, a->e, f) != 0)
+  double *e = w->e;
+  if (f && T->elastic_force(data, e, f) != 0)
     return -1;
   for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
        n++) {
     int node = m->element_nodes[n];
     for (int c = 0; c < m->node_ncoord[node]; c++, pos++) {
-      double e_j = a->e[pos];
+      double e_j = e[pos];
       double h = h_rel * (c < 3 ? a->fd_length[k] : fmax(1.0, fabs(e_j)));
       /* the steps actually taken (e_j + h is rounded) */
-      a->e[pos] = e_j + h;
-      double hp = a->e[pos] - e_j;
-      if (T->elastic_force(data, a->e, a->fd_plus) != 0)
+      e[pos] = e_j + h;
+      double hp = e[pos] - e_j;
+      if (T->elastic_force(data, e, w->fd_plus) != 0)
         return -1;
-      a->e[pos] = e_j - h;
-      double hm = e_j - a->e[pos];
-      if (T->elastic_force(data, a->e, a->fd_minus) != 0)
+      e[pos] = e_j - h;
+      double hm = e_j - e[pos];
+      if (T->elastic_force(data, e, w->fd_minus) != 0)
         return -1;
-      a->e[pos] = e_j;
+      e[pos] = e_j;
       double *col = K + (size_t)pos * (size_t)ndof;
       for (int i = 0; i < ndof; i++)
-        col[i] = (a->fd_plus[i] - a->fd_minus[i]) / (hp + hm);
+        col[i] = (w->fd_plus[i] - w->fd_minus[i]) / (hp + hm);
     }
   }
   return 0;
@@ -533,19 +712,10 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
   if (R)
     memset(R, 0, (size_t)a->n * sizeof *R);
   double t_elements = ancf_clock();
-  for (int k = 0; k < m->nelements; k++) {
-    const ancf_element_type *T = m->element_type[k];
-    ancf_scene_gather(m, k, a->q, a->e);
-    int bad = a->jacobian_finite_difference
-                  ? element_jacobian_fd(a, k, R ? a->f : NULL, a->K)
-                  : T->elastic_jacobian(ancf_scene_element_data(m, k), a->e,
-                                        R ? a->f : NULL, a->K);
-    if (bad != 0)
-      return element_failure(m, k, t, err);
-    scatter_matrix(a, k, a->K, 1.0, values);
-    if (R)
-      scatter_vector(m, k, a->f, R);
-  }
+  int bad = assembly_parallel(a) ? element_jacobians_parallel(a, values, R)
+                                 : element_jacobians_serial(a, values, R);
+  if (bad >= 0)
+    return element_failure(m, bad, t, err);
   ancf_timer_add(&a->timings.element_jacobians, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, values, err);
   ancf_timer_add(&a->timings.jacobian_assembly, t_call, 1);

@@ -18,8 +18,16 @@
 #include <stdint.h>
 
 #include "engine/core/scene.h"
+#include "engine/base/pool.h"
 #include "engine/base/status.h"
 #include "engine/base/timing.h"
+
+/* The scratch of one thread's element evaluations, sized for the largest
+ * element. */
+typedef struct ancf_assembly_work {
+  double *e, *f, *K, *fd_plus, *fd_minus;
+  int bad; /* the first element (scene index) whose evaluation failed   */
+} ancf_assembly_work;
 
 typedef struct ancf_assembly {
   const ancf_scene *scene;
@@ -57,6 +65,15 @@ typedef struct ancf_assembly {
   int jacobian_finite_difference;
   double *fd_length;          /* [nelements] element size, for the steps     */
   double *fd_plus, *fd_minus; /* [max ndof] scratch                          */
+  /* solver.threads (ancf_assembly_set_threads): the element loops run on
+   * the pool's threads in batches of elements, each element's result in
+   * its own slot of chunk_f / chunk_K, scattered in element order after
+   * the batch, so the sums are the same bits for any thread count.
+   * work[0] is the scratch above (e, f, K, fd_plus, fd_minus). */
+  ancf_pool *pool;
+  ancf_assembly_work *work;   /* [nwork]: one per pool thread                */
+  int nwork;
+  double *chunk_f, *chunk_K;  /* [batch x max ndof], [batch x max ndof^2]    */
 } ancf_assembly;
 
 /* jacobian_finite_difference: element Jacobians by central differences of
@@ -64,6 +81,10 @@ typedef struct ancf_assembly {
 int ancf_assembly_create(const ancf_scene *s, int jacobian_finite_difference,
                          ancf_assembly **out, ancf_error *err);
 void ancf_assembly_free(ancf_assembly *a);
+/* The element loops on nthreads threads (1: on the caller's, the
+ * default); the results are the same bits for any nthreads. */
+int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
+                              ancf_error *err);
 
 /* R[n] = F(q) - Q(q,t). On an element failure (degenerate state, NaN)
  * returns ANCF_ERR_SOLVE naming the element. */

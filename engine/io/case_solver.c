@@ -1,8 +1,10 @@
 /* case_solver.c - the solver:, output:, probes:, bench: and stability:
  * blocks (docs/case-format.md): how the scene is run and what is written. */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sched.h>
 #include <string.h>
 
 #include "engine/io/case_loader.h"
@@ -302,7 +304,9 @@ int case_options_from_map(loader *L, cnode *map, const char *prefix,
       continue;
     /* read by load_linear_algebra for every solver */
     if (solver && (strcmp(map->keys[i], "jacobian") == 0 ||
-                   strcmp(map->keys[i], "linear_solver") == 0))
+                   strcmp(map->keys[i], "linear_solver") == 0 ||
+                   strcmp(map->keys[i], "threads") == 0 ||
+                   strcmp(map->keys[i], "blas_threads") == 0))
       continue;
     if (solver) {
       int mine = 0;
@@ -427,9 +431,26 @@ static int load_linear_solver_option(loader *L, cnode *v) {
   return ANCF_OK;
 }
 
+/* The cores this process may run on (its affinity mask), at least 1. */
+static int available_cores(void) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  int n = sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 1;
+  return n > 0 ? n : 1;
+}
+
+/* solver.jacobian, solver.linear_solver, solver.threads (default: the
+ * cores the process may use), solver.blas_threads (default 1: with
+ * OpenBLAS, 2 threads made the 32x32 plate of cases/peers 1.45 times
+ * slower on a 2-core machine, its numeric factorizations and solves
+ * slower too, and changed the last bits of the answers;
+ * docs/performance.md). */
 static int load_numerics(loader *L, cnode *s) {
-  L->c->numerics.jacobian_finite_difference = 0;
-  L->c->numerics.linear_solver = ANCF_LINEAR_AUTO;
+  ancf_numerics *num = &L->c->numerics;
+  num->jacobian_finite_difference = 0;
+  num->linear_solver = ANCF_LINEAR_AUTO;
+  num->threads = available_cores();
+  num->blas_threads = 1;
   for (int i = 0; s && i < s->n; i++) {
     if (strcmp(s->keys[i], "jacobian") == 0) {
       s->used[i] = 1;
@@ -437,6 +458,14 @@ static int load_numerics(loader *L, cnode *s) {
     } else if (strcmp(s->keys[i], "linear_solver") == 0) {
       s->used[i] = 1;
       ANCF_CALL(load_linear_solver_option(L, s->items[i]));
+    } else if (strcmp(s->keys[i], "threads") == 0) {
+      s->used[i] = 1;
+      ANCF_CALL(case_read_int(L, s->items[i], "solver.threads", 1, 1024,
+                              &num->threads));
+    } else if (strcmp(s->keys[i], "blas_threads") == 0) {
+      s->used[i] = 1;
+      ANCF_CALL(case_read_int(L, s->items[i], "solver.blas_threads", 1, 1024,
+                              &num->blas_threads));
     }
   }
   return ANCF_OK;

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/resource.h>
 
+#include "engine/linalg/blas.h"
 #include "engine/base/file.h"
 #include "engine/io/output.h"
 #include "engine/io/probe.h"
@@ -210,6 +211,12 @@ static void json_timings(FILE *f, const ancf_case *cs,
                : T->linear_solver == ANCF_LINEAR_UMFPACK ? "umfpack"
                : T->linear_solver == ANCF_LINEAR_CHOLMOD ? "cholmod"
                                                          : "klu");
+  ancf_blas_info blas;
+  ancf_blas_query(&blas);
+  fprintf(f, "    \"threads\": %d,\n    \"blas\": {\"library\": ",
+          cs->numerics.threads);
+  json_string(f, blas.name);
+  fprintf(f, ", \"threads\": %d},\n", blas.threads);
   json_timer(f, "element_forces", &T->element_forces, 1, ",");
   json_timer(f, "element_jacobians", &T->element_jacobians, 1, ",");
   json_timer(f, "residual_assembly", &T->residual_assembly, 1, ",");

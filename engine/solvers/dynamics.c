@@ -195,6 +195,8 @@ int ancf_dynamics_create(const ancf_scene *m, const ancf_numerics *num,
   d->length_scale = m->length_scale;
   int rc = ancf_assembly_create(m, num->jacobian_finite_difference, &d->a, err);
   if (rc == ANCF_OK)
+    rc = ancf_assembly_set_threads(d->a, num->threads, err);
+  if (rc == ANCF_OK)
     rc = ancf_constraint_set_create(m, &d->cs, err);
   if (rc != ANCF_OK) {
     ancf_dynamics_free(d);

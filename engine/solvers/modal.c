@@ -188,6 +188,7 @@ static int modal_system_create(modal_system *S, const ancf_scene *s,
   S->nm = s->nmultipliers;
   ANCF_CALL(ancf_assembly_create(s, num->jacobian_finite_difference, &S->a,
                                  err));
+  ANCF_CALL(ancf_assembly_set_threads(S->a, num->threads, err));
   size_t nnz = (size_t)S->a->nnz + 1;
   S->K = malloc(nnz * sizeof *S->K);
   S->M = malloc(nnz * sizeof *S->M);

@@ -58,6 +58,8 @@ typedef struct ancf_numerics {
   int jacobian_finite_difference; /* element Jacobians by central differences
                                      of the element forces (assembly.h)   */
   int linear_solver;              /* enum ancf_linear_solver (sparse.h)    */
+  int threads;      /* solver.threads: threads of the element loops      */
+  int blas_threads; /* solver.blas_threads: the BLAS's (engine/linalg/blas.h) */
 } ancf_numerics;
 
 /* Where a solver reports to: the output layer (engine/io/output.h) fills

@@ -33,6 +33,7 @@ int static_system_create(static_system *S, const ancf_scene *m,
   S->N = S->n + S->nm;
   ANCF_CALL(ancf_assembly_create(m, num->jacobian_finite_difference, &S->a,
                                  err));
+  ANCF_CALL(ancf_assembly_set_threads(S->a, num->threads, err));
   if (S->nm == 0) {
     /* a view of the assembly's pattern (S->a owns the arrays) */
     S->pattern.n = S->a->n;
