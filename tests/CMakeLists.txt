@@ -515,6 +515,14 @@ add_test(NAME bench_work_precision
                  ${PROJECT_SOURCE_DIR} ${OUT}/bench)
 set_tests_properties(bench_work_precision PROPERTIES LABELS "unit;dynamics")
 
+# ancf bench's errors on the rigid double pendulum against its exact motion:
+# with the case's reference table, and with the bench's own reference
+# (within a factor 2; tests/check_bench_reference.py)
+add_test(NAME bench_errors_true
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_bench_reference.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/bench_reference)
+set_tests_properties(bench_errors_true PROPERTIES LABELS "reference;dynamics")
+
 # bending: exact against Reissner's extensible elastica (shooting, RK4): a
 # cantilever under a dead tip load, EA L^2/EI = 1e3, 16/32/64 elements;
 # bending: paper's mesh-independent difference (tests/check_extensible_elastica.py)

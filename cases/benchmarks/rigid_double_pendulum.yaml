@@ -49,3 +49,9 @@ output:
 probes:
   elbow: {body: link2, local: [0, 0, 0]}
   tip: {body: link2, local: [L, 0, 0]}
+# `ancf bench`: every run's error against the exact reference at the output
+# times (tests/reference/rigid_double_pendulum_exact.csv, written by
+# tools/make_double_pendulum_reference.py from the minimal-coordinate
+# equations; docs/benchmarks.md)
+bench:
+  reference: ../../tests/reference/rigid_double_pendulum_exact.csv

@@ -1,15 +1,20 @@
 /* bench.c - `ancf bench CASE`: error against run time.
  *
- * Dynamics (the case's solver is generalized_alpha or ida): the same case
- * is run with
- *   generalized_alpha, rho_inf 0.9 and 0.5, h = h0, h0/2, ..., h0/16
- *   ida, formulation index3 and ggl, rtol = 1e-3 ... 1e-8
- * (h0 the case's step). The error of a run is the largest distance, over
- * the output times and the probes, between its probe positions and those of
- * a reference run (generalized_alpha, rho_inf 0.9, h0/64: 4 times finer than
- * the finest run of the sweep), relative to bench.length (default: the
- * size of the scene). The reference's own error is estimated by one more
- * comparison, with h0/32 (order 2: |q(h0/64) - q(h0/32)|/3), and reported.
+ * Dynamics (the case's solver is dynamic): the same case is run with the
+ * sweep of every dynamic solver (solver.h bench_sweep; the driver's
+ * helpers in stepper.h), from coarse to fine: generalized-alpha at fixed
+ * h from 16 h0 (two rho_inf) and with adaptive steps, IDA in both
+ * formulations, the explicit Runge-Kutta method with adaptive steps. The
+ * error of a run is the largest distance, over the output times and the
+ * probes, between its probe positions and a reference's, relative to
+ * bench.length (default: the size of the scene). The reference is the
+ * case's reference table when it has one (bench.reference: the columns t
+ * and <probe>.x/y/z, an `# estimated_error:` comment for its own error),
+ * else the most accurate of the dynamic solvers' reference candidates
+ * (solver.h bench_reference: three runs of increasing accuracy), accepted
+ * only when the three differ with the method's order (within 0.5); when
+ * none is accepted, bench.md says the error could not be estimated and
+ * the figures are distances to the finest run.
  * Statics: every case of bench.meshes against its reference table, and the
  * case itself with solver.steps from bench.steps against bench.reference;
  * the error of a run is the largest error of the table.
@@ -89,45 +94,62 @@ static void bench_progress(const bench *B, const bench_run *r) {
             B->total, r->series, r->setting, r->cpu);
 }
 
-/* Largest probe-position distance between two runs over common rows. */
-static int bench_distance(const char *dir_a, const char *dir_b, double *dist,
-                          ancf_error *err) {
-  char pa[1300], pb[1300];
-  snprintf(pa, sizeof pa, "%s/probes.csv", dir_a);
-  snprintf(pb, sizeof pb, "%s/probes.csv", dir_b);
+/* Largest probe-position distance between a run's probes.csv (path_a)
+ * and a reference (path_b: a run's probes.csv or a reference table with
+ * the columns t and <probe>.x/y/z), over the rows of equal time (to 1e-9
+ * of the time); the probes of the reference only. *rows: how many rows
+ * matched (0: no error figure, INFINITY). */
+static int bench_distance(const char *path_a, const char *path_b,
+                          double *dist, int *rows, ancf_error *err) {
   csv_table a, b;
-  ANCF_CALL(csv_read(pa, &a, NULL, NULL, 0, err));
-  int rc = csv_read(pb, &b, NULL, NULL, 0, err);
+  ANCF_CALL(csv_read(path_a, &a, NULL, NULL, 0, err));
+  int rc = csv_read(path_b, &b, NULL, NULL, 0, err);
   if (rc != ANCF_OK) {
     csv_free(&a);
     return rc;
   }
+  int ta = csv_column(&a, "t"), tb = csv_column(&b, "t");
   double d = 0.0;
-  int rows = a.nrows < b.nrows ? a.nrows : b.nrows;
-  if (a.nrows != b.nrows)
-    d = INFINITY; /* a run that stopped early has no error figure */
-  for (int c = 0; c < a.ncols; c++) {
-    size_t len = strlen(a.names[c]);
-    if (len < 3 || strcmp(a.names[c] + len - 2, ".x") != 0 ||
-        strncmp(a.names[c], "energy", 6) == 0)
+  int matched = 0;
+  for (int ra = 0, rb = 0; ta >= 0 && tb >= 0 && ra < a.nrows; ra++) {
+    double t = a.data[(size_t)ra * a.ncols + ta];
+    while (rb < b.nrows &&
+           b.data[(size_t)rb * b.ncols + tb] < t - 1e-9 * fmax(1.0, fabs(t)))
+      rb++;
+    if (rb == b.nrows)
+      break;
+    if (fabs(b.data[(size_t)rb * b.ncols + tb] - t) >
+        1e-9 * fmax(1.0, fabs(t)))
       continue;
-    int cb = csv_column(&b, a.names[c]);
-    if (cb < 0)
-      continue;
-    for (int r = 0; r < rows; r++) {
-      double s = 0.0;
+    matched++;
+    for (int c = 0; c < b.ncols; c++) {
+      size_t len = strlen(b.names[c]);
+      if (len < 3 || strcmp(b.names[c] + len - 2, ".x") != 0 ||
+          strncmp(b.names[c], "energy", 6) == 0)
+        continue;
+      int ca = csv_column(&a, b.names[c]);
+      if (ca < 0 || ca + 2 >= a.ncols || c + 2 >= b.ncols)
+        continue;
+      double s2 = 0.0;
       for (int k = 0; k < 3; k++) {
-        double x = a.data[(size_t)r * a.ncols + c + k] -
-                   b.data[(size_t)r * b.ncols + cb + k];
-        s += x * x;
+        double x = a.data[(size_t)ra * a.ncols + ca + k] -
+                   b.data[(size_t)rb * b.ncols + c + k];
+        s2 += x * x;
       }
-      d = fmax(d, sqrt(s));
+      d = fmax(d, sqrt(s2));
     }
   }
   csv_free(&a);
   csv_free(&b);
-  *dist = d;
+  *dist = matched ? d : INFINITY;
+  *rows = matched;
   return ANCF_OK;
+}
+
+/* dir/probes.csv into buf. */
+static const char *bench_probes(const char *dir, char *buf, size_t size) {
+  snprintf(buf, size, "%s/probes.csv", dir);
+  return buf;
 }
 
 /* A sweep entry of a solver (solver.h) as the --set list of a run. */
@@ -139,12 +161,15 @@ static void bench_sweep_sets(const ancf_bench_sweep *w, const char **extra) {
 /* One run of a dynamic sweep: its error against the reference run, relative
  * to length; a failed run is kept as failed. */
 static void bench_swept_run(bench *B, bench_run *r, const ancf_bench_sweep *w,
-                            const char *ref_dir, double length) {
+                            const char *ref_path, double length) {
   ancf_error e;
   const char *extra[4];
+  char probes[1300];
+  int rows = 0;
   bench_sweep_sets(w, extra);
   if (bench_run_case(B, B->case_path, extra, w->nsets, r, &e) == ANCF_OK &&
-      bench_distance(r->dir, ref_dir, &r->error, &e) == ANCF_OK)
+      bench_distance(bench_probes(r->dir, probes, sizeof probes), ref_path,
+                     &r->error, &rows, &e) == ANCF_OK)
     r->error /= length;
   else
     r->ok = 0;
@@ -309,38 +334,145 @@ static int bench_plan(bench *B, ancf_bench_sweep *plan, int max, int *count,
   return ANCF_OK;
 }
 
-/* The reference runs of the first dynamic solver that gives one. */
-static int bench_reference(bench *B, bench_run ref[2], double *richardson,
-                           ancf_error *err) {
+/* The reference of a dynamic sweep: the case's reference table
+ * (bench.reference), or the runs of the first dynamic solver that gives
+ * them (solver.h bench_reference), accepted only when the three show the
+ * method's order. */
+typedef struct bench_reference_info {
+  char path[1300];   /* the probes of the reference                        */
+  double error;      /* its own error estimate (m; NAN: unknown)           */
+  int accepted;      /* 0: the error of the sweep could not be estimated   */
+  char what[3000];   /* what it is, for bench.md                           */
+  int table;         /* 1: the case's table, 0: a run                       */
+} bench_reference_info;
+
+static int bench_reference_table(const ancf_case *c,
+                                 bench_reference_info *R, ancf_error *err) {
+  char meta[32][512];
+  int nmeta = 0;
+  csv_table t;
+  ANCF_CALL(csv_read(c->bench.reference, &t, meta, &nmeta, 32, err));
+  int has_t = csv_column(&t, "t") >= 0;
+  csv_free(&t);
+  if (!has_t)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s: bench.reference of a dynamic case must have a "
+                     "column t (the output times) and <probe>.x, .y, .z",
+                     c->bench.reference);
+  snprintf(R->path, sizeof R->path, "%s", c->bench.reference);
+  R->error = NAN;
+  for (int i = 0; i < nmeta; i++)
+    if (strncmp(meta[i], "estimated_error:", 16) == 0)
+      R->error = strtod(meta[i] + 16, NULL);
+  R->accepted = 1;
+  R->table = 1;
+  snprintf(R->what, sizeof R->what, "the case's reference table %.1100s",
+           c->bench.reference);
+  return ANCF_OK;
+}
+
+/* One solver's candidate reference: its three runs (solver.h
+ * bench_reference) into runs/reference_<solver>_<k>; the finest is the
+ * candidate, accepted when the differences of the three fall with the
+ * method's order; a failed run rejects it. */
+static void bench_reference_candidate(bench *B, const ancf_solver_type *S,
+                                      bench_reference_info *C) {
+  memset(C, 0, sizeof *C);
+  C->error = NAN;
+  ancf_case *cs;
+  ancf_bench_sweep w[3];
+  int order = 2, n = 0;
+  ancf_error e;
+  if (bench_case_for(B, S, &cs, &e) != ANCF_OK) {
+    snprintf(C->what, sizeof C->what, "%s: %.1200s", S->name, e.message);
+    return;
+  }
+  n = S->bench_reference(cs->solver_config, w, &order);
+  ancf_case_free(cs);
+  bench_run ref[3];
+  for (int k = 0; k < n && k < 3; k++) {
+    bench_run *r = &ref[k];
+    memset(r, 0, sizeof *r);
+    snprintf(r->series, sizeof r->series, "reference %.50s", S->name);
+    snprintf(r->setting, sizeof r->setting, "%.63s", w[k].setting);
+    snprintf(r->dir, sizeof r->dir, "%s/runs/reference_%s_%d", B->out,
+             S->name, k);
+    const char *extra[4];
+    bench_sweep_sets(&w[k], extra);
+    B->nruns++;
+    int rc = bench_run_case(B, B->case_path, extra, w[k].nsets, r, &e);
+    bench_progress(B, r);
+    if (rc != ANCF_OK) {
+      snprintf(C->what, sizeof C->what, "%s at %s failed", S->name,
+               r->setting);
+      return;
+    }
+  }
+  /* the three levels' differences must fall with the method's order */
+  char p0[1300], p1[1300], p2[1300];
+  double d1 = NAN, d2 = NAN;
+  int rows;
+  if (n != 3 ||
+      bench_distance(bench_probes(ref[0].dir, p0, sizeof p0),
+                     bench_probes(ref[1].dir, p1, sizeof p1), &d1, &rows,
+                     &e) != ANCF_OK ||
+      bench_distance(p1, bench_probes(ref[2].dir, p2, sizeof p2), &d2, &rows,
+                     &e) != ANCF_OK) {
+    snprintf(C->what, sizeof C->what, "%s: its reference runs could not be "
+                                      "compared",
+             S->name);
+    return;
+  }
+  double observed = log2(d1 / d2);
+  snprintf(C->path, sizeof C->path, "%s", p2);
+  C->error = d2 / (ldexp(1.0, order) - 1.0);
+  C->accepted = isfinite(observed) && fabs(observed - order) <= 0.5;
+  snprintf(C->what, sizeof C->what,
+           "%s at %s (the finest of %s, %s, %s, whose differences %.2e, %.2e "
+           "fall with the observed order %.2f against the method's %d%s)",
+           S->name, ref[2].setting, ref[0].setting, ref[1].setting,
+           ref[2].setting, d1, d2, observed, order,
+           C->accepted ? "" : ": not accepted");
+}
+
+/* The reference: the case's table, else the most accurate accepted
+ * candidate of the dynamic solvers that give one (the smallest estimated
+ * error), else none accepted. */
+static int bench_reference(bench *B, const ancf_case *c,
+                           bench_reference_info *R, ancf_error *err) {
+  memset(R, 0, sizeof *R);
+  if (c->bench.reference[0])
+    return bench_reference_table(c, R, err);
+  char others[1600] = "";
+  int found = 0;
   for (int i = 0; ancf_solver_at(i); i++) {
     const ancf_solver_type *S = ancf_solver_at(i);
     if (!(S->flags & ANCF_SOLVER_DYNAMIC) || !S->bench_reference)
       continue;
-    ancf_case *c;
-    ancf_bench_sweep w[2];
-    ANCF_CALL(bench_case_for(B, S, &c, err));
-    S->bench_reference(c->solver_config, w, richardson);
-    ancf_case_free(c);
-    for (int k = 0; k < 2; k++) {
-      bench_run *r = &ref[k];
-      memset(r, 0, sizeof *r);
-      snprintf(r->series, sizeof r->series, "%.63s", w[k].series);
-      snprintf(r->setting, sizeof r->setting, "%.63s", w[k].setting);
-      snprintf(r->dir, sizeof r->dir, "%s/runs/reference_%d", B->out, k);
-      const char *extra[4];
-      bench_sweep_sets(&w[k], extra);
-      B->nruns++;
-      if (bench_run_case(B, B->case_path, extra, w[k].nsets, r, err) !=
-          ANCF_OK)
-        return ancf_fail(err, ANCF_ERR_SOLVE,
-                         "bench: the reference run (%s %s) failed: %s",
-                         S->name, r->setting, err->message);
-      bench_progress(B, r);
+    bench_reference_info C;
+    bench_reference_candidate(B, S, &C);
+    int better = C.accepted && (!R->accepted || C.error < R->error);
+    if (!found || better) {
+      if (found) {
+        size_t len = strlen(others);
+        snprintf(others + len, sizeof others - len, "; %.700s", R->what);
+      }
+      *R = C;
+      found = 1;
+    } else {
+      size_t len = strlen(others);
+      snprintf(others + len, sizeof others - len, "; %.700s", C.what);
     }
-    return ANCF_OK;
   }
-  return ancf_fail(err, ANCF_ERR_INTERNAL,
-                   "bench: no dynamic solver gives a reference solution");
+  if (!found)
+    return ancf_fail(err, ANCF_ERR_INTERNAL,
+                     "bench: no dynamic solver gives a reference solution");
+  if (others[0]) {
+    size_t len = strlen(R->what);
+    snprintf(R->what + len, sizeof R->what - len, " (also tried%.1000s)",
+             others + 1);
+  }
+  return ANCF_OK;
 }
 
 static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
@@ -349,16 +481,12 @@ static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
   ancf_bench_sweep plan[BENCH_MAX_RUNS];
   int nplan = 0;
   ANCF_CALL(bench_plan(B, plan, BENCH_MAX_RUNS, &nplan, err));
-  B->total = 2 + nplan;
-  bench_run ref[2];
-  double richardson = 3.0;
-  ANCF_CALL(bench_reference(B, ref, &richardson, err));
-  double ref_err;
-  ANCF_CALL(bench_distance(ref[0].dir, ref[1].dir, &ref_err, err));
-  ref_err = ref_err / richardson / length;
-  fprintf(stderr, "reference: %s (%s); its estimated error %.3e (relative "
-                  "to %g)\n",
-          ref[0].setting, ref[0].series, ref_err, length);
+  B->total = (c->bench.reference[0] ? 0 : 6) + nplan;
+  bench_reference_info R;
+  ANCF_CALL(bench_reference(B, c, &R, err));
+  fprintf(stderr, "reference: %s; its estimated error %.3e m%s\n", R.what,
+          R.error, R.accepted ? "" : " - NOT ACCEPTED: the errors below are "
+                                     "distances to it, not errors");
   B->nruns = 0;
   B->total = nplan;
   for (int k = 0; k < nplan; k++) {
@@ -367,16 +495,29 @@ static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
     snprintf(r->series, sizeof r->series, "%.63s", plan[k].series);
     snprintf(r->setting, sizeof r->setting, "%.63s", plan[k].setting);
     snprintf(r->dir, sizeof r->dir, "%s/runs/run_%d", B->out, k);
-    bench_swept_run(B, r, &plan[k], ref[0].dir, length);
+    bench_swept_run(B, r, &plan[k], R.path, length);
   }
-  char note[512];
-  snprintf(note, sizeof note,
-           "Error: max over output times and probes of the position distance "
-           "to the reference run (%s, %s), relative to %g m; the reference's "
-           "own error, estimated against %s, is %.2e.",
-           ref[0].series, ref[0].setting, length, ref[1].setting, ref_err);
+  char note[4000];
+  if (R.accepted)
+    snprintf(note, sizeof note,
+             "Error: max over output times and probes of the position "
+             "distance to the reference, relative to %g m. Reference: %s; its "
+             "own estimated error %.2e m.",
+             length, R.what, R.error);
+  else
+    snprintf(note, sizeof note,
+             "**The error could not be estimated**: the reference runs do "
+             "not converge with the method's order (%s), so no run of them "
+             "is a reference. The figures below are the distances to the "
+             "finest of them, relative to %g m, not errors.",
+             R.what, length);
   snprintf(B->error_label, sizeof B->error_label,
-           "max probe distance to the reference run / L, L = %g m (1)",
+           !R.accepted ? "max probe distance to the finest run / L, L = %g m "
+                         "(not an error: reference not accepted)"
+           : R.table   ? "max probe distance to the reference table / L, L = "
+                         "%g m (1)"
+                       : "max probe distance to the reference run / L, L = %g "
+                         "m (1)",
            length);
   return bench_write(B, "work-precision (dynamics)", note, err);
 }

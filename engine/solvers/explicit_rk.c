@@ -348,24 +348,40 @@ static const ancf_step_method rk_method = {
     .failure_hint = rk_failure_hint,
 };
 
-/* `ancf bench`: adaptive, rtol 1e-4 ... 1e-9. */
+/* `ancf bench` (stepper.h): adaptive, rtol 1e-4 ... 1e-9, with h_min =
+ * 1e-4 of the output interval: on a stiff scene the step falls to its
+ * stability limit, and the run then stops there at once (marked failed)
+ * instead of taking millions of steps. */
 static int rk_bench_sweep(const void *config, ancf_bench_sweep *runs,
                           int max) {
-  (void)config;
-  int k = 0;
-  for (int j = 4; j <= 9 && k < max; j++, k++) {
+  const rk_config *c = config;
+  char h_min[128];
+  snprintf(h_min, sizeof h_min, "solver.explicit_rk.h_min=%.17g",
+           1e-4 * c->base.times.output_interval);
+  return ancf_stepper_bench_tolerances(&c->base, "explicit_rk adaptive",
+                                       h_min, 1, 4, 9, runs, max);
+}
+
+/* The reference of a dynamic sweep (bench.c): fixed h0/4, h0/8, h0/16
+ * (h0 the case's h), order 3 (a failed or unstable run, as on stiff
+ * scenes, rejects it). */
+static int rk_bench_reference(const void *config, ancf_bench_sweep runs[3],
+                              int *order) {
+  const rk_config *c = config;
+  for (int k = 0; k < 3; k++) {
     ancf_bench_sweep *r = &runs[k];
+    double h = c->base.control.h / (double)(4 << k);
     memset(r, 0, sizeof *r);
-    snprintf(r->series, sizeof r->series, "explicit_rk adaptive");
-    snprintf(r->setting, sizeof r->setting, "rtol=1e-%d", j);
+    snprintf(r->series, sizeof r->series, "reference");
+    snprintf(r->setting, sizeof r->setting, "h=%g", h);
     r->nsets = 3;
     snprintf(r->sets[0], sizeof r->sets[0], "solver.type=explicit_rk");
-    snprintf(r->sets[1], sizeof r->sets[1],
-             "solver.explicit_rk.adaptive=true");
-    snprintf(r->sets[2], sizeof r->sets[2], "solver.explicit_rk.rtol=1e-%d",
-             j);
+    snprintf(r->sets[1], sizeof r->sets[1], "solver.explicit_rk.h=%.17g", h);
+    snprintf(r->sets[2], sizeof r->sets[2],
+             "solver.explicit_rk.adaptive=false");
   }
-  return k;
+  *order = 3;
+  return 3;
 }
 
 const ancf_solver_type ancf_explicit_rk_solver = {
@@ -379,4 +395,4 @@ const ancf_solver_type ancf_explicit_rk_solver = {
     .free_config = rk_free_config,
     .run = ancf_stepper_run,
     .bench_sweep = rk_bench_sweep,
-    .bench_reference = NULL};
+    .bench_reference = rk_bench_reference};

@@ -742,39 +742,35 @@ static const ancf_step_method ga_method = {
     .failure_hint = ga_failure_hint,
 };
 
-/* `ancf bench`: h = h0 ... h0/16 at rho_inf 0.9 and 0.5 (h0 the case's). */
+/* `ancf bench` (stepper.h): fixed h from 16 h0 at rho_inf 0.9 and 0.5,
+ * and adaptive steps at rho_inf 0.9 (rtol 1e-3 ... 1e-8). */
 static int ga_bench_sweep(const void *config, ancf_bench_sweep *runs,
                           int max) {
   const ga_config *c = config;
-  static const double rhos[2] = {0.9, 0.5};
+  const ancf_stepper_config *b = &c->base;
   int k = 0;
-  for (int a = 0; a < 2; a++)
-    for (int j = 0; j < 5 && k < max; j++, k++) {
-      ancf_bench_sweep *r = &runs[k];
-      double h = c->base.control.h / (double)(1 << j);
-      memset(r, 0, sizeof *r);
-      snprintf(r->series, sizeof r->series, "generalized_alpha rho %.1f",
-               rhos[a]);
-      snprintf(r->setting, sizeof r->setting, "h=%g", h);
-      r->nsets = 3;
-      snprintf(r->sets[0], sizeof r->sets[0], "solver.type=generalized_alpha");
-      snprintf(r->sets[1], sizeof r->sets[1],
-               "solver.generalized_alpha.h=%.17g", h);
-      snprintf(r->sets[2], sizeof r->sets[2],
-               "solver.generalized_alpha.rho_inf=%g", rhos[a]);
-    }
+  k += ancf_stepper_bench_fixed(b, "generalized_alpha rho 0.9",
+                                "solver.generalized_alpha.rho_inf=0.9",
+                                runs + k, max - k);
+  k += ancf_stepper_bench_fixed(b, "generalized_alpha rho 0.5",
+                                "solver.generalized_alpha.rho_inf=0.5",
+                                runs + k, max - k);
+  k += ancf_stepper_bench_tolerances(
+      b, "generalized_alpha adaptive rho 0.9",
+      "solver.generalized_alpha.rho_inf=0.9", 1, 3, 8, runs + k, max - k);
   return k;
 }
 
-/* The reference of a dynamic sweep: rho_inf 0.9 at h0/64 (4 times finer
- * than the finest run), and h0/32 for its error estimate (order 2:
- * |q(h0/64) - q(h0/32)| / 3). */
-static int ga_bench_reference(const void *config, ancf_bench_sweep runs[2],
-                              double *richardson) {
+/* The reference of a dynamic sweep without a reference table: rho_inf 0.9
+ * at h0/8, h0/16, h0/32 (finer than every run of the sweep; the bench
+ * checks their order 2 and takes the finest, with the Richardson estimate
+ * |q(h0/32) - q(h0/16)|/3 of its error). */
+static int ga_bench_reference(const void *config, ancf_bench_sweep runs[3],
+                              int *order) {
   const ga_config *c = config;
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < 3; k++) {
     ancf_bench_sweep *r = &runs[k];
-    double h = c->base.control.h / (k ? 32.0 : 64.0);
+    double h = c->base.control.h / (double)(8 << k);
     memset(r, 0, sizeof *r);
     snprintf(r->series, sizeof r->series, "reference");
     snprintf(r->setting, sizeof r->setting, "h=%g", h);
@@ -785,10 +781,10 @@ static int ga_bench_reference(const void *config, ancf_bench_sweep runs[2],
     snprintf(r->sets[2], sizeof r->sets[2],
              "solver.generalized_alpha.rho_inf=0.9");
     snprintf(r->sets[3], sizeof r->sets[3],
-             "solver.generalized_alpha.tolerance=1e-11");
+             "solver.generalized_alpha.adaptive=false");
   }
-  *richardson = 3.0;
-  return 2;
+  *order = 2;
+  return 3;
 }
 
 const ancf_solver_type ancf_generalized_alpha_solver = {

@@ -667,24 +667,16 @@ static const ancf_step_method ida_method = {
     .fill_stats = ida_fill_stats,
 };
 
-/* `ancf bench`: rtol 1e-3 ... 1e-8 in both formulations. */
+/* `ancf bench` (stepper.h): rtol 1e-3 ... 1e-8 in both formulations. */
 static int ida_bench_sweep(const void *config, ancf_bench_sweep *runs,
                            int max) {
-  (void)config;
-  static const double rtols[6] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
-  int k = 0;
-  for (int a = 0; a < 2; a++)
-    for (int j = 0; j < 6 && k < max; j++, k++) {
-      ancf_bench_sweep *r = &runs[k];
-      memset(r, 0, sizeof *r);
-      snprintf(r->series, sizeof r->series, "ida %s", a ? "ggl" : "index3");
-      snprintf(r->setting, sizeof r->setting, "rtol=%g", rtols[j]);
-      r->nsets = 3;
-      snprintf(r->sets[0], sizeof r->sets[0], "solver.type=ida");
-      snprintf(r->sets[1], sizeof r->sets[1], "solver.ida.formulation=%s",
-               a ? "ggl" : "index3");
-      snprintf(r->sets[2], sizeof r->sets[2], "solver.ida.rtol=%g", rtols[j]);
-    }
+  const ida_config *c = config;
+  int k = ancf_stepper_bench_tolerances(&c->base, "ida index3",
+                                        "solver.ida.formulation=index3", 0, 3,
+                                        8, runs, max);
+  k += ancf_stepper_bench_tolerances(&c->base, "ida ggl",
+                                     "solver.ida.formulation=ggl", 0, 3, 8,
+                                     runs + k, max - k);
   return k;
 }
 

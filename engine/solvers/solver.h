@@ -166,12 +166,13 @@ typedef struct ancf_solver_type {
    * sweep for a case whose configuration (as this solver reads it) is
    * config, at most max; returns how many. */
   int (*bench_sweep)(const void *config, ancf_bench_sweep *runs, int max);
-  /* `ancf bench`: the runs that give the reference solution of a dynamic
-   * sweep (the first the reference, the second for its error estimate),
-   * and the factor its error estimate is divided by (the method's
-   * Richardson factor 2^p - 1); NULL for solvers that cannot give one. */
-  int (*bench_reference)(const void *config, ancf_bench_sweep runs[2],
-                         double *richardson);
+  /* `ancf bench`: three runs of increasing accuracy that give the
+   * reference solution of a dynamic sweep when the case has no reference
+   * table (the last is the reference; the three must show the method's
+   * order p, *order, for it to be accepted: bench.c), or NULL for solvers
+   * that cannot give one; returns how many (3). */
+  int (*bench_reference)(const void *config, ancf_bench_sweep runs[3],
+                         int *order);
 } ancf_solver_type;
 
 const ancf_solver_type *ancf_solver_find(const char *name);

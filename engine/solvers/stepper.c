@@ -542,3 +542,62 @@ int ancf_stepper_run(const ancf_scene *m, const void *config,
                      ancf_run_stats *st, ancf_error *err) {
   return ancf_stepper_run_events(m, config, num, io, NULL, 0, st, err);
 }
+
+/* ---- ancf bench ---------------------------------------------------------- */
+
+/* One run of a sweep: series, its point label, and --set overrides. */
+static void bench_entry(ancf_bench_sweep *r, const char *series,
+                        const char *setting, const char *const *sets,
+                        int nsets) {
+  memset(r, 0, sizeof *r);
+  snprintf(r->series, sizeof r->series, "%s", series);
+  snprintf(r->setting, sizeof r->setting, "%s", setting);
+  for (int i = 0; i < nsets && i < 4; i++)
+    snprintf(r->sets[r->nsets++], sizeof r->sets[0], "%s", sets[i]);
+}
+
+int ancf_stepper_bench_fixed(const ancf_stepper_config *c,
+                             const char *series, const char *variant_set,
+                             ancf_bench_sweep *runs, int max) {
+  const char *name = c->method->solver;
+  const double dt = c->times.output_interval;
+  int k = 0;
+  for (int j = 4; j >= -2 && k < max && k < 5; j--) {
+    double h = ldexp(c->control.h, j), n = dt / h;
+    /* the driver's fixed mode needs whole steps between output times */
+    if (h > dt * (1.0 + 1e-12) || fabs(n - floor(n + 0.5)) > 1e-9 * n ||
+        c->times.t_end / h > 1e10)
+      continue;
+    char type[128], hset[128], fixed[128], setting[64];
+    snprintf(type, sizeof type, "solver.type=%s", name);
+    snprintf(hset, sizeof hset, "solver.%s.h=%.17g", name, h);
+    snprintf(fixed, sizeof fixed, "solver.%s.adaptive=false", name);
+    snprintf(setting, sizeof setting, "h=%g", h);
+    const char *sets[4] = {type, hset, fixed, variant_set};
+    bench_entry(&runs[k++], series, setting, sets, variant_set ? 4 : 3);
+  }
+  return k;
+}
+
+int ancf_stepper_bench_tolerances(const ancf_stepper_config *c,
+                                  const char *series, const char *variant_set,
+                                  int adaptive, int from, int to,
+                                  ancf_bench_sweep *runs, int max) {
+  const char *name = c->method->solver;
+  int k = 0;
+  for (int j = from; j <= to && k < max; j++) {
+    char type[128], rset[128], aset[128], setting[64];
+    snprintf(type, sizeof type, "solver.type=%s", name);
+    snprintf(rset, sizeof rset, "solver.%s.rtol=1e-%d", name, j);
+    snprintf(aset, sizeof aset, "solver.%s.adaptive=true", name);
+    snprintf(setting, sizeof setting, "rtol=1e-%d", j);
+    const char *sets[4] = {type, rset, NULL, NULL};
+    int n = 2;
+    if (adaptive)
+      sets[n++] = aset;
+    if (variant_set)
+      sets[n++] = variant_set;
+    bench_entry(&runs[k++], series, setting, sets, n);
+  }
+  return k;
+}

@@ -16,7 +16,7 @@
  *   - events: zero crossings of functions of the state (contact onset,
  *     stop conditions), located by re-stepping (one-step methods) or by
  *     the method itself (IDA's root finding);
- *   - the sweeps of `ancf bench` (fixed h, adaptive tolerances).
+ *   - the sweeps of `ancf bench` (fixed h, tolerances; below).
  * A method (generalized_alpha.c, ida.c, explicit_rk.c) is one file with a
  * small ops table, ancf_step_method: how to start, how to take one step
  * from the current state and how good it was, how to keep or drop it, and
@@ -182,5 +182,20 @@ void ancf_stepper_atol(const ancf_stepper *S, int dof, double *aq,
                        double *av);
 /* The events of the run, for a self-stepping method's own root finding. */
 const ancf_event *ancf_stepper_events(const ancf_stepper *S, int *nevents);
+
+/* `ancf bench` (solver.h bench_sweep), from coarse to fine, for a solver
+ * of this driver whose configuration is c; each run also gets variant_set
+ * (e.g. "solver.generalized_alpha.rho_inf=0.9"; may be NULL). Fixed steps:
+ * the five coarsest of h = 16 h0, 8 h0, ..., h0/4 (h0 the case's) with
+ * whole steps between output times (finer ones reach the round-off floor
+ * of index-3 methods, where the error grows again as h falls). Tolerances: rtol = 1e-from ... 1e-to, adaptive
+ * steps for a one-step method (adaptive = 1). Return how many (<= max). */
+int ancf_stepper_bench_fixed(const ancf_stepper_config *c,
+                             const char *series, const char *variant_set,
+                             ancf_bench_sweep *runs, int max);
+int ancf_stepper_bench_tolerances(const ancf_stepper_config *c,
+                                  const char *series, const char *variant_set,
+                                  int adaptive, int from, int to,
+                                  ancf_bench_sweep *runs, int max);
 
 #endif
