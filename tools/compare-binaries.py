@@ -5,9 +5,13 @@ two binaries alternate (old, new, old, new, ...) so that both see the same
 machine load, and the fastest of REPEATS runs of each (default 5) is kept.
 Prints one Markdown row per case: ms per step of each, their ratio
 new/old, and the run-to-run scatter of each (largest / fastest - 1), and
-checks that both wrote the same probes.csv (the refactors this is for must
-not change the numbers). Cases: the peer problems of cases/peers/ and two
-paper cases (statics and dynamics). Run it from the source tree."""
+says whether both wrote the same probes.csv (a refactor must not change the
+numbers). Cases: the peer problems of cases/peers/ and two paper cases
+(statics and dynamics). Run it from the source tree.
+OLD_ENV (e.g. "LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/blas:/usr/lib/x86_64-linux-gnu/lapack"
+to run the old binary on the reference BLAS it shipped with) is added to
+the old binary's environment only. As a module: compare(old, new, repeats,
+cases, old_env) returns the rows as dicts."""
 import json
 import os
 import subprocess
@@ -26,39 +30,58 @@ CASES = [
 ]
 
 
-def run(ancf, case, sets, out):
+def run(ancf, case, sets, out, env=None):
     args = [ancf, "run", case, "-o", out, "--quiet", "--set", "output.vtk=false"]
     for s in sets:
         args += ["--set", s]
-    r = subprocess.run(args, capture_output=True, text=True)
+    r = subprocess.run(args, capture_output=True, text=True, env=env)
     if r.returncode != 0:
         sys.exit(f"{' '.join(args)}: exit {r.returncode}\n{r.stderr}")
     s = json.load(open(os.path.join(out, "summary.json")))
-    return s["timings"]["ms_per_step"], open(os.path.join(out, "probes.csv")).read()
+    return s, open(os.path.join(out, "probes.csv")).read()
+
+
+def env_with(assignments):
+    env = dict(os.environ)
+    for a in assignments.split():
+        k, _, v = a.partition("=")
+        env[k] = v
+    return env
+
+
+def compare(old, new, repeats, cases=CASES, old_env=""):
+    work = tempfile.mkdtemp(prefix="ancf-compare-")
+    envs = {old: env_with(old_env) if old_env else None, new: None}
+    rows = []
+    for case, sets in cases:
+        t = {old: [], new: []}
+        probes, summ = {}, {}
+        for _ in range(repeats):
+            for b in (old, new):
+                s, p = run(b, case, sets, os.path.join(work, "a" if b == old else "b"), envs[b])
+                t[b].append(s["timings"]["ms_per_step"])
+                probes[b], summ[b] = p, s
+        lo, ln = min(t[old]), min(t[new])
+        rows.append(dict(case=os.path.basename(case)[:-5], sets=sets, old=lo, new=ln,
+                         ratio=ln / lo, scatter_old=max(t[old]) / lo - 1,
+                         scatter_new=max(t[new]) / ln - 1,
+                         same=probes[old] == probes[new], old_summary=summ[old],
+                         new_summary=summ[new]))
+    return rows
 
 
 def main():
     old, new = sys.argv[1], sys.argv[2]
     repeats = int(sys.argv[3]) if len(sys.argv) > 3 else 5
-    work = tempfile.mkdtemp(prefix="ancf-compare-")
     print("| case | old ms/step | new ms/step | new/old | scatter old | scatter new | probes |")
     print("| --- | ---: | ---: | ---: | ---: | ---: | --- |")
-    ratios = []
-    for case, sets in CASES:
-        t = {old: [], new: []}
-        probes = {}
-        for _ in range(repeats):
-            for b in (old, new):
-                ms, p = run(b, case, sets, os.path.join(work, "a" if b == old else "b"))
-                t[b].append(ms)
-                probes[b] = p
-        lo, ln = min(t[old]), min(t[new])
-        so, sn = max(t[old]) / lo - 1, max(t[new]) / ln - 1
-        same = "identical" if probes[old] == probes[new] else "DIFFERENT"
-        name = os.path.basename(case) + (" (" + ", ".join(sets) + ")" if sets else "")
-        ratios.append(ln / lo)
-        print(f"| {name} | {lo:.4g} | {ln:.4g} | {ln / lo:.3f} | {so:.1%} | {sn:.1%} | {same} |")
-        sys.stdout.flush()
+    rows = compare(old, new, repeats, CASES, os.environ.get("OLD_ENV", ""))
+    for r in rows:
+        name = r["case"] + (" (" + ", ".join(r["sets"]) + ")" if r["sets"] else "")
+        print(f"| {name} | {r['old']:.4g} | {r['new']:.4g} | {r['ratio']:.3f} | "
+              f"{r['scatter_old']:.1%} | {r['scatter_new']:.1%} | "
+              f"{'identical' if r['same'] else 'different'} |")
+    ratios = [r["ratio"] for r in rows]
     print(f"\nratio new/old: {min(ratios):.3f} ... {max(ratios):.3f}")
 
 

@@ -113,6 +113,18 @@ static int cholmod_analyze_pattern(lu_cholmod *k, ancf_error *err) {
   S->dtype = CHOLMOD_DOUBLE;
   S->sorted = 1;
   S->packed = 1;
+  /* The fill-reducing ordering, by measurement on the plates of cases/peers
+   * (docs/performance.md, "Orderings"): CHOLMOD's default (AMD, and METIS
+   * as well when AMD's fill is large) up to 64x64 shells, where METIS alone
+   * gave up to 4 % more entries and NESDIS (METIS nested dissection with
+   * constrained minimum degree) 5-10 % fewer at the same factorization
+   * time; from 128x128 shells (1e5 unknowns) NESDIS, whose 5 % fewer
+   * entries made each numeric factorization 16 % faster (4.58 s against
+   * 5.43 s for two), for a symbolic analysis 0.5 s longer, once. */
+  if (A->n >= 100000) {
+    k->cc.nmethods = 1;
+    k->cc.method[0].ordering = CHOLMOD_NESDIS;
+  }
   int omp = cholmod_serial_begin();
   k->chL = cholmod_l_analyze(S, &k->cc);
   cholmod_serial_end(omp);
