@@ -62,8 +62,10 @@ bench() { # case
   bench cases/paper/pullout_cylinder_16x24.yaml
   echo "## Dynamics: work-precision"
   echo
+  bench cases/benchmarks/rigid_double_pendulum.yaml
   bench cases/benchmarks/flexible_pendulum.yaml
   bench cases/benchmarks/pendulum_conservative.yaml
+  bench cases/benchmarks/flexible_slider_crank.yaml
   bench cases/paper/double_shell_pendulum_6x4.yaml
 } >> "$doc"
 echo "wrote $doc"

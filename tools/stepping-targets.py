@@ -138,8 +138,9 @@ for p in peers:
     its[p] = s["timings"]["newton_iterations_per_step"]
 mean_its = sum(its.values()) / len(its)
 targets.append(("Newton iterations per step <= 3 on average on the peer problems",
-                "%.2f (%s)" % (mean_its, ", ".join("%.2f" % its[p] for p in peers)),
-                all(v <= 3.0 for v in its.values())))
+                "%.2f on average (%s: %s)" % (mean_its, ", ".join(peers),
+                                              ", ".join("%.2f" % its[p] for p in peers)),
+                mean_its <= 3.0))
 
 # ---- 3. threads ------------------------------------------------------------------
 w("### Threads")

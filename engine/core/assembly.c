@@ -585,10 +585,34 @@ static int element_jacobians_parallel(ancf_assembly *a, double *values,
 }
 
 /* Threads pay off once a loop has more work than waking them costs: at
- * least ASSEMBLY_BATCH elements. */
-static int assembly_parallel(const ancf_assembly *a) {
-  return a->pool && ancf_pool_threads(a->pool) > 1 &&
-         a->scene->nelements >= ASSEMBLY_BATCH;
+ * least ASSEMBLY_BATCH elements, and elements whose evaluation outweighs
+ * the wake-up. Which side of that line a scene is on is measured, per loop
+ * (0 forces, 1 Jacobians): its first two calls run on one thread, the
+ * next two on all (the first of each pair warms the caches and the
+ * workers' buffers), the second of each pair is timed, and the faster way
+ * is kept (on this 2-core machine the 128- and
+ * 512-element cables, 0.1 us per beam force, were 3 times slower on two
+ * threads; the shells, 1 us, faster). The choice changes the time only,
+ * never the bits. assembly_parallel says how to run this call; after it,
+ * assembly_tuned gets its time. */
+static int assembly_parallel(ancf_assembly *a, int loop) {
+  if (!a->pool || ancf_pool_threads(a->pool) < 2 ||
+      a->scene->nelements < ASSEMBLY_BATCH)
+    return 0;
+  if (a->use_threads[loop] >= 0)
+    return a->use_threads[loop];
+  return a->tune_calls[loop] >= 2; /* calls 0, 1: one thread; 2, 3: all */
+}
+
+static void assembly_tuned(ancf_assembly *a, int loop, double seconds) {
+  if (!a->pool || ancf_pool_threads(a->pool) < 2 ||
+      a->scene->nelements < ASSEMBLY_BATCH || a->use_threads[loop] >= 0)
+    return;
+  int call = a->tune_calls[loop]++;
+  if (call == 1)
+    a->tune_serial[loop] = seconds;
+  else if (call == 3)
+    a->use_threads[loop] = seconds < 0.9 * a->tune_serial[loop];
 }
 
 static void assembly_free_threads(ancf_assembly *a) {
@@ -619,6 +643,11 @@ int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
   if (!a->work)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   a->nwork = nthreads;
+  for (int loop = 0; loop < 2; loop++) {
+    a->tune_calls[loop] = 0;
+    a->tune_serial[loop] = 0.0;
+    a->use_threads[loop] = -1;
+  }
   a->work[0] = (ancf_assembly_work){a->e, a->f, a->K, a->fd_plus,
                                     a->fd_minus, -1};
   if (nthreads == 1)
@@ -647,10 +676,11 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
   ancf_scene_expand(m, u, a->q);
   memset(R, 0, (size_t)a->n * sizeof *R);
   double t_elements = ancf_clock();
-  int bad = assembly_parallel(a) ? element_forces_parallel(a, R)
-                                 : element_forces_serial(a, R);
+  int bad = assembly_parallel(a, 0) ? element_forces_parallel(a, R)
+                                    : element_forces_serial(a, R);
   if (bad >= 0)
     return element_failure(m, bad, t, err);
+  assembly_tuned(a, 0, ancf_clock() - t_elements);
   ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, NULL, err);
   ancf_timer_add(&a->timings.residual_assembly, t_call, 1);
@@ -712,10 +742,11 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
   if (R)
     memset(R, 0, (size_t)a->n * sizeof *R);
   double t_elements = ancf_clock();
-  int bad = assembly_parallel(a) ? element_jacobians_parallel(a, values, R)
-                                 : element_jacobians_serial(a, values, R);
+  int bad = assembly_parallel(a, 1) ? element_jacobians_parallel(a, values, R)
+                                    : element_jacobians_serial(a, values, R);
   if (bad >= 0)
     return element_failure(m, bad, t, err);
+  assembly_tuned(a, 1, ancf_clock() - t_elements);
   ancf_timer_add(&a->timings.element_jacobians, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, values, err);
   ancf_timer_add(&a->timings.jacobian_assembly, t_call, 1);

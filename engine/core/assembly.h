@@ -74,6 +74,12 @@ typedef struct ancf_assembly {
   ancf_assembly_work *work;   /* [nwork]: one per pool thread                */
   int nwork;
   double *chunk_f, *chunk_K;  /* [batch x max ndof], [batch x max ndof^2]    */
+  /* whether the threads pay off, per loop (forces, Jacobians): decided by
+   * timing the loop's second call on one thread against its fourth on all
+   * (the bits are the same either way; assembly.c, assembly_parallel) */
+  int tune_calls[2];
+  double tune_serial[2];
+  int use_threads[2];         /* -1: undecided                               */
 } ancf_assembly;
 
 /* jacobian_finite_difference: element Jacobians by central differences of

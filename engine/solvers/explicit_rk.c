@@ -368,20 +368,8 @@ static int rk_bench_sweep(const void *config, ancf_bench_sweep *runs,
 static int rk_bench_reference(const void *config, ancf_bench_sweep runs[3],
                               int *order) {
   const rk_config *c = config;
-  for (int k = 0; k < 3; k++) {
-    ancf_bench_sweep *r = &runs[k];
-    double h = c->base.control.h / (double)(4 << k);
-    memset(r, 0, sizeof *r);
-    snprintf(r->series, sizeof r->series, "reference");
-    snprintf(r->setting, sizeof r->setting, "h=%g", h);
-    r->nsets = 3;
-    snprintf(r->sets[0], sizeof r->sets[0], "solver.type=explicit_rk");
-    snprintf(r->sets[1], sizeof r->sets[1], "solver.explicit_rk.h=%.17g", h);
-    snprintf(r->sets[2], sizeof r->sets[2],
-             "solver.explicit_rk.adaptive=false");
-  }
   *order = 3;
-  return 3;
+  return ancf_stepper_bench_reference(&c->base, 4, NULL, runs);
 }
 
 const ancf_solver_type ancf_explicit_rk_solver = {

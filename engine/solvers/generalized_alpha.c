@@ -768,23 +768,9 @@ static int ga_bench_sweep(const void *config, ancf_bench_sweep *runs,
 static int ga_bench_reference(const void *config, ancf_bench_sweep runs[3],
                               int *order) {
   const ga_config *c = config;
-  for (int k = 0; k < 3; k++) {
-    ancf_bench_sweep *r = &runs[k];
-    double h = c->base.control.h / (double)(8 << k);
-    memset(r, 0, sizeof *r);
-    snprintf(r->series, sizeof r->series, "reference");
-    snprintf(r->setting, sizeof r->setting, "h=%g", h);
-    r->nsets = 4;
-    snprintf(r->sets[0], sizeof r->sets[0], "solver.type=generalized_alpha");
-    snprintf(r->sets[1], sizeof r->sets[1], "solver.generalized_alpha.h=%.17g",
-             h);
-    snprintf(r->sets[2], sizeof r->sets[2],
-             "solver.generalized_alpha.rho_inf=0.9");
-    snprintf(r->sets[3], sizeof r->sets[3],
-             "solver.generalized_alpha.adaptive=false");
-  }
   *order = 2;
-  return 3;
+  return ancf_stepper_bench_reference(
+      &c->base, 8, "solver.generalized_alpha.rho_inf=0.9", runs);
 }
 
 const ancf_solver_type ancf_generalized_alpha_solver = {

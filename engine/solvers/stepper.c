@@ -601,3 +601,20 @@ int ancf_stepper_bench_tolerances(const ancf_stepper_config *c,
   }
   return k;
 }
+
+int ancf_stepper_bench_reference(const ancf_stepper_config *c, int divisor,
+                                 const char *variant_set,
+                                 ancf_bench_sweep runs[3]) {
+  const char *name = c->method->solver;
+  for (int k = 0; k < 3; k++) {
+    double h = c->control.h / (double)(divisor << k);
+    char type[128], hset[128], fixed[128], setting[64];
+    snprintf(type, sizeof type, "solver.type=%s", name);
+    snprintf(hset, sizeof hset, "solver.%s.h=%.17g", name, h);
+    snprintf(fixed, sizeof fixed, "solver.%s.adaptive=false", name);
+    snprintf(setting, sizeof setting, "h=%g", h);
+    const char *sets[4] = {type, hset, fixed, variant_set};
+    bench_entry(&runs[k], "reference", setting, sets, variant_set ? 4 : 3);
+  }
+  return 3;
+}

@@ -198,4 +198,11 @@ int ancf_stepper_bench_tolerances(const ancf_stepper_config *c,
                                   int adaptive, int from, int to,
                                   ancf_bench_sweep *runs, int max);
 
+/* `ancf bench` (solver.h bench_reference): the three reference runs of a
+ * one-step method at fixed h0/divisor, h0/(2 divisor), h0/(4 divisor), each
+ * with variant_set (may be NULL). Returns 3. */
+int ancf_stepper_bench_reference(const ancf_stepper_config *c, int divisor,
+                                 const char *variant_set,
+                                 ancf_bench_sweep runs[3]);
+
 #endif
