@@ -247,7 +247,7 @@ def study(case, name, h0, rtols, fixed_k):
 
 
 study("cases/benchmarks/flexible_slider_crank.yaml", "flexible_slider_crank", 8 / 150 / 8000,
-      [1e-7, 1e-8, 1e-9, 1e-10], [1, 0.5, 0.25])
+      [1e-7, 1e-8, 1e-9, 1e-10], [1, 0.5, 0.25, 0.125])
 study("cases/benchmarks/spin_up_beam.yaml", "spin_up_beam", 1e-3,
       [1e-6, 1e-7, 1e-8, 1e-9], [1, 0.5, 0.25, 0.125])
 
@@ -274,5 +274,6 @@ T = ["### Targets (benchmarks, never tests)", "",
 for a, b, ok in targets:
     T.append("| %s | %s | %s |" % (a, b, "yes" if ok else "**no**"))
 T.append("")
+T.append(open(os.path.join(src, "tools", "stepping-targets-notes.md")).read())
 open(os.path.join(work, "stepping_targets.md"), "w").write("\n".join(T + L) + "\n")
 print("stepping targets written", file=sys.stderr)
