@@ -83,3 +83,9 @@ output:
 probes:
   F: {body: shell_II, corner: i1j0}
   C: {body: shell_II, corner: i0j0}
+# `ancf bench` (docs/benchmarks.md): the implicit methods only. The explicit
+# method is stable here only below h ~ 2e-5 s (the shells' membrane and
+# bending frequencies), so each of its runs takes ~4 minutes of 1e5 steps
+# with the joints' matrix refactored at every stage.
+bench:
+  solvers: [generalized_alpha, ida]

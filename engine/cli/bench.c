@@ -318,12 +318,25 @@ static double bench_scene_size(const ancf_scene *m) {
 
 /* The sweep of every dynamic solver of the registry that has one, in
  * registry order, into B->runs (at most BENCH_MAX_RUNS). */
-static int bench_plan(bench *B, ancf_bench_sweep *plan, int max, int *count,
-                      ancf_error *err) {
+/* 1 if solver S takes part in the case's dynamic bench (bench.solvers,
+ * default: every dynamic solver). */
+static int bench_selected(const ancf_case *c, const ancf_solver_type *S) {
+  if (!(S->flags & ANCF_SOLVER_DYNAMIC))
+    return 0;
+  if (c->bench.nsolvers == 0)
+    return 1;
+  for (int i = 0; i < c->bench.nsolvers; i++)
+    if (c->bench.solvers[i] == S)
+      return 1;
+  return 0;
+}
+
+static int bench_plan(bench *B, const ancf_case *cs, ancf_bench_sweep *plan,
+                      int max, int *count, ancf_error *err) {
   int n = 0;
   for (int i = 0; ancf_solver_at(i); i++) {
     const ancf_solver_type *S = ancf_solver_at(i);
-    if (!(S->flags & ANCF_SOLVER_DYNAMIC) || !S->bench_sweep)
+    if (!bench_selected(cs, S) || !S->bench_sweep)
       continue;
     ancf_case *c;
     ANCF_CALL(bench_case_for(B, S, &c, err));
@@ -447,7 +460,7 @@ static int bench_reference(bench *B, const ancf_case *c,
   int found = 0;
   for (int i = 0; ancf_solver_at(i); i++) {
     const ancf_solver_type *S = ancf_solver_at(i);
-    if (!(S->flags & ANCF_SOLVER_DYNAMIC) || !S->bench_reference)
+    if (!bench_selected(c, S) || !S->bench_reference)
       continue;
     bench_reference_info C;
     bench_reference_candidate(B, S, &C);
@@ -480,7 +493,7 @@ static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
                                         : bench_scene_size(c->scene);
   ancf_bench_sweep plan[BENCH_MAX_RUNS];
   int nplan = 0;
-  ANCF_CALL(bench_plan(B, plan, BENCH_MAX_RUNS, &nplan, err));
+  ANCF_CALL(bench_plan(B, c, plan, BENCH_MAX_RUNS, &nplan, err));
   B->total = (c->bench.reference[0] ? 0 : 6) + nplan;
   bench_reference_info R;
   ANCF_CALL(bench_reference(B, c, &R, err));

@@ -63,6 +63,10 @@ typedef struct ancf_bench_config {
   char reference[1024];          /* statics: this case's table (steps sweep) */
   int nsteps;
   int steps[ANCF_BENCH_MAX];     /* statics: load-increment sweep            */
+  /* dynamics: the solvers whose sweeps (and reference candidates) run; 0:
+   * every dynamic solver */
+  int nsolvers;
+  const ancf_solver_type *solvers[ANCF_BENCH_MAX];
 } ancf_bench_config;
 
 /* What "stable" means for a case (the case's stability: block), checked at

@@ -534,8 +534,8 @@ int case_load_solver(loader *L, cnode *s) {
   return c->solver->configure(&c->solver_options, &c->solver_config, L->err);
 }
 
-/* bench: {length, meshes: [{case, reference}], reference, steps: [...]};
- * paths relative to the case file's folder. */
+/* bench: {length, meshes: [{case, reference}], reference, steps: [...],
+ * solvers: [...]}; paths relative to the case file's folder. */
 int case_load_bench(loader *L, cnode *b) {
   ancf_bench_config *c = &L->c->bench;
   if (!b)
@@ -555,6 +555,27 @@ int case_load_bench(loader *L, cnode *b) {
       ANCF_CALL(case_read_int(L, v->items[i], "steps", 1, 100000000,
                          &c->steps[c->nsteps++]));
   }
+  if ((v = cn_get(b, "solvers"))) {
+    ANCF_CALL(case_expect_kind(L, v, CN_SEQ, "bench solvers"));
+    if (v->n > ANCF_BENCH_MAX)
+      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: at most %d entries",
+                       case_where(L, v), ANCF_BENCH_MAX);
+    for (int i = 0; i < v->n; i++) {
+      char name[64];
+      ANCF_CALL(case_read_string(L, v->items[i], "a bench solver", name,
+                                 sizeof name));
+      const ancf_solver_type *S = ancf_solver_find(name);
+      if (!S || !(S->flags & ANCF_SOLVER_DYNAMIC)) {
+        char known[256];
+        ancf_solver_list_with(ANCF_SOLVER_DYNAMIC, known, sizeof known);
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: bench solvers: '%s' is not a dynamic solver "
+                         "(known: %s)",
+                         case_where(L, v->items[i]), name, known);
+      }
+      c->solvers[c->nsolvers++] = S;
+    }
+  }
   if ((v = cn_get(b, "meshes"))) {
     ANCF_CALL(case_expect_kind(L, v, CN_SEQ, "bench meshes"));
     if (v->n > ANCF_BENCH_MAX)
@@ -573,7 +594,7 @@ int case_load_bench(loader *L, cnode *b) {
       c->nmeshes++;
     }
   }
-  return cn_check_unused(b, "bench", "length, reference, steps, meshes",
+  return cn_check_unused(b, "bench", "length, reference, steps, meshes, solvers",
                          L->err);
 }
 

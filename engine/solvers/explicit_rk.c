@@ -349,15 +349,17 @@ static const ancf_step_method rk_method = {
 };
 
 /* `ancf bench` (stepper.h): adaptive, rtol 1e-4 ... 1e-9, with h_min =
- * 1e-4 of the output interval: on a stiff scene the step falls to its
+ * 1e-3 of the output interval: on a stiff scene the step falls to its
  * stability limit, and the run then stops there at once (marked failed)
- * instead of taking millions of steps. */
+ * instead of taking millions of steps (at 1e-4 the 6x4 double shell
+ * pendulum ran 235 s per point; the rigid double pendulum's steps stay
+ * above 4e-5 s = 4e-3 of its output interval). */
 static int rk_bench_sweep(const void *config, ancf_bench_sweep *runs,
                           int max) {
   const rk_config *c = config;
   char h_min[128];
   snprintf(h_min, sizeof h_min, "solver.explicit_rk.h_min=%.17g",
-           1e-4 * c->base.times.output_interval);
+           1e-3 * c->base.times.output_interval);
   return ancf_stepper_bench_tolerances(&c->base, "explicit_rk adaptive",
                                        h_min, 1, 4, 9, runs, max);
 }
