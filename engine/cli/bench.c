@@ -163,7 +163,7 @@ static void bench_sweep_sets(const ancf_bench_sweep *w, const char **extra) {
 static void bench_swept_run(bench *B, bench_run *r, const ancf_bench_sweep *w,
                             const char *ref_path, double length) {
   ancf_error e;
-  const char *extra[4];
+  const char *extra[6];
   char probes[1300];
   int rows = 0;
   bench_sweep_sets(w, extra);
@@ -410,7 +410,7 @@ static void bench_reference_candidate(bench *B, const ancf_solver_type *S,
     snprintf(r->setting, sizeof r->setting, "%.63s", w[k].setting);
     snprintf(r->dir, sizeof r->dir, "%s/runs/reference_%s_%d", B->out,
              S->name, k);
-    const char *extra[4];
+    const char *extra[6];
     bench_sweep_sets(&w[k], extra);
     B->nruns++;
     int rc = bench_run_case(B, B->case_path, extra, w[k].nsets, r, &e);

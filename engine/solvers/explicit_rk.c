@@ -371,7 +371,7 @@ static int rk_bench_reference(const void *config, ancf_bench_sweep runs[3],
                               int *order) {
   const rk_config *c = config;
   *order = 3;
-  return ancf_stepper_bench_reference(&c->base, 4, NULL, runs);
+  return ancf_stepper_bench_reference(&c->base, 4, NULL, NULL, runs);
 }
 
 const ancf_solver_type ancf_explicit_rk_solver = {

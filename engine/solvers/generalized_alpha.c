@@ -769,8 +769,12 @@ static int ga_bench_reference(const void *config, ancf_bench_sweep runs[3],
                               int *order) {
   const ga_config *c = config;
   *order = 2;
+  /* a Newton tolerance 1000 times below the default: Newton's drift over
+   * the finest level's many steps (64000 on the 6x4 double shell
+   * pendulum) must not enter the reference */
   return ancf_stepper_bench_reference(
-      &c->base, 8, "solver.generalized_alpha.rho_inf=0.9", runs);
+      &c->base, 8, "solver.generalized_alpha.rho_inf=0.9",
+      "solver.generalized_alpha.tolerance=1e-12", runs);
 }
 
 const ancf_solver_type ancf_generalized_alpha_solver = {

@@ -140,7 +140,7 @@ typedef struct ancf_bench_sweep {
   char series[64];       /* line of the plot: "generalized_alpha rho 0.9"   */
   char setting[64];      /* point label: "h=0.0005"                        */
   int nsets;
-  char sets[4][128];     /* --set overrides that select it                 */
+  char sets[6][128];     /* --set overrides that select it                 */
 } ancf_bench_sweep;
 
 typedef struct ancf_solver_type {

@@ -552,7 +552,7 @@ static void bench_entry(ancf_bench_sweep *r, const char *series,
   memset(r, 0, sizeof *r);
   snprintf(r->series, sizeof r->series, "%s", series);
   snprintf(r->setting, sizeof r->setting, "%s", setting);
-  for (int i = 0; i < nsets && i < 4; i++)
+  for (int i = 0; i < nsets && i < 6; i++)
     snprintf(r->sets[r->nsets++], sizeof r->sets[0], "%s", sets[i]);
 }
 
@@ -604,6 +604,7 @@ int ancf_stepper_bench_tolerances(const ancf_stepper_config *c,
 
 int ancf_stepper_bench_reference(const ancf_stepper_config *c, int divisor,
                                  const char *variant_set,
+                                 const char *variant_set2,
                                  ancf_bench_sweep runs[3]) {
   const char *name = c->method->solver;
   for (int k = 0; k < 3; k++) {
@@ -613,8 +614,9 @@ int ancf_stepper_bench_reference(const ancf_stepper_config *c, int divisor,
     snprintf(hset, sizeof hset, "solver.%s.h=%.17g", name, h);
     snprintf(fixed, sizeof fixed, "solver.%s.adaptive=false", name);
     snprintf(setting, sizeof setting, "h=%g", h);
-    const char *sets[4] = {type, hset, fixed, variant_set};
-    bench_entry(&runs[k], "reference", setting, sets, variant_set ? 4 : 3);
+    const char *sets[5] = {type, hset, fixed, variant_set, variant_set2};
+    bench_entry(&runs[k], "reference", setting, sets,
+                3 + (variant_set != NULL) + (variant_set2 != NULL));
   }
   return 3;
 }

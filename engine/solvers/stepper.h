@@ -200,9 +200,10 @@ int ancf_stepper_bench_tolerances(const ancf_stepper_config *c,
 
 /* `ancf bench` (solver.h bench_reference): the three reference runs of a
  * one-step method at fixed h0/divisor, h0/(2 divisor), h0/(4 divisor), each
- * with variant_set (may be NULL). Returns 3. */
+ * with variant_set and variant_set2 (either may be NULL). Returns 3. */
 int ancf_stepper_bench_reference(const ancf_stepper_config *c, int divisor,
                                  const char *variant_set,
+                                 const char *variant_set2,
                                  ancf_bench_sweep runs[3]);
 
 #endif
