@@ -18,7 +18,8 @@
  * Statics: every case of bench.meshes against its reference table, and the
  * case itself with solver.steps from bench.steps against bench.reference;
  * the error of a run is the largest error of the table.
- * CPU seconds by clock() around each run (one process, one thread).
+ * CPU seconds by clock() around each run (one process; solver.threads=1,
+ * as clock() sums the threads).
  * Writes bench.csv, bench.md, and a work-precision plot bench.svg and
  * bench.png (log-log error vs CPU seconds, one line per solver
  * configuration) with gnuplot; a progress line per run on stderr.
@@ -63,9 +64,11 @@ static int bench_run_case(bench *B, const char *case_path, const char **extra,
                           int nextra, bench_run *r, ancf_error *err) {
   const char *sets[64];
   int n = 0;
-  for (int i = 0; i < B->nsets && n < 60; i++)
+  for (int i = 0; i < B->nsets && n < 58; i++)
     sets[n++] = B->sets[i];
   sets[n++] = "output.vtk=false";
+  /* CPU seconds of one thread (clock() sums the threads of a process) */
+  sets[n++] = "solver.threads=1";
   for (int i = 0; i < nextra && n < 64; i++)
     sets[n++] = extra[i];
   ancf_case *m;
