@@ -783,13 +783,15 @@ int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]) {
 int ancf_sim_get_energies(const ancf_sim *sim, ancf_energies *out) {
   ANCF_CALL(sim_check_read(sim, "ancf_sim_get_energies", out, 1, 1,
                            "ancf_energies"));
-  if (!sim->have_mon)
+  if (!sim->have_mon) {
+    char dynamic[256];
+    ancf_solver_list_with(ANCF_SOLVER_DYNAMIC, dynamic, sizeof dynamic);
     return sim_fail(sim, ANCF_ERR_INPUT,
                     "ancf_sim_get_energies: the case's solver (%s) is a "
                     "static one; energies and constraint monitors are "
-                    "computed in dynamic runs only (solver.type "
-                    "generalized_alpha or ida)",
-                    sim->c->solver->name);
+                    "computed in dynamic runs only (solver.type: one of %s)",
+                    sim->c->solver->name, dynamic);
+  }
   out->kinetic = sim->mon.kinetic;
   out->strain = sim->mon.strain;
   out->gravity = sim->mon.gravity;
