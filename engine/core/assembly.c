@@ -584,17 +584,14 @@ static int element_jacobians_parallel(ancf_assembly *a, double *values,
   return -1;
 }
 
-/* Threads pay off once a loop has more work than waking them costs: at
- * least ASSEMBLY_BATCH elements, and elements whose evaluation outweighs
- * the wake-up. Which side of that line a scene is on is measured, per loop
- * (0 forces, 1 Jacobians): its first two calls run on one thread, the
- * next two on all (the first of each pair warms the caches and the
- * workers' buffers), the second of each pair is timed, and the faster way
- * is kept (on this 2-core machine the 128- and
- * 512-element cables, 0.1 us per beam force, were 3 times slower on two
- * threads; the shells, 1 us, faster). The choice changes the time only,
- * never the bits. assembly_parallel says how to run this call; after it,
- * assembly_tuned gets its time. */
+/* Threads pay off once a loop has more work than waking them costs (at
+ * least ASSEMBLY_BATCH elements, each costlier than the wake-up). That is
+ * measured per loop (0 forces, 1 Jacobians): its first two calls run on
+ * one thread, the next two on all (the first of each pair warms caches
+ * and buffers, the second is timed), and the faster way is kept (on 2
+ * cores the 128- and 512-element cables, 0.1 us per beam force, were 3
+ * times slower on two threads; the shells, 1 us, faster). The choice
+ * changes the time, never the bits. assembly_tuned gets each call's time. */
 static int assembly_parallel(ancf_assembly *a, int loop) {
   if (!a->pool || ancf_pool_threads(a->pool) < 2 ||
       a->scene->nelements < ASSEMBLY_BATCH)
