@@ -303,7 +303,9 @@ static void write_counters(FILE *f, const ancf_run_stats *st) {
   json_number(f, st->steps ? st->min_step : NAN);
   fprintf(f, ", \"max\": ");
   json_number(f, st->steps ? st->max_step : NAN);
-  fprintf(f, ", \"rejected\": %ld}", st->failed_steps);
+  fprintf(f, ", \"rejected\": %ld, \"local_error_max\": ", st->failed_steps);
+  json_number(f, st->local_error_known ? st->local_error_max : NAN);
+  fprintf(f, "}");
 }
 
 /* "probes": each probe's values at the last written step (probe.h). */

@@ -48,6 +48,7 @@ typedef struct ga_config {
   ancf_stepper_config base; /* times and step control (stepper.h)        */
   double rho_inf;
   double tolerance;      /* Newton: |du| / L_ref and |Phi| / L_ref          */
+  int tolerance_given;   /* adaptive mode: `tolerance` too (ga_newton_weights) */
   int max_iterations;
   int jacobian_reuse;
 } ga_config;
@@ -70,6 +71,8 @@ static int ga_configure(ancf_options *o, void **config, ancf_error *err) {
   ANCF_CALL(ancf_stepper_configure(o, &ga_method, &c->base, err));
   ANCF_CALL(ancf_options_get_double(o, "rho_inf", 0.9, 0.0, 1.0, &c->rho_inf,
                                     err));
+  for (int i = 0; i < o->n; i++)
+    c->tolerance_given |= strcmp(o->items[i].key, "tolerance") == 0;
   ANCF_CALL(ancf_options_get_double(o, "tolerance", 1e-9, 1e-15, 1e-2,
                                     &c->tolerance, err));
   ANCF_CALL(ancf_options_get_int(o, "max_iterations", 12, 1, 1000,
@@ -559,11 +562,23 @@ static int ga_correct(ga_run_data *G, double he, double *du_out,
  * (cases/benchmarks/rigid_double_pendulum.yaml: 1e-13 for 40000 steps). */
 static void ga_newton_weights(ga_run_data *G) {
   const ga_config *c = G->c;
+  const double dt = c->base.times.output_interval;
   if (c->base.control.adaptive) {
+    /* a third of the local error tolerance (IDA's epsNewt 0.33); with a
+     * `tolerance` given too, each weight the stricter of the two tests, so
+     * that both hold (the RMS of the larger weights bounds each RMS) */
     ancf_stepper_weights(G->drv, G->cur.u, G->cur.w, G->nw_u, G->nw_w);
+    for (int i = 0; i < G->n; i++) {
+      G->nw_u[i] /= 0.33;
+      G->nw_w[i] /= 0.33;
+      if (c->tolerance_given) {
+        double wu = G->inv_length[i] / c->tolerance;
+        G->nw_u[i] = fmax(G->nw_u[i], wu);
+        G->nw_w[i] = fmax(G->nw_w[i], wu * dt);
+      }
+    }
     return;
   }
-  const double dt = c->base.times.output_interval;
   for (int i = 0; i < G->n; i++) {
     G->nw_u[i] = G->inv_length[i] / c->tolerance;
     G->nw_w[i] = G->nw_u[i] * dt;
@@ -577,10 +592,11 @@ static void ga_newton_weights(ga_run_data *G) {
  * 31 (2005) 363-396, Sect. 3): with the contraction rate of the
  * iteration, rate = (|d_m| / |d_1|)^(1/(m-1)), the error left after the
  * correction d_m is about rate/(1 - rate) |d_m|, and Newton stops when
- *   rate/(1 - rate) |d_m| <= eps
- * in the weighted RMS norm of positions and velocities (ga_newton_weights),
- * eps = 0.33 in adaptive mode (IDA's epsNewt: a third of the local error
- * tolerance) and 1 in fixed mode (where the weights carry `tolerance`).
+ *   rate/(1 - rate) |d_m| <= 1
+ * in the weighted RMS norm of positions and velocities, the tolerance in
+ * the weights (ga_newton_weights): in adaptive mode a
+ * third of the local error tolerance (IDA's epsNewt, 0.33), in fixed mode
+ * `tolerance`.
  * The first correction has no rate yet: it is taken as 20 (IDA's value
  * after a new Jacobian), so one iteration ends a step only when its
  * correction is 20 times below the tolerance. Carrying the rate of the
@@ -598,7 +614,6 @@ static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
                      int *iterations, ancf_error *err) {
   const ga_config *c = G->c;
   ancf_constraint_set *cs = G->d->cs;
-  const double eps = c->base.control.adaptive ? 0.33 : 1.0;
   double prev_norm = INFINITY, first_norm = 0.0;
   *converged = 0;
   G->worst_dof = G->worst_row = -1;
@@ -641,7 +656,7 @@ static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
     /* a correction at round-off (1e-13 of the element size) cannot be
      * made smaller: then the positions' part decides (a scene at rest, or
      * starting from rest, has a velocity scale near 0) */
-    if (ss * norm <= eps || (du <= 1e-13 && ss * norm_u <= eps) ||
+    if (ss * norm <= 1.0 || (du <= 1e-13 && ss * norm_u <= 1.0) ||
         norm == 0.0) {
       *converged = 1;
       break;

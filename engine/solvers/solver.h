@@ -32,6 +32,11 @@ typedef struct ancf_run_stats {
   double t_reached;           /* last converged load factor or time           */
   double wall_seconds;
   double min_step, max_step;  /* increment / step size history                */
+  /* one-step dynamic methods: the largest local error estimate of an
+   * accepted step, in the weighted RMS norm of rtol and atol_* (<= 1 in
+   * adaptive mode); local_error_known 0: none */
+  double local_error_max;
+  int local_error_known;
   long error_test_failures;   /* IDA                                          */
   long convergence_failures;  /* Newton failures (step rejected)              */
   long factorizations;        /* LU factorizations of the iteration matrix    */

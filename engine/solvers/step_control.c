@@ -3,6 +3,29 @@
 #include "engine/solvers/step_control.h"
 
 #include <math.h>
+#include <string.h>
+
+/* The option `key` of o, or NULL when it is not given. */
+static const ancf_option *option_given(const ancf_options *o,
+                                       const char *key) {
+  for (int i = 0; i < o->n; i++)
+    if (strcmp(o->items[i].key, key) == 0)
+      return &o->items[i];
+  return NULL;
+}
+
+int ancf_stepper_refuse_unread(const ancf_options *o, const char *const *keys,
+                               const char *why, ancf_error *err) {
+  for (int k = 0; keys[k]; k++) {
+    const ancf_option *v = option_given(o, keys[k]);
+    if (v)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "%s: solver key '%s' is not read %s: remove it, or "
+                       "change the mode (docs/case-format.md)",
+                       v->key_where, keys[k], why);
+  }
+  return ANCF_OK;
+}
 
 int ancf_stepper_configure(ancf_options *o, const ancf_step_method *method,
                            ancf_stepper_config *c, ancf_error *err) {
@@ -30,6 +53,12 @@ int ancf_stepper_configure(ancf_options *o, const ancf_step_method *method,
                                     &k->h_min, err));
   if (k->adaptive)
     return ANCF_OK;
+  /* fixed mode: the step limits would be ignored (rtol and atol_* still
+   * weigh the local error estimate summary.json reports,
+   * step_size.local_error_max) */
+  static const char *const adaptive_only[] = {"h_min", "h_max", NULL};
+  ANCF_CALL(ancf_stepper_refuse_unread(
+      o, adaptive_only, "with a fixed step (adaptive: false)", err));
   /* fixed mode: whole steps between output times, and a bounded count */
   double n = dt / k->h;
   if (c->times.t_end / k->h > 1e10)

@@ -314,6 +314,12 @@ static int stepper_accept(ancf_stepper *S, double t1, double he,
   st->t_reached = t1;
   st->min_step = fmin(st->min_step, he);
   st->max_step = fmax(st->max_step, he);
+  if (a->error >= 0.0) {
+    st->local_error_max = st->local_error_known
+                              ? fmax(st->local_error_max, a->error)
+                              : a->error;
+    st->local_error_known = 1;
+  }
   p->halvings = 0;
   int wrote = 0, out_rc = ANCF_OK;
   if (p->t == p->next_out || S->stop_reason[0]) {

@@ -65,6 +65,10 @@ typedef struct ancf_stepper_config {
  * in messages). */
 int ancf_stepper_configure(ancf_options *o, const ancf_step_method *method,
                            ancf_stepper_config *c, ancf_error *err);
+/* Fails at the first of keys (NULL-terminated) that o gives: a key the
+ * chosen mode would not read ("with a fixed step ..." says why). */
+int ancf_stepper_refuse_unread(const ancf_options *o, const char *const *keys,
+                               const char *why, ancf_error *err);
 /* The keys it reads, for a solver's option_keys list: every dynamic
  * solver's, and a one-step method's. */
 #define ANCF_STEPPER_KEYS                                                    \
