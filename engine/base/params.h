@@ -73,7 +73,10 @@ enum ancf_param_kind {
                                 one node, {body: B, local: [X, Y, Z]} (a
                                 rigid body's body-frame point) or {body: B,
                                 element: K, xi: [..]} (inside an element) */
-  ANCF_PARAM_POINT_OR_GROUND /* the same, or the word ground (npoints 0)   */
+  ANCF_PARAM_POINT_OR_GROUND, /* the same, or the word ground (npoints 0)  */
+  ANCF_PARAM_FLAG,           /* true or false (in flag)                    */
+  ANCF_PARAM_JOINT           /* a joint's name (in joint: its index among
+                                the scene's constraints)                   */
 };
 
 /* A component index of COMPONENTS named for a rigid body's node */
@@ -113,6 +116,8 @@ typedef struct ancf_param_value {
   ancf_point_ref point;  /* POINT*                                         */
   int npoints;           /* 1, or 0 for ground                             */
   ancf_ramp ramp;        /* RAMP                                           */
+  int flag;              /* FLAG: 1 for true                               */
+  int joint;             /* JOINT: index into the scene's constraints      */
 } ancf_param_value;
 
 #endif

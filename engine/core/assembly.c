@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "engine/core/force_assembly.h"
 #include "engine/linalg/sparse.h"
 
 static void assembly_free_threads(ancf_assembly *a);
@@ -114,7 +115,8 @@ static int assembly_alloc(ancf_assembly *a, size_t nelem, size_t ndiag) {
   a->fd_plus = malloc((size_t)nd * sizeof(double));
   a->fd_minus = malloc((size_t)nd * sizeof(double));
   a->constant_force = calloc((size_t)m->nloads + 1, sizeof(double *));
-  return a->element_map_start && a->element_map && a->node_diag_start &&
+  a->v_full = malloc(((size_t)m->ncoord + 1) * sizeof(double));
+  return ancf_force_alloc(a) && a->v_full && a->element_map_start && a->element_map && a->node_diag_start &&
          a->node_diag_map && a->q && a->e && a->f && a->K && a->fd_length &&
          a->fd_plus && a->fd_minus && a->constant_force;
 }
@@ -158,13 +160,13 @@ static int64_t assembly_pairs(ancf_assembly *a, int *dofs, int64_t *rows,
       }
   }
   a->node_diag_start[m->nnodes] = k_all;
-  return k_free;
+  return ancf_force_pairs(a, k_free, rows, cols);
 }
 
 /* The CSC pattern of the pairs and each block entry's position in it. */
 static int assembly_pattern(ancf_assembly *a, size_t nelem, size_t ndiag,
                             ancf_error *err) {
-  size_t np = nelem + ndiag;
+  size_t np = nelem + ndiag + ancf_force_pattern_entries(a->scene);
   int *dofs = malloc(((size_t)a->scene->max_element_ndof + 1) * sizeof(int));
   int64_t *rows = malloc((np ? np : 1) * sizeof(int64_t));
   int64_t *cols = malloc((np ? np : 1) * sizeof(int64_t));
@@ -189,6 +191,7 @@ static int assembly_pattern(ancf_assembly *a, size_t nelem, size_t ndiag,
     for (size_t k = 0; k < ndiag; k++)
       if (a->node_diag_map[k] >= 0)
         a->node_diag_map[k] = pos[a->node_diag_map[k]];
+    ancf_force_remap(a, pos);
   }
   free(dofs);
   free(rows);
@@ -315,6 +318,8 @@ void ancf_assembly_free(ancf_assembly *a) {
   free(a->fd_length);
   free(a->fd_plus);
   free(a->fd_minus);
+  free(a->v_full);
+  ancf_force_free(a);
   assembly_free_threads(a);
   free(a);
 }
@@ -475,8 +480,6 @@ static int add_external_loads(ancf_assembly *a, double t, double *R,
  * thread. */
 #define ASSEMBLY_BATCH 128
 
-static int element_jacobian_fd(const ancf_assembly *a, ancf_assembly_work *w,
-                               int k, double *f, double *K);
 
 /* Element k's force f (and with K its Jacobian) from the coordinates q,
  * on the scratch w; non-zero: the element failed. */
@@ -488,7 +491,7 @@ static int element_eval(const ancf_assembly *a, ancf_assembly_work *w, int k,
   if (!K)
     return T->elastic_force(ancf_scene_element_data(m, k), w->e, f);
   return a->jacobian_finite_difference
-             ? element_jacobian_fd(a, w, k, f, K)
+             ? ancf_assembly_element_jacobian_fd(a, w, k, f, K)
              : T->elastic_jacobian(ancf_scene_element_data(m, k), w->e, f, K);
 }
 
@@ -666,8 +669,25 @@ int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
   return ancf_pool_create(nthreads, &a->pool, err);
 }
 
+/* a->v_full = the full velocities of w (fixed coordinates: 0), or NULL */
+static const double *assembly_velocities(ancf_assembly *a, const double *w) {
+  const ancf_scene *m = a->scene;
+  if (!w)
+    return NULL;
+  for (int i = 0; i < m->ncoord; i++) {
+    int d = m->dof_of_coord[i];
+    a->v_full[i] = d >= 0 ? w[d] : 0.0;
+  }
+  return a->v_full;
+}
+
 int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
                                   double *R, ancf_error *err) {
+  return ancf_assembly_residual(a, u, NULL, t, R, err);
+}
+
+int ancf_assembly_residual(ancf_assembly *a, const double *u, const double *w,
+                           double t, double *R, ancf_error *err) {
   const ancf_scene *m = a->scene;
   double t_call = ancf_clock();
   ancf_scene_expand(m, u, a->q);
@@ -680,6 +700,9 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
   assembly_tuned(a, 0, ancf_clock() - t_elements);
   ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, NULL, err);
+  if (rc == ANCF_OK)
+    rc = ancf_force_assemble(a, assembly_velocities(a, w), t, R, NULL, NULL,
+                             err);
   ancf_timer_add(&a->timings.residual_assembly, t_call, 1);
   if (rc != ANCF_OK)
     return rc;
@@ -688,50 +711,14 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
   return ANCF_OK;
 }
 
-/* Element Jacobian K[ndof*ndof] (and force f if not NULL) of element k at
- * its coordinates a->e, by central differences of its force op (O(h^2)):
- *   K[:, j] = (f(e + h_j E_j) - f(e - h_j E_j)) / (2 h_j),
- *   h_j = eps^(1/3) * (element size for a position, max(1, |e_j|) for a
- *   gradient component),
- * the step that balances truncation (h^2 times the third derivative)
- * against round-off (eps f / h): about 1e-10 relative in K.
- * 2 ndof force calls (+1 for f). Allocation-free (scratch in a). */
-static int element_jacobian_fd(const ancf_assembly *a, ancf_assembly_work *w,
-                               int k, double *f, double *K) {
-  const ancf_scene *m = a->scene;
-  const ancf_element_type *T = m->element_type[k];
-  const void *data = ancf_scene_element_data(m, k);
-  int ndof = T->ndof, pos = 0;
-  const double h_rel = 6.0554544523933395e-06; /* cbrt(DBL_EPSILON) */
-  double *e = w->e;
-  if (f && T->elastic_force(data, e, f) != 0)
-    return -1;
-  for (int n = m->element_node_start[k]; n < m->element_node_start[k + 1];
-       n++) {
-    int node = m->element_nodes[n];
-    for (int c = 0; c < m->node_ncoord[node]; c++, pos++) {
-      double e_j = e[pos];
-      double h = h_rel * (c < 3 ? a->fd_length[k] : fmax(1.0, fabs(e_j)));
-      /* the steps actually taken (e_j + h is rounded) */
-      e[pos] = e_j + h;
-      double hp = e[pos] - e_j;
-      if (T->elastic_force(data, e, w->fd_plus) != 0)
-        return -1;
-      e[pos] = e_j - h;
-      double hm = e_j - e[pos];
-      if (T->elastic_force(data, e, w->fd_minus) != 0)
-        return -1;
-      e[pos] = e_j;
-      double *col = K + (size_t)pos * (size_t)ndof;
-      for (int i = 0; i < ndof; i++)
-        col[i] = (w->fd_plus[i] - w->fd_minus[i]) / (hp + hm);
-    }
-  }
-  return 0;
-}
-
 int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
                                   double *values, double *R, ancf_error *err) {
+  return ancf_assembly_jacobian(a, u, NULL, t, values, NULL, R, err);
+}
+
+int ancf_assembly_jacobian(ancf_assembly *a, const double *u, const double *w,
+                           double t, double *values, double *damping,
+                           double *R, ancf_error *err) {
   const ancf_scene *m = a->scene;
   double t_call = ancf_clock();
   ancf_scene_expand(m, u, a->q);
@@ -746,6 +733,11 @@ int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
   assembly_tuned(a, 1, ancf_clock() - t_elements);
   ancf_timer_add(&a->timings.element_jacobians, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, values, err);
+  if (damping)
+    memset(damping, 0, (size_t)a->nnz * sizeof *damping);
+  if (rc == ANCF_OK)
+    rc = ancf_force_assemble(a, assembly_velocities(a, w), t, R, values,
+                             damping, err);
   ancf_timer_add(&a->timings.jacobian_assembly, t_call, 1);
   if (rc != ANCF_OK)
     return rc;

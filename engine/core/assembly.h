@@ -80,6 +80,11 @@ typedef struct ancf_assembly {
   int tune_calls[2];
   double tune_serial[2];
   int use_threads[2];         /* -1: undecided                               */
+  /* the force elements (force_assembly.c): each block entry's position
+   * (or -1), element f's entries from force_map_start[f]; scratch; the
+   * full velocities of a dynamic evaluation and a zero vector (statics) */
+  int64_t *force_map, *force_map_start;
+  double *force_scratch, *force_zero, *v_full;
 } ancf_assembly;
 
 /* jacobian_finite_difference: element Jacobians by central differences of
@@ -99,6 +104,31 @@ int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
 /* values[nnz] = dR/du in the pattern's order; R[n] also if R != NULL. */
 int ancf_assembly_static_jacobian(ancf_assembly *a, const double *u, double t,
                                   double *values, double *R, ancf_error *err);
+
+/* The same with the velocities w[n] of the free coordinates, for the
+ * dynamic solvers: force elements (engine/core/force_element.h) depend on
+ * them. damping (may be NULL) gets dR/dw on the stiffness pattern: the
+ * force elements' -dQ/dv. The static forms above are these with w = 0 and
+ * the force elements in their static form (dampers give nothing). */
+int ancf_assembly_residual(ancf_assembly *a, const double *u, const double *w,
+                           double t, double *R, ancf_error *err);
+int ancf_assembly_jacobian(ancf_assembly *a, const double *u, const double *w,
+                           double t, double *values, double *damping,
+                           double *R, ancf_error *err);
+/* 1 if a force element depends on the velocities (a damping matrix to
+ * assemble). */
+int ancf_assembly_velocity_dependent(const ancf_assembly *a);
+/* The stored energy of the force elements (springs) at u. */
+int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
+                               double *V, ancf_error *err);
+
+/* Element k's Jacobian K (and force f if not NULL) at the coordinates in
+ * w->e by central differences of its force op (assembly_fd.c; the
+ * assembly's solver.jacobian: finite_difference). 0, or -1 if the element
+ * cannot be evaluated. */
+int ancf_assembly_element_jacobian_fd(const ancf_assembly *a,
+                                      ancf_assembly_work *w, int k,
+                                      double *f, double *K);
 
 /* values[nnz] = the constant consistent mass matrix over free coordinates
  * (on the stiffness pattern). */

@@ -11,6 +11,9 @@ const char *ancf_scene_unsymmetric_reason(const ancf_scene *s,
   for (int l = 0; l < s->nloads; l++)
     if (s->loads[l].type->follower(&s->loads[l]))
       return "a follower load (an end or edge moment)";
+  for (int f = 0; f < s->nforces; f++)
+    if (s->forces[f].type->unsymmetric(&s->forces[f]))
+      return "a force element with damping or a follower direction";
   if (multipliers_in_matrix && s->nmultipliers > 0)
     return "joint multipliers (a saddle-point matrix)";
   return NULL;
@@ -114,6 +117,10 @@ void ancf_scene_free(ancf_scene *s) {
   for (int i = 0; i < s->nloads; i++)
     ancf_ramp_free(&s->loads[i].ramp);
   free(s->loads);
+  for (int f = 0; f < s->nforces; f++)
+    if (s->forces[f].type && s->forces[f].type->free_data)
+      s->forces[f].type->free_data(s->forces[f].data);
+  free(s->forces);
   for (int c = 0; c < s->nconstraints; c++)
     ancf_constraint_free(&s->constraints[c]);
   free(s->constraints);

@@ -22,6 +22,7 @@
 #include "elements/element.h"
 #include "engine/base/ramp.h"
 #include "engine/base/status.h"
+#include "engine/core/force_element.h"
 #include "engine/core/load.h"
 
 #define ANCF_NAME_SIZE 64
@@ -65,6 +66,10 @@ typedef struct ancf_scene {
   int nbodies;
   ancf_load *loads;
   int nloads;
+
+  /* force elements between bodies (engine/core/force_element.h) */
+  ancf_force_element *forces;
+  int nforces;
 
   /* joints (constraints with multipliers) */
   ancf_constraint *constraints;

@@ -99,6 +99,7 @@ static const struct case_block {
                    {"boundary_conditions", case_load_boundary_conditions},
                    {"loads", case_load_loads},
                    {"joints", case_load_joints},
+                   {"force_elements", case_load_force_elements},
                    {"initial_conditions", case_load_initial_conditions},
                    {"initial_state", case_load_initial_state},
                    {"damping", case_load_damping},

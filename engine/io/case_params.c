@@ -287,6 +287,21 @@ static int param_point(loader *L, cnode *n, int kind, ancf_param_value *v) {
   return ANCF_OK;
 }
 
+/* A joint's name: its index among the scene's constraints (the joints:
+ * block is read before the blocks whose kinds refer to joints). */
+static int param_joint(loader *L, cnode *n, ancf_param_value *v) {
+  ANCF_CALL(case_expect_kind(L, n, CN_SCALAR, "a joint's name"));
+  for (int c = 0; c < L->m->nconstraints; c++)
+    if (strcmp(L->m->constraints[c].name, n->scalar) == 0) {
+      v->joint = c;
+      return ANCF_OK;
+    }
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: no joint is named '%s' (the joints: block names its "
+                   "joints with name:)",
+                   case_where(L, n), n->scalar);
+}
+
 /* One parameter p from map's key, into v. */
 static int read_param(loader *L, cnode *map, const char *what,
                       const ancf_param *p, ancf_param_value *v,
@@ -322,6 +337,10 @@ static int read_param(loader *L, cnode *map, const char *what,
     return param_point(L, n, p->kind, v);
   case ANCF_PARAM_BODY:
     return case_find_body(L, n, &v->body);
+  case ANCF_PARAM_FLAG:
+    return case_read_choice(L, n, p->key, "true", "false", &v->flag);
+  case ANCF_PARAM_JOINT:
+    return param_joint(L, n, v);
   default:
     return ancf_fail(L->err, ANCF_ERR_INTERNAL,
                      "%s: parameter '%s' of unknown kind %d", what, p->key,

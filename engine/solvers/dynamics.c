@@ -36,6 +36,7 @@ void ancf_dynamics_free(ancf_dynamics *d) {
   ancf_assembly_free(d->a);
   free(d->mass);
   free(d->damping);
+  free(d->force_damping);
   free(d->ms_colptr);
   free(d->ms_rowind);
   free(d->ms_val);
@@ -216,6 +217,9 @@ int ancf_dynamics_create(const ancf_scene *m, const ancf_numerics *num,
   rc = build_slot_mass(d, err);
   if (rc == ANCF_OK && (m->damping_alpha > 0.0 || m->damping_beta > 0.0))
     rc = build_damping(d, err);
+  if (rc == ANCF_OK && ancf_assembly_velocity_dependent(d->a) &&
+      !(d->force_damping = calloc((size_t)d->a->nnz + 1, sizeof(double))))
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   if (rc != ANCF_OK) {
     ancf_dynamics_free(d);
     return rc;
@@ -365,7 +369,7 @@ int ancf_dynamics_accelerations(ancf_dynamics *d, ancf_saddle *s, double t0,
   int n = d->n, nm = d->m;
   double *x = d->work, *phi = d->phi;
   /* [M Phi^T; Phi 0][a; lambda] = [Q - F - C w; -Phi_tt - (Phi_u w)_u w] */
-  ANCF_CALL(ancf_assembly_static_residual(d->a, u, t0, x, err));
+  ANCF_CALL(ancf_assembly_residual(d->a, u, w, t0, x, err));
   for (int i = 0; i < n; i++)
     x[i] = -x[i];
   if (d->damping) {
@@ -418,6 +422,11 @@ int ancf_dynamics_monitors(ancf_dynamics *d, const double *u, const double *w,
     T += 0.5 * w[i] * y[i];
   double U;
   ANCF_CALL(ancf_assembly_strain_energy(d->a, u, &U, err));
+  if (m->nforces > 0) { /* springs store energy as the elements do */
+    double Vs;
+    ANCF_CALL(ancf_assembly_force_energy(d->a, u, t, &Vs, err));
+    U += Vs;
+  }
   /* potential of the constant loads (gravity): -f(t) Q . u (up to a
    * constant) */
   double V = 0.0;

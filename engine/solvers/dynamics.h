@@ -25,6 +25,9 @@ typedef struct ancf_dynamics {
   int m;               /* multipliers                                       */
   double *mass;        /* [nnz] M on the stiffness pattern                   */
   double *damping;     /* [nnz] C, or NULL without damping                   */
+  /* [nnz] dR/dw of the force elements at the last Jacobian (their
+   * -dQ/dv: dampers), or NULL when none depends on the velocities */
+  double *force_damping;
   /* M = Ms (x) I3 over coordinate slots (the 3 components of r, r_x or r_y
    * of a node), when every element's mass has that form (beam and shell
    * do): Ms has a ninth of M's entries, so M x moves a ninth of the memory

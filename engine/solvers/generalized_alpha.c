@@ -455,12 +455,13 @@ static int ga_iteration_matrix(ga_run_data *G, double t1, double he,
   ancf_dynamics *d = G->d;
   const double bh2 = G->beta * he * he;
   G->st->jacobian_evaluations++;
-  ANCF_CALL(ancf_assembly_static_jacobian(d->a, G->nxt.u, t1, G->K, G->r,
-                                          err));
+  ANCF_CALL(ancf_assembly_jacobian(d->a, G->nxt.u, G->nxt.w, t1, G->K,
+                                   d->force_damping, G->r, err));
   const double sm = (1.0 - G->am) / (1.0 - G->af), sc = G->gamma * he;
   for (int64_t k = 0; k < d->a->nnz; k++)
     G->B[k] = sm * d->mass[k] + bh2 * G->K[k] +
-              (d->damping ? sc * d->damping[k] : 0.0);
+              (d->damping ? sc * d->damping[k] : 0.0) +
+              (d->force_damping ? sc * d->force_damping[k] : 0.0);
   int rc = ancf_saddle_factor(G->S, G->B, 1.0, bh2, G->nxt.lambda, err);
   G->st->factorizations++;
   if (rc != ANCF_OK) {
@@ -635,8 +636,8 @@ static int ga_newton(ga_run_data *G, double t1, double he, int *converged,
     if (!G->kept.jac_valid || !c->jacobian_reuse) {
       ANCF_CALL(ga_iteration_matrix(G, t1, he, err));
     } else {
-      ANCF_CALL(ancf_assembly_static_residual(G->d->a, G->nxt.u, t1, G->r,
-                                              err));
+      ANCF_CALL(ancf_assembly_residual(G->d->a, G->nxt.u, G->nxt.w, t1,
+                                       G->r, err));
     }
     double phi_norm = ga_residual(G, t1), du, norm, norm_u;
     G->worst_phi = phi_norm;

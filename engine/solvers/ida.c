@@ -110,7 +110,7 @@ static int ida_residual(double t, N_Vector yy, N_Vector yp, N_Vector rr,
   ancf_error e;
   if (ancf_stepper_interrupted(R->drv))
     return -1; /* a signal: unrecoverable, IDASolve returns at tn */
-  if (ancf_assembly_static_residual(d->a, u, t, r + n, &e) != ANCF_OK) {
+  if (ancf_assembly_residual(d->a, u, w, t, r + n, &e) != ANCF_OK) {
     if (!R->cb_failed)
       R->cb_err = e;
     R->cb_failed = 1;
@@ -160,7 +160,8 @@ static int ida_jacobian(double t, double cj, N_Vector yy, N_Vector yp,
   memset(v, 0, (size_t)R->J.nnz * sizeof *v);
   const double *y = N_VGetArrayPointer(yy);
   ancf_error e;
-  if (ancf_assembly_static_jacobian(d->a, y, t, R->K, NULL, &e) != ANCF_OK) {
+  if (ancf_assembly_jacobian(d->a, y, y + n, t, R->K, d->force_damping, NULL,
+                             &e) != ANCF_OK) {
     if (!R->cb_failed)
       R->cb_err = e;
     R->cb_failed = 1;
@@ -172,7 +173,8 @@ static int ida_jacobian(double t, double cj, N_Vector yy, N_Vector yp,
   }
   for (int64_t k = 0; k < d->a->nnz; k++) {
     v[P->K[k]] += R->K[k];
-    v[P->M[k]] += cj * d->mass[k] + (d->damping ? d->damping[k] : 0.0);
+    v[P->M[k]] += cj * d->mass[k] + (d->damping ? d->damping[k] : 0.0) +
+                  (d->force_damping ? d->force_damping[k] : 0.0);
   }
   ancf_constraint_set_update(d->cs, y, t);
   for (int e2 = 0; e2 < cs->nphi; e2++) {
