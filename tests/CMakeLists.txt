@@ -374,6 +374,15 @@ add_test(NAME rigid_mechanisms
                  ${PROJECT_SOURCE_DIR} ${OUT}/rigid_mechanisms)
 set_tests_properties(rigid_mechanisms PROPERTIES LABELS "reference;dynamics")
 
+# Force elements (engine/core/forces/): the translational spring-damper
+# against the damped oscillator's closed form in generalized-alpha and IDA,
+# its probe's power against the kinetic energy, and a hanging mass in
+# statics (tests/check_force_elements.py)
+add_test(NAME force_elements
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_force_elements.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/force_elements)
+set_tests_properties(force_elements PROPERTIES LABELS "reference;dynamics")
+
 # The explicit Runge-Kutta method (engine/solvers/explicit_rk.c) on the
 # rigid double pendulum against its minimal-coordinate reference: order 3,
 # joints held by the projection, adaptive runs within their local

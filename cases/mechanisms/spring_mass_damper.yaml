@@ -37,3 +37,4 @@ output:
   vtk: false
 probes:
   x: {body: mass, local: [0, 0, 0]}
+  spring: {kind: force_element, force: spring}

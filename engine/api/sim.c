@@ -775,7 +775,7 @@ int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]) {
                     i, sim->c->nprobes);
   for (int k = 0; k < 6; k++)
     out[k] = 0.0;
-  ancf_probe_values(sim->c, i, sim->q, sim->lambda, sim->t,
+  ancf_probe_values(sim->c, i, sim->q, sim->v, sim->lambda, sim->t,
                     sim->probe_scratch, out);
   return ANCF_OK;
 }

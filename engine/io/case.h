@@ -27,7 +27,8 @@ enum ancf_probe_kind {
   ANCF_PROBE_POSITION,
   ANCF_PROBE_TANGENT,
   ANCF_PROBE_NORMAL,
-  ANCF_PROBE_REACTION
+  ANCF_PROBE_REACTION,
+  ANCF_PROBE_FORCE_ELEMENT
 };
 typedef struct ancf_probe {
   char name[ANCF_NAME_SIZE];
@@ -41,6 +42,7 @@ typedef struct ancf_probe {
    * pattern (nnz entries, owned) */
   int joint, row0, body, nnz;
   int *rows, *coords;
+  int force;              /* force_element: index into the scene's forces    */
 } ancf_probe;
 
 typedef struct ancf_output_config {

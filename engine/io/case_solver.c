@@ -139,23 +139,43 @@ static int probe_reaction(loader *L, cnode *v, ancf_probe *p) {
   return ANCF_OK;
 }
 
+/* {kind: force_element, force: NAME}: a force element's report. */
+static int probe_force_element(loader *L, cnode *v, ancf_probe *p) {
+  const ancf_scene *m = L->m;
+  cnode *fn;
+  ANCF_CALL(case_need(L, v, "force", "a force_element probe", &fn));
+  ANCF_CALL(case_expect_kind(L, fn, CN_SCALAR, "a force element's name"));
+  ANCF_CALL(cn_check_unused(v, "a force_element probe", "kind, force",
+                            L->err));
+  for (int f = 0; f < m->nforces; f++)
+    if (strcmp(m->forces[f].name, fn->scalar) == 0) {
+      p->force = f;
+      p->point.node = -1;
+      return ANCF_OK;
+    }
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: probe '%s': no force element named '%s' "
+                   "(force_elements: give them name:)",
+                   case_where(L, fn), p->name, fn->scalar);
+}
+
 /* kind: of a probe map (position when absent) */
 static int probe_kind(loader *L, cnode *v, int *kind) {
   static const char *const names[] = {"position", "tangent", "normal",
-                                      "reaction"};
+                                      "reaction", "force_element"};
   *kind = ANCF_PROBE_POSITION;
   cnode *k = v->kind == CN_MAP ? cn_get(v, "kind") : NULL;
   if (!k)
     return ANCF_OK;
   ANCF_CALL(case_expect_kind(L, k, CN_SCALAR, "a probe's kind"));
-  for (int i = 0; i < 4; i++)
+  for (int i = 0; i < 5; i++)
     if (strcmp(k->scalar, names[i]) == 0) {
       *kind = i;
       return ANCF_OK;
     }
   return ancf_fail(L->err, ANCF_ERR_INPUT,
                    "%s: unknown probe kind '%s' (known: position, tangent, "
-                   "normal, reaction)",
+                   "normal, reaction, force_element)",
                    case_where(L, k), k->scalar);
 }
 
@@ -179,6 +199,11 @@ int case_load_probes(loader *L, cnode *probes) {
     if (p->kind == ANCF_PROBE_REACTION) {
       cs->nprobes++; /* its pattern is freed with the case */
       ANCF_CALL(probe_reaction(L, v, p));
+      continue;
+    }
+    if (p->kind == ANCF_PROBE_FORCE_ELEMENT) {
+      ANCF_CALL(probe_force_element(L, v, p));
+      cs->nprobes++;
       continue;
     }
     if (p->kind != ANCF_PROBE_POSITION) {

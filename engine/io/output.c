@@ -221,8 +221,10 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
   snprintf(path, sizeof path, "%s/probes.csv", out->directory);
   out->last_q = malloc((size_t)m->ncoord * sizeof(double));
   out->last_lambda = calloc((size_t)m->nmultipliers + 1, sizeof(double));
+  out->last_v = calloc((size_t)m->ncoord + 1, sizeof(double));
   out->probe_scratch = malloc(ancf_probe_scratch_size(cs) * sizeof(double));
-  if (!out->last_q || !out->last_lambda || !out->probe_scratch)
+  if (!out->last_q || !out->last_lambda || !out->last_v ||
+      !out->probe_scratch)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   if (c) {
     char *head = NULL;
@@ -321,8 +323,9 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
 static void output_discard(ancf_output *out) {
   free(out->last_q);
   free(out->last_lambda);
+  free(out->last_v);
   free(out->probe_scratch);
-  out->last_q = out->last_lambda = out->probe_scratch = NULL;
+  out->last_q = out->last_lambda = out->last_v = out->probe_scratch = NULL;
   if (out->probes)
     fclose(out->probes);
   if (out->pvd)
@@ -413,7 +416,7 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
   fprintf(out->probes, "%ld,%.12g", step, t);
   for (int p = 0; p < cs->nprobes; p++) {
     double x[6];
-    int n = ancf_probe_values(cs, p, q, lambda, t, out->probe_scratch, x);
+    int n = ancf_probe_values(cs, p, q, v, lambda, t, out->probe_scratch, x);
     for (int k = 0; k < n; k++)
       fprintf(out->probes, ",%.12g", x[k]);
   }
@@ -456,6 +459,9 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
   }
   out->probes_good = ftell(out->probes);
   memcpy(out->last_q, q, (size_t)m->ncoord * sizeof(double));
+  out->last_static = v == NULL;
+  if (v)
+    memcpy(out->last_v, v, (size_t)m->ncoord * sizeof(double));
   if (lambda && m->nmultipliers)
     memcpy(out->last_lambda, lambda, (size_t)m->nmultipliers * sizeof(double));
   out->last_t = t;
@@ -637,10 +643,12 @@ int ancf_output_close(ancf_output *out, const ancf_run_stats *st, int status,
   }
   free(out->last_q);
   free(out->last_lambda);
+  free(out->last_v);
   free(out->probe_scratch);
   free(out->mode_hz);
   out->last_q = NULL;
   out->last_lambda = NULL;
+  out->last_v = NULL;
   out->probe_scratch = NULL;
   out->mode_hz = NULL;
   return rc;

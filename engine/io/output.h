@@ -39,6 +39,8 @@ typedef struct ancf_output {
                               were given), for the joints' reactions       */
   double last_t;
   double *probe_scratch;   /* ancf_probe_values' scratch (probe.h)          */
+  double *last_v;          /* [ncoord] its velocities (zero in statics)     */
+  int last_static;         /* 1 if the last written step is a static one    */
   int progress;            /* enum ancf_progress: a progress line on stderr */
   double last_progress;    /* wall time of the last log line                */
   double start_wall;

@@ -10,15 +10,21 @@ const char *const *ancf_probe_columns(int kind, int *ncols) {
   static const char *const tangent[] = {"tx", "ty", "tz"};
   static const char *const normal[] = {"nx", "ny", "nz"};
   static const char *const reaction[] = {"fx", "fy", "fz"};
-  *ncols = kind == ANCF_PROBE_POSITION ? 6 : 3;
-  return kind == ANCF_PROBE_TANGENT    ? tangent
-         : kind == ANCF_PROBE_NORMAL   ? normal
-         : kind == ANCF_PROBE_REACTION ? reaction
-                                       : position;
+  static const char *const force[] = {"force", "elongation", "rate", "power",
+                                      "energy"};
+  *ncols = kind == ANCF_PROBE_POSITION        ? 6
+           : kind == ANCF_PROBE_FORCE_ELEMENT ? 5
+                                              : 3;
+  return kind == ANCF_PROBE_TANGENT          ? tangent
+         : kind == ANCF_PROBE_NORMAL         ? normal
+         : kind == ANCF_PROBE_REACTION       ? reaction
+         : kind == ANCF_PROBE_FORCE_ELEMENT ? force
+                                             : position;
 }
 
 size_t ancf_probe_scratch_size(const ancf_case *cs) {
-  size_t n = 1;
+  /* a force element's x, v and Q */
+  size_t n = 3 * ANCF_FORCE_MAX_COORDS + 1;
   for (int p = 0; p < cs->nprobes; p++)
     if (cs->probes[p].kind == ANCF_PROBE_REACTION) {
       const ancf_constraint *c = &cs->scene->constraints[cs->probes[p].joint];
@@ -53,9 +59,28 @@ static void reaction(const ancf_case *cs, const ancf_probe *pr,
   }
 }
 
+int ancf_probe_force_element(const ancf_case *cs, int f, const double *q,
+                             const double *v, double t, int statics,
+                             double *scratch, ancf_force_report *out) {
+  const ancf_scene *m = cs->scene;
+  const ancf_force_element *fe = &m->forces[f];
+  double *x = scratch, *xv = x + ANCF_FORCE_MAX_COORDS;
+  double *Q = xv + ANCF_FORCE_MAX_COORDS;
+  int pos = 0;
+  for (int k = 0; k < fe->nnodes; k++) {
+    int off = m->node_offset[fe->node[k]];
+    for (int c = 0; c < m->node_ncoord[fe->node[k]]; c++, pos++) {
+      x[pos] = q[off + c];
+      xv[pos] = v ? v[off + c] : 0.0;
+    }
+  }
+  ancf_force_eval ev = {x, xv, t, statics, Q, NULL, NULL};
+  return fe->type->report(fe, &ev, out);
+}
+
 int ancf_probe_values(const ancf_case *cs, int p, const double *q,
-                      const double *lambda, double t, double *scratch,
-                      double *out) {
+                      const double *v, const double *lambda, double t,
+                      double *scratch, double *out) {
   const ancf_probe *pr = &cs->probes[p];
   int n;
   ancf_probe_columns(pr->kind, &n);
@@ -76,6 +101,15 @@ int ancf_probe_values(const ancf_case *cs, int p, const double *q,
   case ANCF_PROBE_REACTION:
     reaction(cs, pr, q, lambda, t, scratch, out);
     break;
+  case ANCF_PROBE_FORCE_ELEMENT: {
+    ancf_force_report r;
+    if (ancf_probe_force_element(cs, pr->force, q, v, t, v == NULL, scratch,
+                                 &r) != 0)
+      r.force = r.elongation = r.rate = r.power = r.energy = NAN;
+    out[0] = r.force, out[1] = r.elongation, out[2] = r.rate;
+    out[3] = r.power, out[4] = r.energy;
+    break;
+  }
   default:
     ancf_point_position(&pr->point, q, out);
     for (int k = 0; k < 3; k++)

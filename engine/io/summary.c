@@ -308,6 +308,35 @@ static void write_counters(FILE *f, const ancf_run_stats *st) {
   fprintf(f, "}");
 }
 
+/* "force_elements": each one's force, elongation, rate, power and stored
+ * energy at the last written step (absent without force elements). */
+static void write_force_elements(FILE *f, const ancf_output *out) {
+  const ancf_case *cs = out->cs;
+  const ancf_scene *m = cs->scene;
+  if (m->nforces == 0)
+    return;
+  fprintf(f, ",\n  \"force_elements\": {");
+  for (int k = 0; k < m->nforces; k++) {
+    ancf_force_report r;
+    if (ancf_probe_force_element(cs, k, out->last_q, out->last_v, out->last_t,
+                                 out->last_static, out->probe_scratch,
+                                 &r) != 0)
+      r.force = r.elongation = r.rate = r.power = r.energy = NAN;
+    fprintf(f, "%s\n    ", k ? "," : "");
+    json_string(f, m->forces[k].name);
+    fprintf(f, ": {\"type\": ");
+    json_string(f, m->forces[k].type->name);
+    const char *keys[5] = {"force", "elongation", "rate", "power", "energy"};
+    const double vals[5] = {r.force, r.elongation, r.rate, r.power, r.energy};
+    for (int i = 0; i < 5; i++) {
+      fprintf(f, ", \"%s\": ", keys[i]);
+      json_number(f, vals[i]);
+    }
+    fprintf(f, "}");
+  }
+  fprintf(f, "\n  }");
+}
+
 /* "probes": each probe's values at the last written step (probe.h). */
 static void write_probes(FILE *f, const ancf_output *out) {
   const ancf_case *cs = out->cs;
@@ -316,8 +345,9 @@ static void write_probes(FILE *f, const ancf_output *out) {
     int n;
     const char *const *keys = ancf_probe_columns(cs->probes[p].kind, &n);
     double x[6];
-    ancf_probe_values(cs, p, out->last_q, out->last_lambda, out->last_t,
-                      out->probe_scratch, x);
+    ancf_probe_values(cs, p, out->last_q,
+                      out->last_static ? NULL : out->last_v, out->last_lambda,
+                      out->last_t, out->probe_scratch, x);
     fprintf(f, "%s\n    ", p ? "," : "");
     json_string(f, cs->probes[p].name);
     for (int k = 0; k < n; k++) {
@@ -390,6 +420,7 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
   write_header(f, out, st, status, message);
   write_counters(f, st);
   write_probes(f, out);
+  write_force_elements(f, out);
   write_monitors(f, out);
   if (write_joints(f, out) != ANCF_OK) {
     fclose(f);
