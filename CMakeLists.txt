@@ -37,6 +37,7 @@ file(GLOB ANCF_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/loads/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/forces/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/contact/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/solvers/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/api/*.c)

@@ -287,6 +287,8 @@ int ancf_assembly_create(const ancf_scene *m, int jacobian_finite_difference,
   }
   if (rc == ANCF_OK)
     rc = ancf_assembly_set_threads(a, 1, err);
+  if (rc == ANCF_OK)
+    ancf_assembly_state_reset(a, m->q_init ? m->q_init : m->q_ref);
   if (rc != ANCF_OK) {
     ancf_assembly_free(a);
     return rc;
@@ -669,18 +671,6 @@ int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
   return ancf_pool_create(nthreads, &a->pool, err);
 }
 
-/* a->v_full = the full velocities of w (fixed coordinates: 0), or NULL */
-static const double *assembly_velocities(ancf_assembly *a, const double *w) {
-  const ancf_scene *m = a->scene;
-  if (!w)
-    return NULL;
-  for (int i = 0; i < m->ncoord; i++) {
-    int d = m->dof_of_coord[i];
-    a->v_full[i] = d >= 0 ? w[d] : 0.0;
-  }
-  return a->v_full;
-}
-
 int ancf_assembly_static_residual(ancf_assembly *a, const double *u, double t,
                                   double *R, ancf_error *err) {
   return ancf_assembly_residual(a, u, NULL, t, R, err);
@@ -701,7 +691,7 @@ int ancf_assembly_residual(ancf_assembly *a, const double *u, const double *w,
   ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, NULL, err);
   if (rc == ANCF_OK)
-    rc = ancf_force_assemble(a, assembly_velocities(a, w), t, R, NULL, NULL,
+    rc = ancf_force_assemble(a, ancf_force_velocities(a, w), t, R, NULL, NULL,
                              err);
   ancf_timer_add(&a->timings.residual_assembly, t_call, 1);
   if (rc != ANCF_OK)
@@ -736,7 +726,7 @@ int ancf_assembly_jacobian(ancf_assembly *a, const double *u, const double *w,
   if (damping)
     memset(damping, 0, (size_t)a->nnz * sizeof *damping);
   if (rc == ANCF_OK)
-    rc = ancf_force_assemble(a, assembly_velocities(a, w), t, R, values,
+    rc = ancf_force_assemble(a, ancf_force_velocities(a, w), t, R, values,
                              damping, err);
   ancf_timer_add(&a->timings.jacobian_assembly, t_call, 1);
   if (rc != ANCF_OK)

@@ -130,6 +130,22 @@ int ancf_assembly_element_jacobian_fd(const ancf_assembly *a,
                                       ancf_assembly_work *w, int k,
                                       double *f, double *K);
 
+/* The state of the force elements that have one (contact friction's
+ * anchors, each pair's friction work): its size, a copy (for checkpoints),
+ * setting it back, and its value at the start of a run at the full
+ * coordinates q (ancf_assembly_create resets it at the scene's start). */
+size_t ancf_assembly_state_count(const ancf_assembly *a);
+void ancf_assembly_state_get(const ancf_assembly *a, double *out);
+void ancf_assembly_state_set(ancf_assembly *a, const double *in);
+void ancf_assembly_state_reset(ancf_assembly *a, const double *q);
+/* After every accepted step (a time step at (u, w, t), a load step with w
+ * NULL): updates that state and checks it (a contact penetration beyond
+ * its limit: ANCF_ERR_SOLVE with what to change). */
+int ancf_assembly_commit(ancf_assembly *a, const double *u, const double *w,
+                         double t, ancf_error *err);
+/* The work friction has dissipated since the start (all pairs). */
+double ancf_assembly_dissipated(const ancf_assembly *a);
+
 /* values[nnz] = the constant consistent mass matrix over free coordinates
  * (on the stiffness pattern). */
 void ancf_assembly_mass(ancf_assembly *a, double *values);

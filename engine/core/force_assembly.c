@@ -6,14 +6,17 @@
  * thread after the element loops. */
 #include "engine/core/force_assembly.h"
 
+#include "engine/core/contact/contact.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 size_t ancf_force_pattern_entries(const ancf_scene *m) {
   size_t n = 0;
-  for (int f = 0; f < m->nforces; f++)
-    n += (size_t)m->forces[f].ncoord * (size_t)m->forces[f].ncoord;
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++)
+    n += (size_t)ancf_scene_force_at(m, f)->ncoord *
+         (size_t)ancf_scene_force_at(m, f)->ncoord;
   return n;
 }
 
@@ -33,8 +36,8 @@ int64_t ancf_force_pairs(ancf_assembly *a, int64_t k_free, int64_t *rows,
                          int64_t *cols) {
   const ancf_scene *m = a->scene;
   int64_t k_all = 0;
-  for (int f = 0; f < m->nforces; f++) {
-    const ancf_force_element *fe = &m->forces[f];
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
     a->force_map_start[f] = k_all;
     for (int j = 0; j < fe->ncoord; j++)
       for (int i = 0; i < fe->ncoord; i++, k_all++) {
@@ -47,12 +50,12 @@ int64_t ancf_force_pairs(ancf_assembly *a, int64_t k_free, int64_t *rows,
         }
       }
   }
-  a->force_map_start[m->nforces] = k_all;
+  a->force_map_start[ancf_scene_nforce_all(m)] = k_all;
   return k_free;
 }
 
 void ancf_force_remap(ancf_assembly *a, const int64_t *pos) {
-  int64_t n = a->force_map_start[a->scene->nforces];
+  int64_t n = a->force_map_start[ancf_scene_nforce_all(a->scene)];
   for (int64_t k = 0; k < n; k++)
     if (a->force_map[k] >= 0)
       a->force_map[k] = pos[a->force_map[k]];
@@ -61,7 +64,8 @@ void ancf_force_remap(ancf_assembly *a, const int64_t *pos) {
 int ancf_force_alloc(ancf_assembly *a) {
   const ancf_scene *m = a->scene;
   size_t nc = ANCF_FORCE_MAX_COORDS;
-  a->force_map_start = malloc(((size_t)m->nforces + 1) * sizeof(int64_t));
+  a->force_map_start =
+      malloc(((size_t)ancf_scene_nforce_all(m) + 1) * sizeof(int64_t));
   a->force_map = malloc((ancf_force_pattern_entries(m) + 1) * sizeof(int64_t));
   a->force_scratch = malloc((4 * nc + 2 * nc * nc) * sizeof(double));
   a->force_zero = calloc((size_t)m->ncoord + 1, sizeof(double));
@@ -74,6 +78,17 @@ void ancf_force_free(ancf_assembly *a) {
   free(a->force_map);
   free(a->force_scratch);
   free(a->force_zero);
+}
+
+const double *ancf_force_velocities(ancf_assembly *a, const double *w) {
+  const ancf_scene *m = a->scene;
+  if (!w)
+    return NULL;
+  for (int i = 0; i < m->ncoord; i++) {
+    int d = m->dof_of_coord[i];
+    a->v_full[i] = d >= 0 ? w[d] : 0.0;
+  }
+  return a->v_full;
 }
 
 /* Gathers fe's coordinates of the full vector q into x. */
@@ -91,7 +106,7 @@ static void force_gather(const ancf_scene *m, const ancf_force_element *fe,
 static void force_scatter_matrix(const ancf_assembly *a, int f,
                                  const double *B, double *values) {
   const int64_t *map = a->force_map + a->force_map_start[f];
-  int n = a->scene->forces[f].ncoord;
+  int n = ancf_scene_force_at(a->scene, f)->ncoord;
   for (int k = 0; k < n * n; k++)
     if (map[k] >= 0)
       values[map[k]] -= B[k];
@@ -104,8 +119,8 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
   const size_t nc = ANCF_FORCE_MAX_COORDS;
   double *x = a->force_scratch, *xv = x + nc, *Q = xv + nc;
   double *K = Q + nc, *C = K + nc * nc;
-  for (int f = 0; f < m->nforces; f++) {
-    const ancf_force_element *fe = &m->forces[f];
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
     int n = fe->ncoord;
     force_gather(m, fe, a->q, x);
     force_gather(m, fe, v ? v : a->force_zero, xv);
@@ -137,8 +152,8 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
 
 int ancf_assembly_velocity_dependent(const ancf_assembly *a) {
   const ancf_scene *m = a->scene;
-  for (int f = 0; f < m->nforces; f++)
-    if (m->forces[f].type->velocity_dependent(&m->forces[f]))
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++)
+    if (ancf_scene_force_at(m, f)->type->velocity_dependent(ancf_scene_force_at(m, f)))
       return 1;
   return 0;
 }
@@ -149,8 +164,8 @@ int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
   double *x = a->force_scratch, *Q = x + 2 * ANCF_FORCE_MAX_COORDS;
   ancf_scene_expand(m, u, a->q);
   *V = 0.0;
-  for (int f = 0; f < m->nforces; f++) {
-    const ancf_force_element *fe = &m->forces[f];
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
     force_gather(m, fe, a->q, x);
     ancf_force_eval ev = {x, a->force_zero, t, 0, Q, NULL, NULL};
     ancf_force_report r;
@@ -162,4 +177,106 @@ int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
     *V += r.energy;
   }
   return ANCF_OK;
+}
+
+/* ---- state and commit (contact friction; docs/contact.md) ------------------ */
+
+/* dissipated, last_power, last_t, have_last, worst_penetration, worst_t */
+#define PAIR_STATE 6
+
+size_t ancf_assembly_state_count(const ancf_assembly *a) {
+  const ancf_scene *m = a->scene;
+  size_t n = (size_t)m->ncontacts * PAIR_STATE;
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
+    if (fe->type->state_size)
+      n += (size_t)fe->type->state_size(fe);
+  }
+  return n;
+}
+
+void ancf_assembly_state_get(const ancf_assembly *a, double *out) {
+  const ancf_scene *m = a->scene;
+  for (int p = 0; p < m->ncontacts; p++, out += PAIR_STATE) {
+    const ancf_contact_pair *P = &m->contacts[p];
+    out[0] = P->dissipated, out[1] = P->last_power, out[2] = P->last_t;
+    out[3] = P->have_last, out[4] = P->worst_penetration, out[5] = P->worst_t;
+  }
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
+    if (fe->type->state_size && fe->type->state_size(fe) > 0) {
+      fe->type->state_get(fe, out);
+      out += fe->type->state_size(fe);
+    }
+  }
+}
+
+void ancf_assembly_state_set(ancf_assembly *a, const double *in) {
+  const ancf_scene *m = a->scene;
+  for (int p = 0; p < m->ncontacts; p++, in += PAIR_STATE) {
+    ancf_contact_pair *P = &m->contacts[p];
+    P->dissipated = in[0], P->last_power = in[1], P->last_t = in[2];
+    P->have_last = in[3] != 0.0;
+    P->worst_penetration = in[4], P->worst_t = in[5];
+  }
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
+    if (fe->type->state_size && fe->type->state_size(fe) > 0) {
+      fe->type->state_set(fe, in);
+      in += fe->type->state_size(fe);
+    }
+  }
+}
+
+void ancf_assembly_state_reset(ancf_assembly *a, const double *q) {
+  const ancf_scene *m = a->scene;
+  double *x = a->force_scratch;
+  for (int p = 0; p < m->ncontacts; p++) {
+    m->contacts[p].dissipated = m->contacts[p].last_power = 0.0;
+    m->contacts[p].have_last = 0;
+    m->contacts[p].worst_penetration = m->contacts[p].worst_t = 0.0;
+  }
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
+    if (!fe->type->state_reset)
+      continue;
+    force_gather(m, fe, q, x);
+    fe->type->state_reset(fe, x);
+  }
+}
+
+int ancf_assembly_commit(ancf_assembly *a, const double *u, const double *w,
+                         double t, ancf_error *err) {
+  const ancf_scene *m = a->scene;
+  const size_t nc = ANCF_FORCE_MAX_COORDS;
+  double *x = a->force_scratch, *xv = x + nc, *Q = xv + nc;
+  ancf_scene_expand(m, u, a->q);
+  const double *v = ancf_force_velocities(a, w);
+  for (int p = 0; p < m->ncontacts; p++) { /* friction work: trapezoids */
+    ancf_contact_pair *P = &m->contacts[p];
+    ancf_contact_totals T;
+    ancf_contact_pair_totals(m, p, a->q, v, &T);
+    if (P->have_last)
+      P->dissipated += 0.5 * (P->last_power + T.dissipation) * (t - P->last_t);
+    P->last_power = T.dissipation, P->last_t = t, P->have_last = 1;
+    if (T.max_penetration > P->worst_penetration)
+      P->worst_penetration = T.max_penetration, P->worst_t = t;
+  }
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
+    const ancf_force_element *fe = ancf_scene_force_at(m, f);
+    if (!fe->type->commit)
+      continue;
+    force_gather(m, fe, a->q, x);
+    force_gather(m, fe, v ? v : a->force_zero, xv);
+    ancf_force_eval ev = {x, xv, t, v == NULL, Q, NULL, NULL};
+    ANCF_CALL(fe->type->commit(fe, &ev, err));
+  }
+  return ANCF_OK;
+}
+
+double ancf_assembly_dissipated(const ancf_assembly *a) {
+  double sum = 0.0;
+  for (int p = 0; p < a->scene->ncontacts; p++)
+    sum += a->scene->contacts[p].dissipated;
+  return sum;
 }

@@ -21,6 +21,9 @@ void ancf_force_remap(ancf_assembly *a, const int64_t *pos);
 /* Scratch of the evaluations; 1 on success. */
 int ancf_force_alloc(ancf_assembly *a);
 void ancf_force_free(ancf_assembly *a);
+/* a->v_full = the full velocities of the free ones w (fixed coordinates:
+ * 0); NULL for w NULL (statics). */
+const double *ancf_force_velocities(ancf_assembly *a, const double *w);
 /* R -= Q, vals -= dQ/dq, damp -= dQ/dv (each skipped when NULL) at the
  * full coordinates a->q and velocities v [ncoord] (NULL: statics, v = 0).
  * On a state an element cannot evaluate: ANCF_ERR_SOLVE naming it. */

@@ -83,6 +83,19 @@ typedef struct ancf_force_type {
   /* 1 if it depends on the velocities (dQ/dv not zero): the modal solver
    * refuses it (its modes are undamped). */
   int (*velocity_dependent)(const ancf_force_element *fe);
+  /* Kinds with a state (the anchors of contact friction) or a check of
+   * the accepted state; all may be NULL. commit: after every accepted step
+   * (a time step, a load step) at its (x, v, t): updates the state, and
+   * fails (ANCF_ERR_SOLVE, with what to change) on a state the run must
+   * not go on from (bodies through each other). state_size/get/set: the
+   * state as doubles, for checkpoints; state_reset: the state at the
+   * start of a run at x. */
+  int (*commit)(const ancf_force_element *fe, const ancf_force_eval *ev,
+                ancf_error *err);
+  int (*state_size)(const ancf_force_element *fe);
+  void (*state_get)(const ancf_force_element *fe, double *out);
+  void (*state_set)(const ancf_force_element *fe, const double *in);
+  void (*state_reset)(const ancf_force_element *fe, const double *x);
 } ancf_force_type;
 
 /* Registry (forces/force_registry.c). */

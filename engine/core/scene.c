@@ -11,9 +11,11 @@ const char *ancf_scene_unsymmetric_reason(const ancf_scene *s,
   for (int l = 0; l < s->nloads; l++)
     if (s->loads[l].type->follower(&s->loads[l]))
       return "a follower load (an end or edge moment)";
-  for (int f = 0; f < s->nforces; f++)
-    if (s->forces[f].type->unsymmetric(&s->forces[f]))
-      return "a force element with damping or a follower direction";
+  for (int f = 0; f < ancf_scene_nforce_all(s); f++)
+    if (ancf_scene_force_at(s, f)->type->unsymmetric(ancf_scene_force_at(s, f)))
+      return f < s->nforces
+                 ? "a force element with damping or a follower direction"
+                 : "contact with friction or damping";
   if (multipliers_in_matrix && s->nmultipliers > 0)
     return "joint multipliers (a saddle-point matrix)";
   return NULL;
@@ -121,6 +123,11 @@ void ancf_scene_free(ancf_scene *s) {
     if (s->forces[f].type && s->forces[f].type->free_data)
       s->forces[f].type->free_data(s->forces[f].data);
   free(s->forces);
+  for (int f = 0; f < s->ncontact_elements; f++)
+    if (s->contact_elements[f].type && s->contact_elements[f].type->free_data)
+      s->contact_elements[f].type->free_data(s->contact_elements[f].data);
+  free(s->contact_elements);
+  free(s->contacts);
   for (int c = 0; c < s->nconstraints; c++)
     ancf_constraint_free(&s->constraints[c]);
   free(s->constraints);

@@ -70,6 +70,12 @@ typedef struct ancf_scene {
   /* force elements between bodies (engine/core/force_element.h) */
   ancf_force_element *forces;
   int nforces;
+  /* contact pairs (engine/core/contact/contact.h) and their contact
+   * elements (force elements the assembly evaluates after `forces`) */
+  struct ancf_contact_pair *contacts;
+  int ncontacts;
+  ancf_force_element *contact_elements;
+  int ncontact_elements;
 
   /* joints (constraints with multipliers) */
   ancf_constraint *constraints;
@@ -96,6 +102,16 @@ typedef struct ancf_scene {
 } ancf_scene;
 
 void ancf_scene_free(ancf_scene *s);
+
+/* All force elements: the case's (forces) then the contact elements. */
+static inline int ancf_scene_nforce_all(const ancf_scene *s) {
+  return s->nforces + s->ncontact_elements;
+}
+static inline const ancf_force_element *ancf_scene_force_at(const ancf_scene *s,
+                                                           int f) {
+  return f < s->nforces ? &s->forces[f]
+                        : &s->contact_elements[f - s->nforces];
+}
 
 /* Element data and node list of element k. */
 static inline const void *ancf_scene_element_data(const ancf_scene *s, int k) {

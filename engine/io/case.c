@@ -100,6 +100,7 @@ static const struct case_block {
                    {"loads", case_load_loads},
                    {"joints", case_load_joints},
                    {"force_elements", case_load_force_elements},
+                   {"contacts", case_load_contacts},
                    {"initial_conditions", case_load_initial_conditions},
                    {"initial_state", case_load_initial_state},
                    {"damping", case_load_damping},

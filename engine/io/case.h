@@ -28,7 +28,8 @@ enum ancf_probe_kind {
   ANCF_PROBE_TANGENT,
   ANCF_PROBE_NORMAL,
   ANCF_PROBE_REACTION,
-  ANCF_PROBE_FORCE_ELEMENT
+  ANCF_PROBE_FORCE_ELEMENT,
+  ANCF_PROBE_CONTACT
 };
 typedef struct ancf_probe {
   char name[ANCF_NAME_SIZE];
@@ -42,7 +43,8 @@ typedef struct ancf_probe {
    * pattern (nnz entries, owned) */
   int joint, row0, body, nnz;
   int *rows, *coords;
-  int force;              /* force_element: index into the scene's forces    */
+  int force;              /* force_element: index into the scene's forces;
+                             contact: index into its contact pairs          */
 } ancf_probe;
 
 typedef struct ancf_output_config {

@@ -10,6 +10,7 @@
  *   case_loads.c       loads
  *   case_joints.c      joints (the constraint registry's kinds)
  *   case_forces.c      force elements (the force registry's kinds)
+ *   case_contacts.c    contact pairs (engine/core/contact)
  *   case_solver.c      solver, numerics, output, probes, bench, stability
  * Each block is driven by a table of {key or type, parser}.
  */
@@ -148,6 +149,7 @@ int case_load_damping(loader *L, cnode *d);
 int case_load_loads(loader *L, cnode *loads);
 int case_load_joints(loader *L, cnode *joints);
 int case_load_force_elements(loader *L, cnode *forces);
+int case_load_contacts(loader *L, cnode *contacts);
 int case_find_solver(loader *L, cnode *s);
 int case_load_solver(loader *L, cnode *s);
 int case_load_output(loader *L, cnode *o);

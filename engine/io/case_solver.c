@@ -7,6 +7,7 @@
 #include <sched.h>
 #include <string.h>
 
+#include "engine/core/contact/contact.h"
 #include "engine/io/case_loader.h"
 #include "engine/linalg/sparse.h"
 
@@ -159,23 +160,43 @@ static int probe_force_element(loader *L, cnode *v, ancf_probe *p) {
                    case_where(L, fn), p->name, fn->scalar);
 }
 
+/* {kind: contact, contact: NAME}: a contact pair's totals. */
+static int probe_contact(loader *L, cnode *v, ancf_probe *p) {
+  const ancf_scene *m = L->m;
+  cnode *cn;
+  ANCF_CALL(case_need(L, v, "contact", "a contact probe", &cn));
+  ANCF_CALL(case_expect_kind(L, cn, CN_SCALAR, "a contact's name"));
+  ANCF_CALL(cn_check_unused(v, "a contact probe", "kind, contact", L->err));
+  for (int c = 0; c < m->ncontacts; c++)
+    if (strcmp(m->contacts[c].name, cn->scalar) == 0) {
+      p->force = c;
+      p->point.node = -1;
+      return ANCF_OK;
+    }
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: probe '%s': no contact named '%s' (contacts: give "
+                   "them name:)",
+                   case_where(L, cn), p->name, cn->scalar);
+}
+
 /* kind: of a probe map (position when absent) */
 static int probe_kind(loader *L, cnode *v, int *kind) {
   static const char *const names[] = {"position", "tangent", "normal",
-                                      "reaction", "force_element"};
+                                      "reaction", "force_element",
+                                      "contact"};
   *kind = ANCF_PROBE_POSITION;
   cnode *k = v->kind == CN_MAP ? cn_get(v, "kind") : NULL;
   if (!k)
     return ANCF_OK;
   ANCF_CALL(case_expect_kind(L, k, CN_SCALAR, "a probe's kind"));
-  for (int i = 0; i < 5; i++)
+  for (int i = 0; i < 6; i++)
     if (strcmp(k->scalar, names[i]) == 0) {
       *kind = i;
       return ANCF_OK;
     }
   return ancf_fail(L->err, ANCF_ERR_INPUT,
                    "%s: unknown probe kind '%s' (known: position, tangent, "
-                   "normal, reaction, force_element)",
+                   "normal, reaction, force_element, contact)",
                    case_where(L, k), k->scalar);
 }
 
@@ -201,8 +222,9 @@ int case_load_probes(loader *L, cnode *probes) {
       ANCF_CALL(probe_reaction(L, v, p));
       continue;
     }
-    if (p->kind == ANCF_PROBE_FORCE_ELEMENT) {
-      ANCF_CALL(probe_force_element(L, v, p));
+    if (p->kind == ANCF_PROBE_FORCE_ELEMENT || p->kind == ANCF_PROBE_CONTACT) {
+      ANCF_CALL(p->kind == ANCF_PROBE_CONTACT ? probe_contact(L, v, p)
+                                              : probe_force_element(L, v, p));
       cs->nprobes++;
       continue;
     }

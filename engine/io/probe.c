@@ -1,6 +1,8 @@
 /* probe.c - the values of a probe (see probe.h). */
 #include "engine/io/probe.h"
 
+#include "engine/core/contact/contact.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +14,13 @@ const char *const *ancf_probe_columns(int kind, int *ncols) {
   static const char *const reaction[] = {"fx", "fy", "fz"};
   static const char *const force[] = {"force", "elongation", "rate", "power",
                                       "energy"};
+  static const char *const contact[] = {"fx",     "fy",     "fz",
+                                        "penetration", "energy",
+                                        "dissipated"};
+  if (kind == ANCF_PROBE_CONTACT) {
+    *ncols = 6;
+    return contact;
+  }
   *ncols = kind == ANCF_PROBE_POSITION        ? 6
            : kind == ANCF_PROBE_FORCE_ELEMENT ? 5
                                               : 3;
@@ -101,6 +110,16 @@ int ancf_probe_values(const ancf_case *cs, int p, const double *q,
   case ANCF_PROBE_REACTION:
     reaction(cs, pr, q, lambda, t, scratch, out);
     break;
+  case ANCF_PROBE_CONTACT: {
+    ancf_contact_totals T;
+    ancf_contact_pair_totals(cs->scene, pr->force, q, v, &T);
+    for (int k = 0; k < 3; k++)
+      out[k] = T.normal[k] + T.tangential[k];
+    out[3] = T.max_penetration;
+    out[4] = T.energy;
+    out[5] = cs->scene->contacts[pr->force].dissipated;
+    break;
+  }
   case ANCF_PROBE_FORCE_ELEMENT: {
     ancf_force_report r;
     if (ancf_probe_force_element(cs, pr->force, q, v, t, v == NULL, scratch,

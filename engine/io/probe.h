@@ -11,6 +11,11 @@
  *             or torque, elongation or angle, its rate, the power it
  *             delivers to the bodies and its stored energy: NAME.force,
  *             .elongation, .rate, .power, .energy
+ *   contact   a contact pair's total force on its bodies (normal and
+ *             friction, world frame), its largest penetration, its penalty
+ *             (and bristle) energy and the work its friction has
+ *             dissipated since the start: NAME.fx, .fy, .fz, .penetration,
+ *             .energy, .dissipated
  * The directions are exact: d r / d xi comes from the element's shape
  * functions at four points of a one-sided stencil that is exact for the
  * cubic interpolation of the ANCF beam and shell (probe setup,

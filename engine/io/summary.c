@@ -11,6 +11,7 @@
 
 #include "engine/linalg/blas.h"
 #include "engine/base/file.h"
+#include "engine/core/contact/contact.h"
 #include "engine/io/output.h"
 #include "engine/io/probe.h"
 #include "engine/linalg/sparse.h"
@@ -337,6 +338,49 @@ static void write_force_elements(FILE *f, const ancf_output *out) {
   fprintf(f, "\n  }");
 }
 
+/* "contacts": each pair at the last written step (active points, largest
+ * penetration, total normal and friction force on its bodies, penalty
+ * energy), the largest penetration of the run and the friction work. */
+static void write_contacts(FILE *f, const ancf_output *out) {
+  const ancf_scene *m = out->cs->scene;
+  if (m->ncontacts == 0)
+    return;
+  fprintf(f, ",\n  \"contacts\": {");
+  for (int p = 0; p < m->ncontacts; p++) {
+    const ancf_contact_pair *P = &m->contacts[p];
+    ancf_contact_totals T;
+    ancf_contact_pair_totals(m, p, out->last_q,
+                             out->last_static ? NULL : out->last_v, &T);
+    fprintf(f, "%s\n    ", p ? "," : "");
+    json_string(f, P->name);
+    fprintf(f, ": {\"active_points\": %d, \"penetration\": ",
+            T.active_points);
+    json_number(f, T.max_penetration);
+    fprintf(f, ", \"penetration_over_radius\": ");
+    json_number(f, T.max_penetration / P->radius);
+    const char *keys[2] = {"normal_force", "friction_force"};
+    const double *vec[2] = {T.normal, T.tangential};
+    for (int i = 0; i < 2; i++) {
+      fprintf(f, ", \"%s\": [", keys[i]);
+      for (int k = 0; k < 3; k++) {
+        fprintf(f, "%s", k ? ", " : "");
+        json_number(f, vec[i][k]);
+      }
+      fprintf(f, "]");
+    }
+    fprintf(f, ", \"energy\": ");
+    json_number(f, T.energy);
+    fprintf(f, ", \"dissipated\": ");
+    json_number(f, P->dissipated);
+    fprintf(f, ", \"largest_penetration\": ");
+    json_number(f, P->worst_penetration);
+    fprintf(f, ", \"largest_penetration_t\": ");
+    json_number(f, P->worst_t);
+    fprintf(f, "}");
+  }
+  fprintf(f, "\n  }");
+}
+
 /* "probes": each probe's values at the last written step (probe.h). */
 static void write_probes(FILE *f, const ancf_output *out) {
   const ancf_case *cs = out->cs;
@@ -421,6 +465,7 @@ int ancf_output_write_summary(ancf_output *out, const ancf_run_stats *st,
   write_counters(f, st);
   write_probes(f, out);
   write_force_elements(f, out);
+  write_contacts(f, out);
   write_monitors(f, out);
   if (write_joints(f, out) != ANCF_OK) {
     fclose(f);

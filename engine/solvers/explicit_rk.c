@@ -377,7 +377,8 @@ static int rk_bench_reference(const void *config, ancf_bench_sweep runs[3],
 const ancf_solver_type ancf_explicit_rk_solver = {
     .name = "explicit_rk",
     .flags = ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS |
-             ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
+             ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
+             ANCF_SOLVER_HANDLES_CONTACT,
     .memory_per_entry = 80.0,
     .memory_per_coordinate = 256.0,
     .option_keys = rk_keys,

@@ -796,7 +796,8 @@ static int ga_bench_reference(const void *config, ancf_bench_sweep runs[3],
 const ancf_solver_type ancf_generalized_alpha_solver = {
     .name = "generalized_alpha",
     .flags = ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS |
-             ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
+             ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
+             ANCF_SOLVER_HANDLES_CONTACT,
     .memory_per_entry = 80.0,
     .memory_per_coordinate = 256.0,
     .option_keys = ga_keys,

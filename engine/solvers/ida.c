@@ -603,6 +603,31 @@ static int ida_create(ancf_stepper *drv, const void *config, void **method,
   return ANCF_OK;
 }
 
+#define IDA_SOLVE_COMMIT_FAILED (-1000)
+
+/* IDASolve to tout. With contact, one step at a time (IDA_ONE_STEP, not
+ * beyond tout): after each accepted step the contact state is committed
+ * (friction anchors, the friction work, the penetration check:
+ * ancf_assembly_commit), as generalized-alpha does after its steps.
+ * Returns IDA's flag, or IDA_SOLVE_COMMIT_FAILED with err set. */
+static int ida_solve(ida_run *R, double tout, double *tret, ancf_error *err) {
+  ida_sundials *S = &R->S;
+  ancf_dynamics *d = R->d;
+  if (d->model->ncontacts == 0)
+    return IDASolve(S->mem, tout, tret, S->y, S->yp, IDA_NORMAL);
+  IDASetStopTime(S->mem, tout);
+  int flag;
+  do {
+    flag = IDASolve(S->mem, tout, tret, S->y, S->yp, IDA_ONE_STEP);
+    if (flag < 0 || flag == IDA_ROOT_RETURN)
+      return flag;
+    const double *y = N_VGetArrayPointer(S->y);
+    if (ancf_assembly_commit(d->a, y, y + R->n, *tret, err) != ANCF_OK)
+      return IDA_SOLVE_COMMIT_FAILED;
+  } while (flag != IDA_TSTOP_RETURN && *tret < tout);
+  return flag;
+}
+
 /* Integrates to tout (IDA's own steps; one IDASolve), or to an event's
  * zero. */
 static int ida_advance(void *method, double tout, double *t_reached,
@@ -611,7 +636,9 @@ static int ida_advance(void *method, double tout, double *t_reached,
   ida_sundials *S = &R->S;
   ancf_run_stats *st = R->st;
   double tret = *t_reached;
-  int flag = IDASolve(S->mem, tout, &tret, S->y, S->yp, IDA_NORMAL);
+  int flag = ida_solve(R, tout, &tret, err);
+  if (flag == IDA_SOLVE_COMMIT_FAILED)
+    return err->code;
   long nst = 0, nni = 0;
   IDAGetNumSteps(S->mem, &nst);
   IDAGetNumNonlinSolvIters(S->mem, &nni);
@@ -686,7 +713,7 @@ const ancf_solver_type ancf_ida_solver = {
     .name = "ida",
     .flags = ANCF_SOLVER_DYNAMIC | ANCF_SOLVER_NEEDS_MASS |
              ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
-             ANCF_SOLVER_UNSYMMETRIC_MATRIX,
+             ANCF_SOLVER_UNSYMMETRIC_MATRIX | ANCF_SOLVER_HANDLES_CONTACT,
     .memory_per_entry = 200.0,
     .memory_per_coordinate = 512.0,
     .option_keys = ida_keys,

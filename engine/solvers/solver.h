@@ -137,7 +137,10 @@ enum ancf_solver_flags {
   ANCF_SOLVER_MULTIPLIERS_IN_MATRIX = 1u << 3,
   /* its iteration matrix is never symmetric (solver.linear_solver: cholmod
    * refused) */
-  ANCF_SOLVER_UNSYMMETRIC_MATRIX = 1u << 4
+  ANCF_SOLVER_UNSYMMETRIC_MATRIX = 1u << 4,
+  /* takes contact (engine/core/contact): calls ancf_assembly_commit after
+   * every accepted step; without it a contacts: block is refused */
+  ANCF_SOLVER_HANDLES_CONTACT = 1u << 5
 };
 
 /* One run of `ancf bench`'s error-against-run-time sweep (bench.h). */

@@ -385,6 +385,8 @@ static int arc_accept(arc_run *S, double lam_try, double Dl, int iterations,
   st->steps = S->step;
   st->t_reached = S->lambda;
   ancf_scene_expand(S->m, S->u, S->q_full);
+  /* contact: the friction anchors of the converged point of the path */
+  ANCF_CALL(ancf_assembly_commit(S->sys.a, S->u, NULL, S->lambda, err));
   return S->io->step(S->io->ctx, S->step, S->lambda, S->q_full, NULL,
                      static_system_multipliers(&S->sys, S->u), NULL,
                      iterations, err);

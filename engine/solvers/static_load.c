@@ -384,6 +384,9 @@ static int static_step_load(static_kinsol *K, const ancf_scene *m,
       st->t_reached = lambda;
       const double *y = N_VGetArrayPointer(K->u);
       ancf_scene_expand(m, y, K->q);
+      /* contact: friction carries its tangential state from load step to
+       * load step (the anchors of the converged state) */
+      ANCF_CALL(ancf_assembly_commit(K->S.sys.a, y, NULL, lambda, err));
       ANCF_CALL(io->step(io->ctx, step, lambda, K->q, NULL,
                          static_system_multipliers(&K->S.sys, y), NULL,
                          (int)nni, err));
@@ -446,7 +449,8 @@ static int static_run_model(const ancf_scene *m, const void *config,
 
 const ancf_solver_type ancf_static_solver = {
     "static",
-    ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX,
+    ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
+        ANCF_SOLVER_HANDLES_CONTACT,
     60.0, 128.0,
     static_keys,
     static_configure,

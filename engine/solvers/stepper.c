@@ -110,10 +110,12 @@ static int stepper_output(ancf_stepper *S, long index, double t, int newton,
 }
 
 /* A checkpoint's solver block: this header (the driver's position in
- * time), then the method's block. */
+ * time), the method's block, then the scene's state (contact friction's
+ * anchors: ancf_assembly_state_get), scene_doubles of it. */
 typedef struct stepper_resume {
   ancf_step_position pos;
   uint64_t method_bytes;
+  uint64_t scene_doubles;
 } stepper_resume;
 
 static int stepper_checkpoint(ancf_stepper *S, ancf_error *err) {
@@ -121,12 +123,22 @@ static int stepper_checkpoint(ancf_stepper *S, ancf_error *err) {
   memset(&r, 0, sizeof r); /* padding too: checkpoints compare bytewise */
   r.pos = S->pos;
   r.method_bytes = S->M->checkpoint_bytes(S->method);
-  size_t bytes = sizeof r + (size_t)r.method_bytes;
+  r.scene_doubles = ancf_assembly_state_count(S->d->a);
+  size_t bytes = sizeof r + (size_t)r.method_bytes +
+                 (size_t)r.scene_doubles * sizeof(double);
   unsigned char *b = calloc(1, bytes);
-  if (!b)
+  double *scene = malloc(((size_t)r.scene_doubles + 1) * sizeof *scene);
+  if (!b || !scene) {
+    free(b);
+    free(scene);
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory for a checkpoint");
+  }
   memcpy(b, &r, sizeof r);
   S->M->checkpoint_write(S->method, b + sizeof r);
+  ancf_assembly_state_get(S->d->a, scene);
+  memcpy(b + sizeof r + r.method_bytes, scene,
+         (size_t)r.scene_doubles * sizeof *scene);
+  free(scene);
   int rc = S->io->checkpoint(S->io->ctx, S->pos.t, S->pos.out_index, S->st, b,
                              bytes, err);
   free(b);
@@ -152,16 +164,33 @@ static int stepper_restore(ancf_stepper *S, ancf_error *err) {
                      "--restart: the checkpoint holds no %s state",
                      S->M->name);
   memcpy(&r, io->resume_state, sizeof r);
-  if (r.method_bytes != io->resume_bytes - sizeof r)
+  size_t nscene = ancf_assembly_state_count(S->d->a);
+  if (r.scene_doubles != nscene || r.method_bytes > io->resume_bytes ||
+      r.method_bytes + nscene * sizeof(double) !=
+          io->resume_bytes - sizeof r)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "--restart: the checkpoint's %s state does not fit this "
                      "model (written by another solver or version?)",
                      S->M->name);
   S->pos = r.pos;
-  return S->M->checkpoint_read(S->method, r.pos.t,
-                               (const unsigned char *)io->resume_state +
-                                   sizeof r,
-                               (size_t)r.method_bytes, err);
+  const unsigned char *block =
+      (const unsigned char *)io->resume_state + sizeof r;
+  ANCF_CALL(S->M->checkpoint_read(S->method, r.pos.t, block,
+                                  (size_t)r.method_bytes, err));
+  double *scene = malloc((nscene + 1) * sizeof *scene);
+  if (!scene)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  memcpy(scene, block + r.method_bytes, nscene * sizeof *scene);
+  for (size_t i = 0; i < nscene; i++)
+    if (!isfinite(scene[i])) {
+      free(scene);
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "--restart: the checkpoint's contact state is not "
+                       "finite (a damaged file)");
+    }
+  ancf_assembly_state_set(S->d->a, scene);
+  free(scene);
+  return ANCF_OK;
 }
 
 /* ---- events -------------------------------------------------------------- */
@@ -303,11 +332,13 @@ static int stepper_accept(ancf_stepper *S, double t1, double he,
   ancf_step_position *p = &S->pos;
   ancf_run_stats *st = S->st;
   S->M->accept(S->method, t1, he, a->iterations);
-  if (S->io->step_monitor) {
-    const double *u, *w, *lambda;
-    S->M->state(S->method, &u, &w, &lambda);
+  const double *u, *w, *lambda;
+  S->M->state(S->method, &u, &w, &lambda);
+  if (S->io->step_monitor)
     S->io->step_monitor(S->io->ctx, t1, he, u, w, a->error);
-  }
+  /* contact: the friction anchors of the accepted state, and the check
+   * that no body passes through another */
+  ANCF_CALL(ancf_assembly_commit(S->d->a, u, w, t1, err));
   p->t = t1;
   p->step++;
   st->steps = p->step;

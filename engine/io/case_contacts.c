@@ -1,0 +1,408 @@
+/* case_contacts.c - the contacts: block (docs/case-format.md, "contacts";
+ * docs/contact.md): each entry is a pair of beam or shell bodies against a
+ * rigid primitive (plane, sphere, cylinder) fixed to ground or carried by a
+ * rigid body, with its normal law, its friction law and its numerics. The
+ * pair makes one contact element per element of its bodies
+ * (engine/core/contact/contact.h). Nothing is made for a scene without the
+ * block. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "engine/core/contact/contact.h"
+#include "engine/io/case_loader.h"
+
+/* The default contact radius of beam body b: half the diameter of a
+ * circular section, half the side of a square one (the inscribed tube); 0
+ * for a section given by A and I (the case must say radius:). */
+static int section_radius(loader *L, int b, double *R) {
+  *R = 0.0;
+  cnode *body = (cnode *)L->body_info[b].where, *sec, *shape, *v;
+  if (!body || !(sec = cn_get(body, "section")) || sec->kind != CN_MAP ||
+      !(shape = cn_get(sec, "shape")) || shape->kind != CN_SCALAR)
+    return ANCF_OK;
+  if (strcmp(shape->scalar, "circle") == 0 && (v = cn_get(sec, "diameter"))) {
+    ANCF_CALL(case_read_positive(L, v, "diameter", R));
+    *R *= 0.5;
+  } else if (strcmp(shape->scalar, "square") == 0 &&
+             (v = cn_get(sec, "side"))) {
+    ANCF_CALL(case_read_positive(L, v, "side", R));
+    *R *= 0.5;
+  }
+  return ANCF_OK;
+}
+
+/* bodies: NAME or [NAME, ...]: beams and shells only, each once. */
+static int contact_bodies(loader *L, cnode *n, int *bodies, int *nb) {
+  int count = n->kind == CN_SEQ ? n->n : 1;
+  if (n->kind != CN_SEQ && n->kind != CN_SCALAR)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: bodies: a body's name or a list of them",
+                     case_where(L, n));
+  if (count < 1 || count > 64)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: bodies: give one to 64 bodies (more: more pairs)",
+                     case_where(L, n));
+  *nb = 0;
+  for (int i = 0; i < count; i++) {
+    cnode *item = n->kind == CN_SEQ ? n->items[i] : n;
+    int b;
+    ANCF_CALL(case_find_body(L, item, &b));
+    int dim = L->m->bodies[b].type->dim;
+    if (dim != 1 && dim != 2)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: body '%s' is rigid: contact is for beams and "
+                       "shells against a primitive (carry the primitive by "
+                       "the rigid body: with: {..., body: %s})",
+                       case_where(L, item), L->m->bodies[b].name,
+                       L->m->bodies[b].name);
+    for (int j = 0; j < *nb; j++)
+      if (bodies[j] == b)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: body '%s' is listed twice", case_where(L, item),
+                         L->m->bodies[b].name);
+    bodies[(*nb)++] = b;
+  }
+  return ANCF_OK;
+}
+
+/* A unit vector from the case (refused if zero or not finite). */
+static int read_direction(loader *L, cnode *map, const char *key,
+                          const char *what, double d[3]) {
+  cnode *v;
+  ANCF_CALL(case_need(L, map, key, what, &v));
+  ANCF_CALL(case_read_vec3(L, v, key, d));
+  double s = fmax(fabs(d[0]), fmax(fabs(d[1]), fabs(d[2])));
+  if (!(s > 0.0) || !isfinite(s))
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: %s of a %s must be a non-zero finite vector",
+                     case_where(L, v), key, what);
+  double a = d[0] / s, b = d[1] / s, c = d[2] / s, len = sqrt(a * a + b * b + c * c);
+  d[0] = a / len, d[1] = b / len, d[2] = c / len;
+  return ANCF_OK;
+}
+
+static int primitive_shape(loader *L, cnode *with, ancf_primitive *P) {
+  static const char *const kinds[] = {"plane", "sphere", "cylinder"};
+  cnode *shape = NULL, *v;
+  int found = 0;
+  for (int k = 0; k < 3; k++)
+    if ((v = cn_get(with, kinds[k]))) {
+      P->kind = k, shape = v, found++;
+    }
+  if (found != 1)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: with: needs exactly one primitive: plane: {point, "
+                     "normal}, sphere: {center, radius} or cylinder: {point, "
+                     "axis, radius, length}",
+                     case_where(L, with));
+  ANCF_CALL(case_expect_kind(L, shape, CN_MAP, kinds[P->kind]));
+  const char *what = kinds[P->kind];
+  if (P->kind == ANCF_PRIMITIVE_PLANE) {
+    ANCF_CALL(case_need(L, shape, "point", "a plane", &v));
+    ANCF_CALL(case_read_vec3(L, v, "point", P->p));
+    ANCF_CALL(read_direction(L, shape, "normal", what, P->n));
+    return cn_check_unused(shape, "a plane", "point, normal", L->err);
+  }
+  ANCF_CALL(case_need(L, shape, P->kind == ANCF_PRIMITIVE_SPHERE ? "center"
+                                                                 : "point",
+                      what, &v));
+  ANCF_CALL(case_read_vec3(L, v, "a point", P->p));
+  ANCF_CALL(case_need(L, shape, "radius", what, &v));
+  ANCF_CALL(case_read_positive(L, v, "radius", &P->radius));
+  if (P->kind == ANCF_PRIMITIVE_SPHERE)
+    return cn_check_unused(shape, "a sphere", "center, radius", L->err);
+  ANCF_CALL(read_direction(L, shape, "axis", what, P->n));
+  if ((v = cn_get(shape, "length"))) {
+    ANCF_CALL(case_read_positive(L, v, "cylinder length", &P->half_length));
+    P->half_length *= 0.5;
+  }
+  return cn_check_unused(shape, "a cylinder", "point, axis, radius, length",
+                         L->err);
+}
+
+/* with: {plane | sphere | cylinder: {...}, body: RIGID}: the primitive,
+ * given in world coordinates at the reference state, into the frame of its
+ * carrier (its body's node, or -1 for ground). */
+static int contact_primitive(loader *L, cnode *with, ancf_contact_pair *P) {
+  ANCF_CALL(case_expect_kind(L, with, CN_MAP, "with"));
+  ANCF_CALL(primitive_shape(L, with, &P->primitive));
+  P->body_node = -1;
+  cnode *bn = cn_get(with, "body");
+  ANCF_CALL(cn_check_unused(with, "with", "plane, sphere, cylinder, body",
+                            L->err));
+  if (!bn)
+    return ANCF_OK;
+  int b;
+  ANCF_CALL(case_find_body(L, bn, &b));
+  const ancf_body *bd = &L->m->bodies[b];
+  if (bd->type->dim != 3)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: body '%s' is not a rigid body: a primitive moves "
+                     "with a rigid body (or stays with ground: leave body: "
+                     "out)",
+                     case_where(L, bn), bd->name);
+  P->body_node = bd->first_node;
+  const double *q0 = L->m->q_ref + L->m->node_offset[bd->first_node];
+  ancf_primitive *G = &P->primitive;
+  double p[3], n[3];
+  for (int i = 0; i < 3; i++) { /* y = A0^T (x - r0), directions A0^T d */
+    const double *a = q0 + 3 + 3 * i;
+    p[i] = a[0] * (G->p[0] - q0[0]) + a[1] * (G->p[1] - q0[1]) +
+           a[2] * (G->p[2] - q0[2]);
+    n[i] = a[0] * G->n[0] + a[1] * G->n[1] + a[2] * G->n[2];
+  }
+  memcpy(G->p, p, sizeof p);
+  memcpy(G->n, n, sizeof n);
+  return ANCF_OK;
+}
+
+static int contact_friction(loader *L, cnode *f, int dynamic,
+                            ancf_contact_law *law) {
+  cnode *v;
+  ANCF_CALL(case_expect_kind(L, f, CN_MAP, "friction"));
+  ANCF_CALL(case_need(L, f, "law", "friction", &v));
+  ANCF_CALL(case_expect_kind(L, v, CN_SCALAR, "friction law"));
+  if (strcmp(v->scalar, "coulomb") == 0) {
+    law->friction = ANCF_FRICTION_COULOMB;
+    if (!dynamic)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: friction law coulomb is regularized in the slip "
+                       "speed, which a static solve does not have (no "
+                       "friction would act): use law: bristle",
+                       case_where(L, v));
+  } else if (strcmp(v->scalar, "bristle") == 0) {
+    law->friction = ANCF_FRICTION_BRISTLE;
+  } else {
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: unknown friction law '%s' (coulomb: regularized "
+                     "Coulomb; bristle: elastic stick-slip)",
+                     case_where(L, v), v->scalar);
+  }
+  ANCF_CALL(case_need(L, f, "mu", "friction", &v));
+  ANCF_CALL(case_read_number(L, v, &law->mu));
+  if (!(law->mu >= 0.0) || !isfinite(law->mu))
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: mu must be a finite number >= 0, got %g",
+                     case_where(L, v), law->mu);
+  if (law->friction == ANCF_FRICTION_COULOMB) {
+    ANCF_CALL(case_need(L, f, "slip_speed", "coulomb friction", &v));
+    ANCF_CALL(case_read_positive(L, v, "slip_speed", &law->slip_speed));
+    return cn_check_unused(f, "coulomb friction", "law, mu, slip_speed",
+                           L->err);
+  }
+  ANCF_CALL(case_need(L, f, "stiffness", "bristle friction", &v));
+  ANCF_CALL(case_read_positive(L, v, "tangential stiffness",
+                               &law->tangential_stiffness));
+  return cn_check_unused(f, "bristle friction", "law, mu, stiffness", L->err);
+}
+
+/* radius: (beams) or offset: (shells), with their defaults. */
+static int contact_radius(loader *L, cnode *e, const int *bodies, int nb,
+                          double *R) {
+  const ancf_scene *m = L->m;
+  int dim = m->bodies[bodies[0]].type->dim;
+  const char *key = dim == 1 ? "radius" : "offset";
+  for (int i = 1; i < nb; i++)
+    if (m->bodies[bodies[i]].type->dim != dim)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: a pair's bodies are all beams or all shells "
+                       "(one radius or offset for the pair): make two pairs",
+                       case_where(L, e));
+  cnode *v = cn_get(e, key);
+  if (v)
+    return case_read_positive(L, v, key, R);
+  *R = INFINITY;
+  for (int i = 0; i < nb; i++) {
+    double r;
+    if (dim == 1)
+      ANCF_CALL(section_radius(L, bodies[i], &r));
+    else
+      r = 0.5 * L->body_info[bodies[i]].params.thickness;
+    if (!(r > 0.0))
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: body '%s' has no contact radius (its section is "
+                       "given by A and I): give radius:",
+                       case_where(L, e), m->bodies[bodies[i]].name);
+    if (i > 0 && r != *R)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: the bodies' sections give different radii (%g, "
+                       "%g): give %s: or make one pair per body",
+                       case_where(L, e), *R, r, key);
+    *R = r;
+  }
+  return ANCF_OK;
+}
+
+static int contact_law(loader *L, cnode *e, ancf_contact_pair *P) {
+  cnode *v;
+  ANCF_CALL(case_need(L, e, "stiffness", "a contact", &v));
+  ANCF_CALL(case_read_positive(L, v, "contact stiffness", &P->law.stiffness));
+  if ((v = cn_get(e, "damping"))) {
+    ANCF_CALL(case_read_number(L, v, &P->law.damping));
+    if (!(P->law.damping >= 0.0) || !isfinite(P->law.damping))
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: contact damping must be >= 0, got %g",
+                       case_where(L, v), P->law.damping);
+  }
+  P->law.onset = 0.01 * P->radius;
+  if ((v = cn_get(e, "onset"))) {
+    ANCF_CALL(case_read_positive(L, v, "onset", &P->law.onset));
+    if (P->law.onset > P->radius)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: the onset depth %g is more than the contact "
+                       "radius %g",
+                       case_where(L, v), P->law.onset, P->radius);
+  }
+  if ((v = cn_get(e, "friction")))
+    ANCF_CALL(contact_friction(L, v, (L->c->solver->flags &
+                                      ANCF_SOLVER_DYNAMIC) != 0,
+                               &P->law));
+  return ANCF_OK;
+}
+
+static int contact_numerics(loader *L, cnode *e, int dim,
+                            ancf_contact_pair *P, int *allow_initial) {
+  cnode *v;
+  P->points = dim == 1 ? 4 : 3;
+  if ((v = cn_get(e, "points")))
+    ANCF_CALL(case_read_int(L, v, "points", 1, ANCF_CONTACT_MAX_POINTS,
+                            &P->points));
+  P->max_penetration = 0.5;
+  if ((v = cn_get(e, "max_penetration"))) {
+    ANCF_CALL(case_read_positive(L, v, "max_penetration",
+                                 &P->max_penetration));
+    if (P->max_penetration > 1.0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: max_penetration is a fraction of the contact "
+                       "radius in (0, 1], got %g",
+                       case_where(L, v), P->max_penetration);
+  }
+  *allow_initial = 0;
+  if ((v = cn_get(e, "initial_penetration")))
+    ANCF_CALL(case_read_choice(L, v, "initial_penetration", "allowed",
+                               "refused", allow_initial));
+  return ANCF_OK;
+}
+
+/* 1 if pair a repeats pair b: the same bodies and the same primitive on
+ * the same carrier. */
+static int same_pair(const ancf_contact_pair *a, const int *ba, int na,
+                     const ancf_contact_pair *b, const int *bb, int nb) {
+  if (na != nb || a->body_node != b->body_node ||
+      memcmp(&a->primitive, &b->primitive, sizeof a->primitive) != 0)
+    return 0;
+  for (int i = 0; i < na; i++)
+    if (ba[i] != bb[i])
+      return 0;
+  return 1;
+}
+
+typedef struct pair_bodies {
+  int b[64], n;
+} pair_bodies;
+
+static int contact_elements(loader *L, ancf_contact_pair *P,
+                            const pair_bodies *B, int *cap) {
+  ancf_scene *m = L->m;
+  P->first_element = m->ncontact_elements;
+  for (int i = 0; i < B->n; i++) {
+    const ancf_body *bd = &m->bodies[B->b[i]];
+    for (int k = bd->first_element; k < bd->first_element + bd->nelements;
+         k++) {
+      if (case_grow((void **)&m->contact_elements, sizeof(ancf_force_element),
+                    cap, m->ncontact_elements + 1))
+        return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+      ancf_force_element *fe = &m->contact_elements[m->ncontact_elements];
+      ancf_error why;
+      int rc = ancf_contact_element_build(fe, m, P, k, &why);
+      m->ncontact_elements++; /* freed with the scene, built or not */
+      if (rc != ANCF_OK) {
+        *L->err = why;
+        return rc;
+      }
+    }
+  }
+  P->nelements = m->ncontact_elements - P->first_element;
+  return ANCF_OK;
+}
+
+static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
+                       int *cap) {
+  ancf_scene *m = L->m;
+  ancf_contact_pair *P = &m->contacts[index];
+  cnode *v;
+  ANCF_CALL(case_expect_kind(L, e, CN_MAP, "a contact"));
+  snprintf(P->name, sizeof P->name, "contact %d", index);
+  if ((v = cn_get(e, "name")))
+    ANCF_CALL(case_read_name(L, v, "contact name", P->name));
+  for (int k = 0; k < index; k++)
+    if (strcmp(m->contacts[k].name, P->name) == 0)
+      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: a second contact named "
+                       "'%s'", case_where(L, v ? v : e), P->name);
+  ANCF_CALL(case_need(L, e, "bodies", "a contact", &v));
+  pair_bodies *B = &all[index];
+  ANCF_CALL(contact_bodies(L, v, B->b, &B->n));
+  ANCF_CALL(case_need(L, e, "with", "a contact", &v));
+  cnode *with = v;
+  ANCF_CALL(contact_primitive(L, with, P));
+  for (int k = 0; k < index; k++)
+    if (same_pair(P, B->b, B->n, &m->contacts[k], all[k].b, all[k].n))
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: this pair repeats contact '%s' (the same bodies "
+                       "against the same primitive)",
+                       case_where(L, with), m->contacts[k].name);
+  ANCF_CALL(contact_radius(L, e, B->b, B->n, &P->radius));
+  ANCF_CALL(contact_law(L, e, P));
+  int allow_initial;
+  ANCF_CALL(contact_numerics(L, e, m->bodies[B->b[0]].type->dim, P,
+                             &allow_initial));
+  ANCF_CALL(cn_check_unused(e, "a contact",
+                            "name, bodies, with, radius, offset, stiffness, "
+                            "damping, onset, friction, points, "
+                            "max_penetration, initial_penetration",
+                            L->err));
+  ANCF_CALL(contact_elements(L, P, B, cap));
+  ancf_contact_totals T;
+  ancf_contact_pair_totals(m, index, m->q_ref, NULL, &T);
+  if (!allow_initial && T.max_penetration > P->radius)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: in the reference state the bodies penetrate the "
+                     "primitive by %g, more than the contact radius %g: move "
+                     "them apart, or say initial_penetration: allowed if "
+                     "that is meant",
+                     case_where(L, with), T.max_penetration, P->radius);
+  return ANCF_OK;
+}
+
+int case_load_contacts(loader *L, cnode *contacts) {
+  if (!contacts)
+    return ANCF_OK;
+  ANCF_CALL(case_expect_kind(L, contacts, CN_SEQ, "contacts"));
+  const ancf_solver_type *S = L->c->solver;
+  if (!(S->flags & ANCF_SOLVER_HANDLES_CONTACT)) {
+    char able[256];
+    ancf_solver_list_with(ANCF_SOLVER_HANDLES_CONTACT, able, sizeof able);
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: solver %s does not handle contact (a modal "
+                     "analysis linearises about one state, and contact is "
+                     "not smooth there): use %s",
+                     case_where(L, contacts), S->name, able);
+  }
+  ancf_scene *m = L->m;
+  /* allocated once: the contact elements point at their pair */
+  m->contacts = calloc((size_t)contacts->n + 1, sizeof *m->contacts);
+  pair_bodies *all = calloc((size_t)contacts->n + 1, sizeof *all);
+  if (!m->contacts || !all) {
+    free(all);
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  int cap = 0, rc = ANCF_OK;
+  for (int i = 0; i < contacts->n && rc == ANCF_OK; i++) {
+    m->ncontacts = i + 1;
+    rc = contact_one(L, contacts->items[i], i, all, &cap);
+  }
+  free(all);
+  return rc;
+}
