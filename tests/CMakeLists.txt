@@ -14,6 +14,14 @@ target_link_libraries(test_rigid_body PRIVATE ancf)
 add_test(NAME rigid_body_element COMMAND test_rigid_body)
 set_tests_properties(rigid_body_element PROPERTIES LABELS unit)
 
+# The torque load and the force at a rigid body's point: virtual power
+# against tau . w and F . v_P, dQ/dq against central differences, dead and
+# follower (tests/test_loads.c)
+add_executable(test_loads test_loads.c)
+target_link_libraries(test_loads PRIVATE ancf)
+add_test(NAME loads_torque_point_force COMMAND test_loads)
+set_tests_properties(loads_torque_point_force PROPERTIES LABELS unit)
+
 add_executable(test_assembly test_assembly.c)
 target_link_libraries(test_assembly PRIVATE ancf)
 add_test(NAME assembly_jacobian_semicircle

@@ -75,6 +75,8 @@ enum ancf_param_kind {
                                 element: K, xi: [..]} (inside an element) */
   ANCF_PARAM_POINT_OR_GROUND, /* the same, or the word ground (npoints 0)  */
   ANCF_PARAM_FLAG,           /* true or false (in flag)                    */
+  ANCF_PARAM_FRAME,          /* the frame a vector is given in: world (flag
+                                0, the default) or body (flag 1)           */
   ANCF_PARAM_JOINT           /* a joint's name (in joint: its index among
                                 the scene's constraints)                   */
 };
@@ -116,7 +118,7 @@ typedef struct ancf_param_value {
   ancf_point_ref point;  /* POINT*                                         */
   int npoints;           /* 1, or 0 for ground                             */
   ancf_ramp ramp;        /* RAMP                                           */
-  int flag;              /* FLAG: 1 for true                               */
+  int flag;              /* FLAG: 1 for true; FRAME: 1 for body            */
   int joint;             /* JOINT: index into the scene's constraints      */
 } ancf_param_value;
 

@@ -32,6 +32,11 @@ typedef struct ancf_load {
   double moment[3];  /* a second vector (edge load: moment per length)      */
   ancf_ramp ramp;    /* f(t)                                                */
   void *user;        /* a user force's callback (loads/user.c), else NULL   */
+  /* point_force at a material point (point.nblocks > 0; node -1): where
+   * it acts, p = sum_j weight_j q[block_j ..] (engine/base/params.h) */
+  ancf_point_ref point;
+  int body_frame;    /* value is given in the rigid body's frame (torque
+                        frame: body, point_force follow: body): a follower */
 } ancf_load;
 
 /* Where a load's contribution goes (the assembly fills it). Q and dQ are

@@ -10,7 +10,8 @@ const char *ancf_scene_unsymmetric_reason(const ancf_scene *s,
                                           int multipliers_in_matrix) {
   for (int l = 0; l < s->nloads; l++)
     if (s->loads[l].type->follower(&s->loads[l]))
-      return "a follower load (an end or edge moment)";
+      return "a follower load (an end or edge moment, a torque, a force "
+             "following a body)";
   for (int f = 0; f < s->nforces; f++)
     if (s->forces[f].type->unsymmetric(&s->forces[f]))
       return "a force element with damping or a follower direction";

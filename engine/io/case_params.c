@@ -125,6 +125,24 @@ static double distance2(const ancf_scene *m, int e, const double *xi,
   return d;
 }
 
+/* The diagonal of the box around body b's nodes in the reference state:
+ * the body's size, the farthest a `nearest:` position may lie from it. */
+static double body_size(const ancf_scene *m, int b) {
+  const ancf_body *bd = &m->bodies[b];
+  double lo[3] = {INFINITY, INFINITY, INFINITY},
+         hi[3] = {-INFINITY, -INFINITY, -INFINITY}, d2 = 0.0;
+  for (int e = bd->first_element; e < bd->first_element + bd->nelements; e++)
+    for (int a = m->element_node_start[e]; a < m->element_node_start[e + 1];
+         a++)
+      for (int c = 0; c < 3; c++) {
+        double x = m->q_ref[m->node_offset[m->element_nodes[a]] + c];
+        lo[c] = fmin(lo[c], x), hi[c] = fmax(hi[c], x);
+      }
+  for (int c = 0; c < 3; c++)
+    d2 += (hi[c] - lo[c]) * (hi[c] - lo[c]);
+  return sqrt(d2);
+}
+
 /* {body: B, nearest: [x, y, z]}: the material point of B nearest to x in
  * the reference configuration: the best of a 16-per-direction grid over
  * every element, then a pattern search that halves its step down to
@@ -165,6 +183,17 @@ static int nearest_point(loader *L, cnode *xn, int body, int *k, double *xi,
         }
     }
   *dist = sqrt(best);
+  /* a position farther from the body than its size is a mistake (a typo,
+   * a wrong unit), not a point of it: the search would snap it to the
+   * body's boundary without a word */
+  double size = body_size(m, body);
+  if (*dist > size)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: nearest: [%g, %g, %g] is %g from body '%s', "
+                     "farther than the body's size (%g): give a position on "
+                     "or near the body (its reference configuration)",
+                     case_where(L, xn), x[0], x[1], x[2], *dist, bd->name,
+                     size);
   return ANCF_OK;
 }
 
@@ -339,6 +368,8 @@ static int read_param(loader *L, cnode *map, const char *what,
     return case_find_body(L, n, &v->body);
   case ANCF_PARAM_FLAG:
     return case_read_choice(L, n, p->key, "true", "false", &v->flag);
+  case ANCF_PARAM_FRAME:
+    return case_read_choice(L, n, p->key, "body", "world", &v->flag);
   case ANCF_PARAM_JOINT:
     return param_joint(L, n, v);
   default:

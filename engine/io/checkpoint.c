@@ -59,6 +59,13 @@ uint64_t ancf_case_identity(const ancf_case *cs) {
     h = fnv_int(h, ld->body);
     h = fnv_int(h, ld->element);
     h = fnv_int(h, ld->edge);
+    if (ld->point.nblocks > 0 || ld->body_frame) { /* a point or a frame */
+      h = fnv_int(h, ld->body_frame);
+      h = fnv(h, ld->point.block,
+              (size_t)ld->point.nblocks * sizeof ld->point.block[0]);
+      h = fnv(h, ld->point.weight,
+              (size_t)ld->point.nblocks * sizeof ld->point.weight[0]);
+    }
     for (int c = 0; c < 3; c++) {
       h = fnv_double(h, ld->value[c]);
       h = fnv_double(h, ld->moment[c]);

@@ -56,8 +56,12 @@ static int edge_build(const ancf_load_type *T, int is_moment,
   for (int k = 0; k < count; k++) {
     int i = local == 1 ? nx - 1 : local == 3 ? 0 : k;
     int j = local == 2 ? ny - 1 : local == 0 ? 0 : k;
-    ancf_load ld = {T, -1, v[EL_AT].body, bd->first_element + j * nx + i,
-                    local, {0, 0, 0}, {0, 0, 0}, v[EL_RAMP].ramp, NULL};
+    ancf_load ld = {.type = T,
+                    .node = -1,
+                    .body = v[EL_AT].body,
+                    .element = bd->first_element + j * nx + i,
+                    .edge = local,
+                    .ramp = v[EL_RAMP].ramp};
     memcpy(is_moment ? ld.moment : ld.value, v[EL_VALUE].numbers,
            3 * sizeof(double));
     if (is_moment && !edge_square(s, ld.element))

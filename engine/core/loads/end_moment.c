@@ -30,8 +30,12 @@ static int moment_build(const ancf_scene *s, const ancf_param_value *v,
       return ancf_fail(err, ANCF_ERR_INPUT,
                        "end_moment acts on beam nodes only");
     }
-    ancf_load ld = {&ancf_end_moment_load, n->node, s->node_body[n->node],
-                    -1, -1, {0, 0, 0}, {0, 0, 0}, v[EM_RAMP].ramp, NULL};
+    ancf_load ld = {.type = &ancf_end_moment_load,
+                    .node = n->node,
+                    .body = s->node_body[n->node],
+                    .element = -1,
+                    .edge = -1,
+                    .ramp = v[EM_RAMP].ramp};
     for (int i = 0; i < 3; i++)
       ld.value[i] = v[EM_VALUE].numbers[i];
     ANCF_CALL(emit(ctx, &ld));

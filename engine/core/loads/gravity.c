@@ -32,8 +32,12 @@ static int gravity_build(const ancf_scene *s, const ancf_param_value *v,
                        "density rho",
                        s->bodies[k].name);
     }
-  ancf_load ld = {&ancf_gravity_load, -1, body, -1, -1, {0, 0, 0},
-                  {0, 0, 0}, v[GR_RAMP].ramp, NULL};
+  ancf_load ld = {.type = &ancf_gravity_load,
+                  .node = -1,
+                  .body = body,
+                  .element = -1,
+                  .edge = -1,
+                  .ramp = v[GR_RAMP].ramp};
   for (int i = 0; i < 3; i++)
     ld.value[i] = v[GR_VALUE].numbers[i];
   return emit(ctx, &ld);

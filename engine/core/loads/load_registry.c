@@ -11,10 +11,11 @@ extern const ancf_load_type ancf_end_moment_load;
 extern const ancf_load_type ancf_gravity_load;
 extern const ancf_load_type ancf_edge_force_load;
 extern const ancf_load_type ancf_edge_moment_load;
+extern const ancf_load_type ancf_torque_load;
 
 static const ancf_load_type *const ancf_load_types[] = {
     &ancf_point_force_load, &ancf_end_moment_load, &ancf_gravity_load,
-    &ancf_edge_force_load,  &ancf_edge_moment_load, NULL};
+    &ancf_edge_force_load,  &ancf_edge_moment_load, &ancf_torque_load, NULL};
 
 const ancf_load_type *ancf_load_type_find(const char *name) {
   for (int i = 0; ancf_load_types[i]; i++)
