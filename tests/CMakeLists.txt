@@ -538,3 +538,12 @@ add_test(NAME reference_extensible_elastica
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_extensible_elastica.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/extensible_elastica)
 set_tests_properties(reference_extensible_elastica PROPERTIES LABELS reference)
+
+# The torque load and point_force at a material point against closed forms:
+# the torque-driven pendulum (angular acceleration, work-energy over a turn,
+# follower = dead, in generalized-alpha and IDA), a tip force following the
+# rod, a cantilever under a force inside an element (tests/check_torque_loads.py)
+add_test(NAME torque_point_loads
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_torque_loads.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/torque_point_loads)
+set_tests_properties(torque_point_loads PROPERTIES LABELS "reference;dynamics")
