@@ -29,65 +29,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/api/ancf.h"
-/* the installed interface this file implements (its declarations are
- * checked against the definitions here) */
-#include "include/ancf/ancf.h"
+#include "engine/api/sim_internal.h"
 #include "engine/core/loads/user.h"
 #include "engine/io/probe.h"
 
 const char *ancf_version(void) { return ANCF_VERSION; }
-
-enum sim_phase { SIM_LOADED, SIM_RUNNING, SIM_ENDED };
-
-struct ancf_sim {
-  ancf_case *c;
-  ancf_error err;          /* the last failed call ("" if none)           */
-  enum sim_phase phase;
-  /* set before ancf_sim_init */
-  ancf_user_force *force_fn;
-  void **force_user;
-  int nforces;
-  ancf_step_callback step_fn;
-  void *step_user;
-  int write_output;
-  char out_dir[ANCF_OUTPUT_DIR_MAX + 1];
-  /* the run */
-  const ancf_case *run_case; /* c, or view: starting at q_init          */
-  ancf_case view;
-  ancf_scene start;
-  double *q_init;          /* initial_state: static, its converged state  */
-  ancf_user_forces *forces;
-  int lock_fd;
-  ancf_output out;
-  ancf_solver_io inner;    /* the output's io (write_output)              */
-  ancf_solver_io io;       /* what the solver sees                        */
-  double t_end;
-  pthread_t thread;
-  int thread_started;
-  pthread_mutex_t mu;
-  pthread_cond_t to_caller, to_solver;
-  /* guarded by mu */
-  int paused, resume, done;
-  double target;           /* pause at the first step with t >= target    */
-  int one_step;            /* pause at the next step                      */
-  atomic_int stop;         /* ancf_sim_free: end the run                  */
-  /* solver thread only (read by the caller while it is paused) */
-  int stopped_by_callback;
-  double wall, resumed_at;
-  /* the state of the last converged step */
-  int have_state;
-  double t;
-  long step;
-  double *q, *v, *lambda;  /* [ncoord], [ncoord], [nmultipliers]         */
-  double *probe_scratch;   /* ancf_probe_values' (engine/io/probe.h)       */
-  ancf_monitors mon;
-  int have_mon;
-  /* the outcome: status, message, counters */
-  int rc;
-  ancf_error run_err;
-  ancf_run_stats stats;
-};
 
 /* ---- errors ------------------------------------------------------------ */
 
@@ -489,6 +435,7 @@ void ancf_sim_free(ancf_sim *sim) {
   pthread_cond_destroy(&sim->to_solver);
   pthread_cond_destroy(&sim->to_caller);
   pthread_mutex_destroy(&sim->mu);
+  ancf_sim_vector_forces_free(sim);
   free(sim->force_fn);
   free(sim->force_user);
   free(sim->q);

@@ -121,6 +121,39 @@ typedef int (*ancf_user_force)(void *user, double t, const double *q,
 /* Adds a user force (before ancf_sim_init; several may be added). */
 int ancf_sim_add_force(ancf_sim *sim, ancf_user_force f, void *user);
 
+/* Torques and forces on named bodies and points, computed by the user:
+ * the callback returns the vector out[3] (zeroed before the call) at time
+ * (or load factor) t, coordinates q[ncoord] and velocities v[ncoord] (as
+ * for ancf_user_force: v of the last converged step, 0 in statics; also
+ * called once by ancf_sim_init at the reference configuration); returns 0,
+ * or non-zero to stop the run ("user force failed"). The library turns
+ * the vector into the generalized force (the torque Q_{a_i} = 1/2 tau x
+ * a_i on a rigid body's frame; a force w_j F on the shape-function blocks
+ * of a point) and adds its derivative dQ/dq at the given vector (the
+ * vector's own dependence on q is the caller's and is left out of the
+ * iteration matrix: the residual stays exact, Newton may need more
+ * iterations). Each is one user force (ancf_sim_add_force's index in
+ * messages). Before ancf_sim_init; several may be added. */
+typedef int (*ancf_user_vector)(void *user, double t, const double *q,
+                                const double *v, double out[3]);
+/* The frame a vector is given in: the world's axes, or the rigid body's
+ * (a, b, c: the vector turns with the body, a follower). */
+enum ancf_frame { ANCF_FRAME_WORLD = 0, ANCF_FRAME_BODY = 1 };
+/* A torque on the rigid body named body. A beam or shell body is refused
+ * (a gradient-deficient beam has no rotation about its tangent; weld it
+ * to a rigid body, or use the case file's end_moment). */
+int ancf_sim_add_torque(ancf_sim *sim, const char *body,
+                        enum ancf_frame frame, ancf_user_vector f,
+                        void *user);
+/* A force at a material point of the body named body: element < 0, a
+ * rigid body's point of body-frame coordinates xi[0..2] (its `local`);
+ * element >= 0, the point xi[0] (a beam) or (xi[0], xi[1]) (a shell), in
+ * [0, 1], of that element of the body (its index within the body).
+ * ANCF_FRAME_BODY: a rigid body's point only. */
+int ancf_sim_add_point_force(ancf_sim *sim, const char *body, int element,
+                             const double xi[3], enum ancf_frame frame,
+                             ancf_user_vector f, void *user);
+
 /* Called after every converged step the solver reports (a load
  * increment; in dynamics the steps at solver.output_interval) with
  * its time or load factor and state; returns 0, or non-zero to stop the

@@ -48,6 +48,15 @@ typedef int (*ancf_user_force)(void *user, double t, const double *q,
                                const double *v, double *Q,
                                double *const *dQ_dq);
 int ancf_sim_add_force(ancf_sim *sim, ancf_user_force f, void *user);
+typedef int (*ancf_user_vector)(void *user, double t, const double *q,
+                                const double *v, double out[3]);
+enum ancf_frame { ANCF_FRAME_WORLD = 0, ANCF_FRAME_BODY = 1 };
+int ancf_sim_add_torque(ancf_sim *sim, const char *body,
+                        enum ancf_frame frame, ancf_user_vector f,
+                        void *user);
+int ancf_sim_add_point_force(ancf_sim *sim, const char *body, int element,
+                             const double xi[3], enum ancf_frame frame,
+                             ancf_user_vector f, void *user);
 typedef int (*ancf_step_callback)(void *user, long step, double t,
                                   const double *q, const double *v);
 int ancf_sim_set_step_callback(ancf_sim *sim, ancf_step_callback f,

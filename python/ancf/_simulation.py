@@ -56,7 +56,7 @@ class Simulation:
 
     path: a case file, or text: a case's YAML (named name in messages);
     set: overrides as for ancf.run (of a file or a text). add_force,
-    on_step and output come
+    add_torque, add_point_force, on_step and output come
     before init(); advance, step and finish call init() first if it was
     not called. Failures raise AncfError (library message, .code status).
     """
@@ -155,6 +155,80 @@ class Simulation:
         self._check(lib.ancf_sim_add_force(self._handle(), callback, ffi.NULL))
         self._callbacks.append(callback)
         return self
+
+    def add_torque(self, body, fn, frame="world"):
+        """Adds a torque fn(t, q, v) -> [Tx, Ty, Tz] on the rigid body `body`.
+
+        frame "world": the torque's components on the world's axes; "body":
+        on the body's axes a, b, c (it turns with the body). t, q, v as for
+        add_force; the library makes the generalized force (1/2 tau x a_i on
+        the body's frame) and its derivative. Beams and shells are refused
+        (no rotation about a beam's tangent). Before init().
+        """
+        callback = ffi.callback("ancf_user_vector",
+                                self._vector_trampoline(fn), error=1)
+        self._check(lib.ancf_sim_add_torque(
+            self._handle(), body.encode(), self._frame(frame), callback,
+            ffi.NULL))
+        self._callbacks.append(callback)
+        return self
+
+    def add_point_force(self, body, fn, local=None, element=None, xi=None,
+                        frame="world"):
+        """Adds a force fn(t, q, v) -> [Fx, Fy, Fz] at a point of `body`.
+
+        The point: local=[X, Y, Z] (a rigid body's body-frame point), or
+        element=K and xi=[x] (a beam) / [x, y] (a shell), in [0, 1].
+        frame "body" (a rigid body's point only): the force's components on
+        the body's axes, turning with it. Before init().
+        """
+        if (local is None) == (element is None):
+            raise ValueError("add_point_force: give local=[X, Y, Z] (a "
+                             "rigid body) or element= and xi= (a beam or "
+                             "shell), one of the two")
+        if local is not None:
+            coords, k = list(local), -1
+        else:
+            coords, k = list(xi if xi is not None else []), int(element)
+            if not 1 <= len(coords) <= 2:
+                raise ValueError("add_point_force: xi must have 1 (a beam) "
+                                 "or 2 (a shell) coordinates in [0, 1]")
+        if len(coords) > 3:
+            raise ValueError("add_point_force: local must be [X, Y, Z]")
+        point = ffi.new("double[3]", [float(c) for c in coords] +
+                        [0.0] * (3 - len(coords)))
+        callback = ffi.callback("ancf_user_vector",
+                                self._vector_trampoline(fn), error=1)
+        self._check(lib.ancf_sim_add_point_force(
+            self._handle(), body.encode(), k, point, self._frame(frame),
+            callback, ffi.NULL))
+        self._callbacks.append(callback)
+        return self
+
+    @staticmethod
+    def _frame(frame):
+        frames = {"world": lib.ANCF_FRAME_WORLD, "body": lib.ANCF_FRAME_BODY}
+        if frame not in frames:
+            raise ValueError("frame must be 'world' or 'body', got %r"
+                             % (frame,))
+        return frames[frame]
+
+    def _vector_trampoline(self, fn):
+        n = self._ncoord
+
+        def write(t, q, v, out):
+            vector = np.asarray(fn(t, _copy_doubles(q, n),
+                                   _copy_doubles(v, n)), dtype=np.float64)
+            if vector.shape != (3,):
+                raise ValueError("a torque or point force returned shape "
+                                 "%s; expected (3,)" % (vector.shape,))
+            for k in range(3):
+                out[k] = vector[k]
+            return 0
+
+        def vector_callback(user, t, q, v, out):
+            return self._guarded(lambda: write(t, q, v, out))
+        return vector_callback
 
     def on_step(self, fn):
         """Calls fn(step, t, q, v) after every converged step; True stops.
