@@ -44,15 +44,16 @@ def test_torque_from_python_equals_the_case_torque(frame):
 
 
 # A force F = 1 N at the tip (L = 1 m) normal to the rod, following it: the
-# torque F L = 1 N m; theta = 3 t^2 / 2 (tau / I_O = 3 rad/s^2).
+# torque F L = 1 N m; theta = 3 t^2 / 2 (tau / I_O = 3 rad/s^2), within
+# generalized-alpha's error at h = 1e-4 (measured 3.5e-8 m): 1e-6 m.
 def test_point_force_at_a_rigid_point_follows_the_body():
     tip = pendulum_tip(1.0, {"parameters.tau": 0},
                        lambda s: s.add_point_force(
                            "link", lambda t, q, v: [0.0, 1.0, 0.0],
                            local=[1.0, 0.0, 0.0], frame="body"))
     theta = 1.5
-    assert abs(tip[0] - math.cos(theta)) < 1e-4
-    assert abs(tip[1] - math.sin(theta)) < 1e-4
+    assert abs(tip[0] - math.cos(theta)) < 1e-6
+    assert abs(tip[1] - math.sin(theta)) < 1e-6
 
 
 # The cantilever with a force at element 1, xi 0.5 (a = 0.375 m) from a
