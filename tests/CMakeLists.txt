@@ -14,6 +14,14 @@ target_link_libraries(test_rigid_body PRIVATE ancf)
 add_test(NAME rigid_body_element COMMAND test_rigid_body)
 set_tests_properties(rigid_body_element PROPERTIES LABELS unit)
 
+# The torque load and the force at a rigid body's point: virtual power
+# against tau . w and F . v_P, dQ/dq against central differences, dead and
+# follower (tests/test_loads.c)
+add_executable(test_loads test_loads.c)
+target_link_libraries(test_loads PRIVATE ancf)
+add_test(NAME loads_torque_point_force COMMAND test_loads)
+set_tests_properties(loads_torque_point_force PROPERTIES LABELS unit)
+
 add_executable(test_assembly test_assembly.c)
 target_link_libraries(test_assembly PRIVATE ancf)
 add_test(NAME assembly_jacobian_semicircle
@@ -539,3 +547,12 @@ add_test(NAME reference_extensible_elastica
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_extensible_elastica.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/extensible_elastica)
 set_tests_properties(reference_extensible_elastica PROPERTIES LABELS reference)
+
+# The torque load and point_force at a material point against closed forms:
+# the torque-driven pendulum (angular acceleration, work-energy over a turn,
+# follower = dead, in generalized-alpha and IDA), a tip force following the
+# rod, a cantilever under a force inside an element (tests/check_torque_loads.py)
+add_test(NAME torque_point_loads
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_torque_loads.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/torque_point_loads)
+set_tests_properties(torque_point_loads PROPERTIES LABELS "reference;dynamics")
