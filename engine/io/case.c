@@ -159,13 +159,15 @@ static int load_all(loader *L, const char *text, size_t size,
   L->c->tree_hash = tree_hash(L->root, 0, "", 14695981039346656037ULL);
   for (const struct case_block *b = case_blocks; b->key; b++)
     ANCF_CALL(b->load(L, cn_get(L->root, b->key)));
-  ANCF_CALL(cn_check_unused(L->root, "the case",
-                            "case, description, units, parameters, materials, "
-                            "bodies, node_sets, boundary_conditions, loads, "
-                            "joints, initial_conditions, initial_state, "
-                            "damping, solver, "
-                            "output, probes, bench, stability, limits",
-                            L->err));
+  /* the known keys: the table's (solver appears twice in it) */
+  char keys[512];
+  size_t used = 0;
+  keys[0] = '\0';
+  for (const struct case_block *b = case_blocks; b->key; b++)
+    if (!strstr(keys, b->key) && used < sizeof keys)
+      used += (size_t)snprintf(keys + used, sizeof keys - used, "%s%s",
+                               used ? ", " : "", b->key);
+  ANCF_CALL(cn_check_unused(L->root, "the case", keys, L->err));
   return ANCF_OK;
 }
 

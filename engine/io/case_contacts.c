@@ -64,6 +64,14 @@ static int contact_bodies(loader *L, cnode *n, int *bodies, int *nb) {
                          L->m->bodies[b].name);
     bodies[(*nb)++] = b;
   }
+  /* in scene order: the pair's contact elements then go by element index
+   * (ancf_contact_sample looks them up by bisection) */
+  for (int i = 1; i < *nb; i++)
+    for (int j = i; j > 0 && bodies[j - 1] > bodies[j]; j--) {
+      int t = bodies[j];
+      bodies[j] = bodies[j - 1];
+      bodies[j - 1] = t;
+    }
   return ANCF_OK;
 }
 
@@ -318,10 +326,10 @@ static int contact_elements(loader *L, ancf_contact_pair *P,
       ancf_error why;
       int rc = ancf_contact_element_build(fe, m, P, k, &why);
       m->ncontact_elements++; /* freed with the scene, built or not */
-      if (rc != ANCF_OK) {
-        *L->err = why;
-        return rc;
-      }
+      if (rc != ANCF_OK)
+        return ancf_fail(L->err, rc, "%s: body '%s': %s",
+                         case_where(L, L->body_info[B->b[i]].where), bd->name,
+                         why.message);
     }
   }
   P->nelements = m->ncontact_elements - P->first_element;

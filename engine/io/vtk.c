@@ -13,7 +13,10 @@
  * dimension). Point data: displacement from the reference configuration,
  * velocity (dynamic runs), and each element type's strain measures and its
  * strain energy density (the element's strains op; 0 at points of types
- * that do not have that measure). Time in FieldData TimeValue.
+ * that do not have that measure); with contacts, contact_pressure (normal
+ * force per unit length or area), contact_friction (the friction force per
+ * unit length or area; for the bristle law its limit mu times the pressure)
+ * and contact_slip (the slip speed). Time in FieldData TimeValue.
  * Format: output.vtk_format binary (appended, zlib; default) or ascii
  * (vtu_writer.c).
  */
@@ -24,6 +27,7 @@
 #include <string.h>
 
 #include "engine/base/file.h"
+#include "engine/core/contact/contact.h"
 #include "engine/io/output.h"
 #include "engine/io/vtu_writer.h"
 
@@ -102,6 +106,11 @@ static int frame_alloc(vtk_frame *F) {
     if (t->nstrains > max_strains)
       max_strains = t->nstrains;
   }
+  if (m->ncontacts > 0) { /* engine/core/contact/contact.h */
+    field_index(F, "contact_pressure");
+    field_index(F, "contact_friction");
+    field_index(F, "contact_slip");
+  }
   size_t np = (size_t)F->npts, nc = (size_t)F->ncells;
   F->points = malloc(3 * np * sizeof(double));
   F->disp = malloc(3 * np * sizeof(double));
@@ -166,6 +175,13 @@ static void sample(vtk_frame *F, long p, int k, const double xi[3]) {
   }
   if (F->v) /* r is linear in the coordinates: r' = S(xi) e' */
     t->position(d, F->ev, xi, F->vel + 3 * p);
+  if (m->ncontacts > 0) {
+    double pr, fr, sl;
+    ancf_contact_sample(m, k, xi, F->q, F->v, &pr, &fr, &sl);
+    F->field[field_index(F, "contact_pressure")][p] = pr;
+    F->field[field_index(F, "contact_friction")][p] = fr;
+    F->field[field_index(F, "contact_slip")][p] = sl;
+  }
   double density = 0.0;
   if (t->strains && t->strains(d, F->e, xi, F->strain, &density) == 0) {
     F->density[p] = density;

@@ -422,7 +422,7 @@ int ancf_dynamics_monitors(ancf_dynamics *d, const double *u, const double *w,
     T += 0.5 * w[i] * y[i];
   double U;
   ANCF_CALL(ancf_assembly_strain_energy(d->a, u, &U, err));
-  if (m->nforces > 0) { /* springs store energy as the elements do */
+  if (ancf_scene_nforce_all(m) > 0) { /* springs, contact penalty */
     double Vs;
     ANCF_CALL(ancf_assembly_force_energy(d->a, u, t, &Vs, err));
     U += Vs;

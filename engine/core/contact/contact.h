@@ -140,6 +140,15 @@ int ancf_contact_element_build(ancf_force_element *fe,
                                ancf_error *err);
 extern const ancf_force_type ancf_contact_element_type;
 
+/* The contact at the material point xi of scene element k (all pairs of
+ * its body summed) at the full coordinates q and velocities v (NULL:
+ * statics), for output: the normal force per unit length (beam) or area
+ * (shell), the friction force's magnitude per unit length or area, and the
+ * slip speed |v_t|. Zeros out of contact. */
+void ancf_contact_sample(const struct ancf_scene *s, int k, const double *xi,
+                         const double *q, const double *v, double *pressure,
+                         double *friction, double *slip);
+
 /* The pair's totals at the full coordinates q and velocities v (NULL:
  * statics). */
 int ancf_contact_pair_totals(const struct ancf_scene *s, int pair,

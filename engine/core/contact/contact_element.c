@@ -38,6 +38,7 @@
 
 typedef struct ce_data {
   ancf_contact_pair *pair;
+  int element;        /* the scene element it covers                      */
   int npts, nblocks, dim;
   int rigid;          /* x offset of the rigid body's coordinates, or -1  */
   double *S;          /* [npts x nblocks] shape weights                   */
@@ -55,15 +56,14 @@ static void ce_free(void *data) {
   free(D);
 }
 
-/* d r0 / d xi_dir at xi by the exact four-point stencil of cubics: nodes
- * xi + h (s - c), s = 0..3, c chosen to stay inside [0, 1]. */
+/* d r0 / d xi_dir at xi: the derivative of the cubic through the
+ * positions at xi_dir = 0, 1/3, 2/3, 1 (exact for the elements' cubic
+ * interpolation along a parametric line). */
 static int ce_reference_tangent(const ancf_element_type *T, const void *data,
                                 const double *e0, const double *xi, int dir,
                                 double t[3]) {
-  const double h = 0.25;
-  double base = xi[dir] <= 0.5 ? xi[dir] : xi[dir] - 3.0 * h;
-  double z = (xi[dir] - base) / h; /* in [0, 3] */
   double S[CE_MAX_BLOCKS], p[3], pt[2] = {xi[0], T->dim > 1 ? xi[1] : 0.0};
+  const double z = 3.0 * xi[dir]; /* the nodes are 0, 1, 2, 3 in z */
   t[0] = t[1] = t[2] = 0.0;
   for (int s = 0; s < 4; s++) {
     /* derivative at z of the Lagrange basis l_s on nodes 0, 1, 2, 3 */
@@ -77,7 +77,7 @@ static int ce_reference_tangent(const ancf_element_type *T, const void *data,
           prod *= (z - b) / (s - b);
       dl += prod;
     }
-    pt[dir] = base + s * h;
+    pt[dir] = s / 3.0;
     if (T->material_point(data, pt, S) != 0)
       return -1;
     p[0] = p[1] = p[2] = 0.0;
@@ -85,7 +85,7 @@ static int ce_reference_tangent(const ancf_element_type *T, const void *data,
       for (int k = 0; k < 3; k++)
         p[k] += S[b] * e0[3 * b + k];
     for (int k = 0; k < 3; k++)
-      t[k] += dl / h * p[k];
+      t[k] += 3.0 * dl * p[k]; /* d/dxi = 3 d/dz */
   }
   return 0;
 }
@@ -133,6 +133,7 @@ int ancf_contact_element_build(ancf_force_element *fe, const ancf_scene *s,
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   fe->data = D;
   D->pair = pair;
+  D->element = k;
   D->dim = T->dim;
   D->nblocks = T->ndof / 3;
   D->npts = T->dim > 1 ? pair->points * pair->points : pair->points;
@@ -430,6 +431,79 @@ static int ce_unsymmetric(const ancf_force_element *fe) {
   const ce_data *D = fe->data;
   return D->pair->law.friction != ANCF_FRICTION_NONE ||
          D->pair->law.damping != 0.0;
+}
+
+/* The contact element of pair P on scene element k (the pair's elements
+ * are in increasing element order), or NULL. */
+static const ancf_force_element *ce_find(const ancf_scene *s,
+                                         const ancf_contact_pair *P, int k) {
+  int lo = P->first_element, hi = P->first_element + P->nelements - 1;
+  while (lo <= hi) {
+    int mid = (lo + hi) / 2;
+    const ce_data *D = s->contact_elements[mid].data;
+    if (D->element == k)
+      return &s->contact_elements[mid];
+    if (D->element < k)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
+  }
+  return NULL;
+}
+
+void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
+                         const double *q, const double *v, double *pressure,
+                         double *friction, double *slip) {
+  *pressure = *friction = *slip = 0.0;
+  const ancf_element_type *T = s->element_type[k];
+  const void *data = ancf_scene_element_data(s, k);
+  for (int p = 0; p < s->ncontacts; p++) {
+    const ancf_force_element *fe = ce_find(s, &s->contacts[p], k);
+    if (!fe)
+      continue;
+    const ce_data *D = fe->data;
+    double x[ANCF_FORCE_MAX_COORDS], xv[ANCF_FORCE_MAX_COORDS];
+    double S[CE_MAX_BLOCKS], y[3], yd[3];
+    int pos = 0;
+    for (int a = 0; a < fe->nnodes; a++) {
+      int off = s->node_offset[fe->node[a]];
+      for (int c = 0; c < s->node_ncoord[fe->node[a]]; c++, pos++) {
+        x[pos] = q[off + c];
+        xv[pos] = v ? v[off + c] : 0.0;
+      }
+    }
+    if (T->material_point(data, xi, S) != 0)
+      continue;
+    /* the point's kinematics with its own shape weights (the element's
+     * ce_kinematics reads them from the Gauss points' table) */
+    ce_data one = *D;
+    one.S = S;
+    one.anchor = NULL; /* the bristle's anchors live at the Gauss points */
+    one.npts = 1;
+    ce_kinematics(&one, 0, fe->ncoord, x, xv, y, yd, NULL);
+    ancf_contact_point pt;
+    pt.y = y, pt.yd = yd, pt.statics = v == NULL, pt.anchor = NULL;
+    if (ancf_primitive_gap(&D->pair->primitive, y, D->pair->radius, &pt.g,
+                           pt.n, pt.N) ||
+        pt.g >= 0.0)
+      continue;
+    ancf_contact_law law = D->pair->law;
+    if (law.friction == ANCF_FRICTION_BRISTLE)
+      law.friction = ANCF_FRICTION_NONE; /* no anchor between Gauss points */
+    ancf_contact_force cf;
+    ancf_contact_law_eval(&law, &pt, &cf);
+    *pressure += cf.normal;
+    double nyd = pt.n[0] * yd[0] + pt.n[1] * yd[1] + pt.n[2] * yd[2], vt2 = 0;
+    for (int c = 0; c < 3; c++)
+      vt2 += (yd[c] - nyd * pt.n[c]) * (yd[c] - nyd * pt.n[c]);
+    *slip = fmax(*slip, sqrt(vt2));
+    if (D->pair->law.friction == ANCF_FRICTION_COULOMB)
+      *friction += sqrt(cf.tangential[0] * cf.tangential[0] +
+                        cf.tangential[1] * cf.tangential[1] +
+                        cf.tangential[2] * cf.tangential[2]);
+    else if (D->pair->law.friction == ANCF_FRICTION_BRISTLE)
+      *friction += D->pair->law.mu * cf.normal; /* its cap (see docs) */
+  }
 }
 
 int ancf_contact_pair_totals(const ancf_scene *s, int pair, const double *q,

@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""check_contact.py ANCF SRC OUT - contact of beams with rigid primitives
+(engine/core/contact) against closed forms (docs/contact.md):
+
+sliding on an incline (cases/contact/incline_slide.yaml: a rod on a plane,
+gravity tilted by alpha = 30 deg, regularized Coulomb mu = 0.3):
+  1. the acceleration g (sin alpha - mu cos alpha) (a block on an incline,
+     e.g. Meriam & Kraige, Engineering Mechanics: Dynamics, sec. 3/4)
+     within 0.5 %, from the second difference of the rod's position over
+     the last 0.2 s (exact for a constant acceleration; the regularization
+     changes the friction by (eps / v)^2 / 2 < 1e-6 there), in
+     generalized-alpha and in IDA, and with every length scaled by 0.1
+     and by 10 (the same dimensionless a / g);
+  2. the energy balance: kinetic + gravity + penalty energy + the friction
+     work (the contact probe's `dissipated`) stays at its initial value
+     within 1e-3 of the work friction does (the normal damper's work, the
+     only other loss, is below that once the rod has settled);
+  3. at rest when tan alpha < mu (alpha = 10 deg, bristle friction): the
+     rod moves less than the bristle's elastic stretch mu F_n / k_t plus
+     1e-6 of the contact radius over 0.4 s.
+capstan (cases/contact/capstan.yaml, static, bristle friction), for mu in
+{0.1, 0.3, 0.5} and theta in {90, 180} deg:
+  4. at gross slip (the largest pull force along the load path) T2 = T1
+     exp(mu theta) (Euler-Eytelwein; Johnson, Contact Mechanics, 1985,
+     sec. 10.3) within 1 %; the pull force must have stopped rising (the
+     last load steps slide);
+  5. at that state, for mu = 0.3, theta = 180: the normal line load p =
+     T1 exp(mu phi) / R (R the rope axis' radius; per reference length,
+     which differs by the rope strain, < 0.5 %) within 2 % at every VTU
+     sample point farther than theta / 10 from the ends of the wrap.
+"""
+import csv
+import glob
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checklib import finish, run_case  # noqa: E402
+from vtu_read import read_vtu  # noqa: E402
+
+ancf, src, out = sys.argv[1:4]
+cases = os.path.join(src, "cases", "contact")
+fail = []
+g = 9.81
+
+
+def column(rows, key):
+    return [float(r[key]) for r in rows]
+
+
+# ---- 1, 2: sliding ------------------------------------------------------------
+alpha, mu = math.radians(30.0), 0.3
+a_exact = g * (math.sin(alpha) - mu * math.cos(alpha))
+for name, sets in (("ga", []), ("ida", ["solver.type=ida"]),
+                   ("ga_s0.1", ["parameters.s=0.1"]),
+                   ("ga_s10", ["parameters.s=10"])):
+    rows, summary = run_case(ancf, os.path.join(cases, "incline_slide.yaml"),
+                             out, "incline_" + name, sets, fail)
+    if rows is None:
+        continue
+    t, x = column(rows, "t"), column(rows, "end.x")
+    i3 = len(t) - 1
+    i1 = min(range(len(t)), key=lambda i: abs(t[i] - (t[i3] - 0.2)))
+    i2 = (i1 + i3) // 2
+    h = t[i2] - t[i1]
+    a = (x[i3] - 2 * x[i2] + x[i1]) / (h * h)
+    e = abs(a / a_exact - 1)
+    print(f"incline {name}: a = {a:.6f} m/s^2, closed form {a_exact:.6f}, "
+          f"rel {e:.2e}")
+    if e > 5e-3:
+        fail.append(f"incline {name}: acceleration off by {e:.2e}")
+    if name == "ga":
+        E = [float(r["energy.kinetic"]) + float(r["energy.gravity"]) +
+             float(r["energy.strain"]) + float(r["ground.dissipated"])
+             for r in rows]
+        D = float(rows[-1]["ground.dissipated"])
+        drift = max(abs(v - E[0]) for v in E)
+        print(f"incline {name}: energy balance within {drift:.3e} J, "
+              f"friction work {D:.4e} J ({drift / D:.2e})")
+        if not D > 0 or drift > 1e-3 * D:
+            fail.append(f"incline: energy balance off by {drift:.3e} J "
+                        f"(friction work {D:.3e} J)")
+
+# ---- 3: sticking -------------------------------------------------------------
+rows, summary = run_case(
+    ancf, os.path.join(cases, "incline_slide.yaml"), out, "incline_stick",
+    ["parameters.alpha=10", "contacts.0.friction.law=bristle",
+     "contacts.0.friction.stiffness=1e9"], fail)
+if rows is not None:
+    x = column(rows, "end.x")
+    moved = max(abs(v - x[0]) for v in x)
+    # rod weight rho A L g, line load rho A g: the bristle's stretch
+    rhoAg = 7850 * math.pi * 0.01 ** 2 / 4 * g
+    stretch = rhoAg * math.sin(math.radians(10)) / 1e9
+    bound = stretch + 1e-6 * 0.005
+    print(f"incline stick: moved {moved:.3e} m, bound {bound:.3e} m")
+    if moved > bound:
+        fail.append(f"incline stick: the rod moved {moved:.3e} m > {bound:.3e}")
+
+# ---- 4, 5: capstan -----------------------------------------------------------
+T1, R = 1000.0, 0.505
+for mu in (0.1, 0.3, 0.5):
+    for th in (90, 180):
+        name = f"capstan_mu{mu}_th{th}"
+        sets = [f"parameters.mu={mu}", f"parameters.theta_deg={th}",
+                "parameters.pull=0.012"]
+        vtk = mu == 0.3 and th == 180
+        if vtk:
+            sets.append("output.vtk=true")
+        rows, _ = run_case(ancf, os.path.join(cases, "capstan.yaml"), out,
+                           name, sets, fail)
+        if rows is None:
+            continue
+        a1 = math.radians(90 - th)
+        # the pull force along the pulled end's tangent
+        T2 = [-(float(r["pulled.fx"]) * -math.cos(a1) +
+                float(r["pulled.fz"]) * math.sin(a1)) for r in rows]
+        k = max(range(len(T2)), key=lambda i: T2[i])
+        exact = T1 * math.exp(mu * math.radians(th))
+        e = abs(T2[k] / exact - 1)
+        print(f"{name}: T2 = {T2[k]:.3f} N at step {k}, T1 exp(mu theta) = "
+              f"{exact:.3f} N, rel {e:.2e}; last {T2[-1]:.3f}")
+        if e > 1e-2:
+            fail.append(f"{name}: T2/T1 off by {e:.2e}")
+        if k == len(T2) - 1 or T2[-1] < 0.99 * T2[k]:
+            fail.append(f"{name}: no gross slip plateau (max at step {k}, "
+                        f"last {T2[-1]:.3f})")
+        if not vtk:
+            continue
+        files = sorted(glob.glob(os.path.join(out, name, "vtk", "*.vtu")))
+        d = read_vtu(files[k])
+        P = d["arrays"]["Points"][next(iter(d["arrays"]["Points"]))][1]
+        p = d["arrays"]["PointData"]["contact_pressure"][1]
+        worst, n = 0.0, 0
+        for i in range(d["npoints"]):
+            x, _, z = P[3 * i:3 * i + 3]
+            phi = math.pi / 2 - math.atan2(x, z)
+            if 0.1 * math.radians(th) < phi < 0.9 * math.radians(th):
+                worst = max(worst, abs(p[i] / (T1 * math.exp(mu * phi) / R)
+                                       - 1))
+                n += 1
+        print(f"{name}: line load p against T/R at {n} points: worst rel "
+              f"{worst:.2e}")
+        if n < 50 or worst > 2e-2:
+            fail.append(f"{name}: line load off by {worst:.2e} ({n} points)")
+
+finish(fail)
