@@ -72,6 +72,21 @@ typedef struct ancf_constraint_type {
                   double *values);
 } ancf_constraint_type;
 
+/* The one relative rotation a joint leaves free, for the force elements
+ * that act about it (a rotational spring-damper, a torque motor): fills
+ * the joint's two sides as material points (at, and to with nblocks 0 for
+ * ground; blocks, frame and reference values as the joint received them,
+ * offsets into q) and the axis (world coordinates at the reference state,
+ * fixed in both sides), and returns ANCF_OK; for a joint that is not a
+ * revolute between two frames (rigid bodies, or a rigid body and ground)
+ * returns ANCF_ERR_INPUT with the reason. Implemented in revolute.c, the
+ * only kind with such a rotation. (An op of ancf_constraint_type would be
+ * the registry's way; the kinds' ops tables use positional initialisers,
+ * which -Wmissing-field-initializers refuses to extend by one op.) */
+int ancf_constraint_rotation_axis(const ancf_constraint *c, ancf_point_ref *at,
+                                  ancf_point_ref *to, double axis[3],
+                                  ancf_error *err);
+
 /* Registry (constraint_registry.c): the kinds compiled in. */
 const ancf_constraint_type *ancf_constraint_type_find(const char *name);
 /* "spherical, hinge, ..." into buf, for messages. */

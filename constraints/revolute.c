@@ -23,6 +23,10 @@
  * shell node is refused (its edge rotation is the hinge kind), as are two
  * beam nodes (no frame carries the axis).
  *
+ * The joint keeps its sides and axis (after the rows in its data, which
+ * dot_rows.c reads as an ancf_dot_rows) for the force elements that act
+ * about its rotation (ancf_constraint_rotation_axis, constraint.h).
+ *
  * Case file: {type: revolute, at: POINT, to: ground | POINT, axis: [x, y,
  * z]}. */
 #include <math.h>
@@ -30,6 +34,24 @@
 #include <stdlib.h>
 
 #include "constraints/constraint.h"
+
+extern const ancf_constraint_type ancf_revolute_joint; /* below */
+
+/* The rows first: the ancf_dot_* ops read c->data as an ancf_dot_rows (a
+ * pointer to a struct points to its first member, C11 6.7.2.1). */
+typedef struct revolute_data {
+  ancf_dot_rows rows;
+  int pairing;            /* REV_FRAMES, REV_BEAM_AT or REV_BEAM_TO        */
+  ancf_point_ref at, to;  /* the sides as given; to.nblocks 0: ground      */
+  double axis[3];         /* world, at the reference state                 */
+} revolute_data;
+
+static void revolute_free(void *data) {
+  revolute_data *D = data;
+  if (D)
+    ancf_dot_rows_release(&D->rows);
+  free(D);
+}
 
 enum { REV_AT, REV_TO, REV_AXIS };
 static const ancf_param revolute_params[] = {
@@ -138,21 +160,56 @@ static int revolute_build(ancf_constraint *c, const ancf_constraint_args *a,
   }
   ANCF_CALL(revolute_pairing(at, to, n, &pairing, bad, err));
   ancf_dot_rows R = {0};
-  return ancf_dot_rows_finish(c, &R, revolute_rows(&R, at, to, n, pairing),
-                              err);
+  int rc = revolute_rows(&R, at, to, n, pairing);
+  revolute_data *D = rc == ANCF_OK ? calloc(1, sizeof *D) : NULL;
+  if (!D) /* releases R and says why */
+    return ancf_dot_rows_finish(c, &R, rc == ANCF_OK ? ANCF_ERR_MEMORY : rc,
+                                err);
+  D->rows = R;
+  D->pairing = pairing;
+  D->at = *at;
+  if (to)
+    D->to = *to;
+  for (int k = 0; k < 3; k++)
+    D->axis[k] = n[k];
+  c->nrows = R.nrows;
+  c->data = D;
+  return ANCF_OK;
+}
+
+int ancf_constraint_rotation_axis(const ancf_constraint *c, ancf_point_ref *at,
+                                  ancf_point_ref *to, double axis[3],
+                                  ancf_error *err) {
+  if (c->type != &ancf_revolute_joint)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "joint '%s' is a %s joint; this acts about the axis of "
+                     "a revolute joint",
+                     c->name, c->type->name);
+  const revolute_data *D = c->data;
+  if (D->pairing != REV_FRAMES)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "revolute joint '%s' joins a beam node; this acts about "
+                     "a revolute between two rigid bodies or a rigid body "
+                     "and ground (weld the beam to a rigid hub)",
+                     c->name);
+  *at = D->at;
+  *to = D->to;
+  for (int k = 0; k < 3; k++)
+    axis[k] = D->axis[k];
+  return ANCF_OK;
 }
 
 const ancf_constraint_type ancf_revolute_joint = {
-    "revolute",
-    0,
-    revolute_params,
-    revolute_build,
-    ancf_dot_rows_free,
-    ancf_dot_residual,
-    ancf_dot_jacobian_nnz,
-    ancf_dot_jacobian_pattern,
-    ancf_dot_jacobian,
-    ancf_dot_time_derivatives,
-    ancf_dot_hessian_nnz,
-    ancf_dot_hessian_pattern,
-    ancf_dot_hessian};
+    .name = "revolute",
+    .linear = 0,
+    .params = revolute_params,
+    .build = revolute_build,
+    .free_data = revolute_free,
+    .residual = ancf_dot_residual,
+    .jacobian_nnz = ancf_dot_jacobian_nnz,
+    .jacobian_pattern = ancf_dot_jacobian_pattern,
+    .jacobian = ancf_dot_jacobian,
+    .time_derivatives = ancf_dot_time_derivatives,
+    .hessian_nnz = ancf_dot_hessian_nnz,
+    .hessian_pattern = ancf_dot_hessian_pattern,
+    .hessian = ancf_dot_hessian};

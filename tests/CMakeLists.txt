@@ -530,3 +530,12 @@ add_test(NAME reference_extensible_elastica
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_extensible_elastica.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/extensible_elastica)
 set_tests_properties(reference_extensible_elastica PROPERTIES LABELS reference)
+
+# Force elements on rotations (engine/core/forces/): a torsional pendulum
+# on a rotational spring-damper (period, log decrement; generalized-alpha
+# and IDA), a flywheel spun up by a DC torque motor, coupled 6 x 6 bushings
+# in statics, against closed forms (tests/check_rotational_forces.py)
+add_test(NAME rotational_force_elements
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_rotational_forces.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/rotational_forces)
+set_tests_properties(rotational_force_elements PROPERTIES LABELS "reference;dynamics")

@@ -9,9 +9,16 @@
 #include "engine/core/scene.h"
 
 extern const ancf_force_type ancf_spring_damper_force;
+extern const ancf_force_type ancf_rotational_spring_damper_force;
+extern const ancf_force_type ancf_torque_motor_force;
+extern const ancf_force_type ancf_bushing_force;
 
 static const ancf_force_type *const ancf_force_types[] = {
-    &ancf_spring_damper_force, NULL};
+    &ancf_spring_damper_force,
+    &ancf_rotational_spring_damper_force,
+    &ancf_torque_motor_force,
+    &ancf_bushing_force,
+    NULL};
 
 const ancf_force_type *ancf_force_type_find(const char *name) {
   for (int i = 0; ancf_force_types[i]; i++)
