@@ -161,6 +161,14 @@ target_link_libraries(test_constraints PRIVATE ancf)
 add_test(NAME constraints_fd COMMAND test_constraints)
 set_tests_properties(constraints_fd PROPERTIES LABELS unit)
 
+# Every force-element kind (engine/core/forces/): K and C against central
+# differences at random states, Q = -dV/dx, rigid-motion invariance, the
+# torques on their joints (tests/test_force_elements.c)
+add_executable(test_force_elements test_force_elements.c)
+target_link_libraries(test_force_elements PRIVATE ancf)
+add_test(NAME force_elements_fd COMMAND test_force_elements)
+set_tests_properties(force_elements_fd PROPERTIES LABELS unit)
+
 # Double shell pendulum (seed Sect. 6.4): mesh sequence with generalized-
 # alpha, 12x8 with IDA too (tests/check_double_pendulum.py)
 add_test(NAME double_shell_pendulum_mesh_sequence
