@@ -169,6 +169,14 @@ target_link_libraries(test_constraints PRIVATE ancf)
 add_test(NAME constraints_fd COMMAND test_constraints)
 set_tests_properties(constraints_fd PROPERTIES LABELS unit)
 
+# Every force-element kind (engine/core/forces/): K and C against central
+# differences at random states, Q = -dV/dx, rigid-motion invariance, the
+# torques on their joints (tests/test_force_elements.c)
+add_executable(test_force_elements test_force_elements.c)
+target_link_libraries(test_force_elements PRIVATE ancf)
+add_test(NAME force_elements_fd COMMAND test_force_elements)
+set_tests_properties(force_elements_fd PROPERTIES LABELS unit)
+
 # Double shell pendulum (seed Sect. 6.4): mesh sequence with generalized-
 # alpha, 12x8 with IDA too (tests/check_double_pendulum.py)
 add_test(NAME double_shell_pendulum_mesh_sequence
@@ -391,6 +399,16 @@ add_test(NAME force_elements
                  ${PROJECT_SOURCE_DIR} ${OUT}/force_elements)
 set_tests_properties(force_elements PROPERTIES LABELS "reference;dynamics")
 
+# Contact with rigid primitives (engine/core/contact/): a rod sliding on an
+# incline (acceleration, energy balance with the friction work, at three
+# length scales; sticking below the friction angle) and the capstan (T2/T1
+# = exp(mu theta), the line load T/R) against closed forms
+# (tests/check_contact.py)
+add_test(NAME contact_primitives
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_contact.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/contact_primitives)
+set_tests_properties(contact_primitives PROPERTIES LABELS "reference;dynamics")
+
 # The explicit Runge-Kutta method (engine/solvers/explicit_rk.c) on the
 # rigid double pendulum against its minimal-coordinate reference: order 3,
 # joints held by the projection, adaptive runs within their local
@@ -556,3 +574,12 @@ add_test(NAME torque_point_loads
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_torque_loads.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/torque_point_loads)
 set_tests_properties(torque_point_loads PROPERTIES LABELS "reference;dynamics")
+
+# Force elements on rotations (engine/core/forces/): a torsional pendulum
+# on a rotational spring-damper (period, log decrement; generalized-alpha
+# and IDA), a flywheel spun up by a DC torque motor, coupled 6 x 6 bushings
+# in statics, against closed forms (tests/check_rotational_forces.py)
+add_test(NAME rotational_force_elements
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_rotational_forces.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/rotational_forces)
+set_tests_properties(rotational_force_elements PROPERTIES LABELS "reference;dynamics")
