@@ -15,9 +15,14 @@ gravity tilted by alpha = 30 deg, regularized Coulomb mu = 0.3):
      work (the contact probe's `dissipated`) stays at its initial value
      within 1e-3 of the work friction does (the normal damper's work, the
      only other loss, is below that once the rod has settled);
-  3. at rest when tan alpha < mu (alpha = 10 deg, bristle friction): the
-     rod moves less than the bristle's elastic stretch mu F_n / k_t plus
-     1e-6 of the contact radius over 0.4 s.
+  3. at rest when tan alpha < mu (cases/contact/incline_stick.yaml: alpha
+     = 10 deg, bristle friction): once the rod has sunk to its penetration
+     (it is placed touching the plane without a normal force, so it slips
+     while the normal force builds up: 1.7 um, 3e-4 of the radius, in the
+     first 2 ms), it moves less than 1e-9 of the radius from t = 0.05 s to
+     0.4 s (the bristle's elastic stretch rho A g sin(alpha) / k_t = 1e-9 m
+     is reached within the settling already), and the settling slip stays
+     below 1e-3 of the radius.
 capstan (cases/contact/capstan.yaml, static, bristle friction), for mu in
 {0.1, 0.3, 0.5} and theta in {90, 180} deg:
   4. at gross slip (the largest pull force along the load path) T2 = T1
@@ -83,20 +88,18 @@ for name, sets in (("ga", []), ("ida", ["solver.type=ida"]),
                         f"(friction work {D:.3e} J)")
 
 # ---- 3: sticking -------------------------------------------------------------
-rows, summary = run_case(
-    ancf, os.path.join(cases, "incline_slide.yaml"), out, "incline_stick",
-    ["parameters.alpha=10", "contacts.0.friction.law=bristle",
-     "contacts.0.friction.stiffness=1e9"], fail)
+rows, summary = run_case(ancf, os.path.join(cases, "incline_stick.yaml"),
+                         out, "incline_stick", [], fail)
 if rows is not None:
-    x = column(rows, "end.x")
-    moved = max(abs(v - x[0]) for v in x)
-    # rod weight rho A L g, line load rho A g: the bristle's stretch
-    rhoAg = 7850 * math.pi * 0.01 ** 2 / 4 * g
-    stretch = rhoAg * math.sin(math.radians(10)) / 1e9
-    bound = stretch + 1e-6 * 0.005
-    print(f"incline stick: moved {moved:.3e} m, bound {bound:.3e} m")
-    if moved > bound:
-        fail.append(f"incline stick: the rod moved {moved:.3e} m > {bound:.3e}")
+    t, x = column(rows, "t"), column(rows, "end.x")
+    i0 = min(range(len(t)), key=lambda i: abs(t[i] - 0.05))
+    settle = abs(x[i0] - x[0])
+    moved = max(abs(v - x[i0]) for v in x[i0:])
+    print(f"incline stick: settling slip {settle:.3e} m, then moved "
+          f"{moved:.3e} m (radius 5e-3 m)")
+    if settle > 1e-3 * 0.005 or moved > 1e-9 * 0.005:
+        fail.append(f"incline stick: the rod slipped {settle:.3e} m while "
+                    f"settling, then moved {moved:.3e} m")
 
 # ---- 4, 5: capstan -----------------------------------------------------------
 T1, R = 1000.0, 0.505
@@ -114,8 +117,8 @@ for mu in (0.1, 0.3, 0.5):
             continue
         a1 = math.radians(90 - th)
         # the pull force along the pulled end's tangent
-        T2 = [-(float(r["pulled.fx"]) * -math.cos(a1) +
-                float(r["pulled.fz"]) * math.sin(a1)) for r in rows]
+        T2 = [float(r["pulled.fx"]) * -math.cos(a1) +
+              float(r["pulled.fz"]) * math.sin(a1) for r in rows]
         k = max(range(len(T2)), key=lambda i: T2[i])
         exact = T1 * math.exp(mu * math.radians(th))
         e = abs(T2[k] / exact - 1)

@@ -6,7 +6,7 @@
 # Kraige, Engineering Mechanics: Dynamics, sec. 3/4): the rod slides with
 # a = g (sin alpha - mu cos alpha) = 2.3563 m/s^2 when tan alpha > mu;
 # checked by tests/check_contact.py, also with every length scaled by 0.1
-# and by 10 (--set s=...).
+# and by 10 (--set parameters.s=...).
 case: incline_slide
 description: A rod sliding down an incline with Coulomb friction
 units: SI
