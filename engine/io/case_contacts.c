@@ -207,8 +207,8 @@ static int contact_friction(loader *L, cnode *f, int dynamic,
 }
 
 /* radius: (beams) or offset: (shells), with their defaults. */
-static int contact_radius(loader *L, cnode *e, const int *bodies, int nb,
-                          double *R) {
+static int contact_radius(loader *L, cnode *e, const cnode *bn,
+                          const int *bodies, int nb, double *R) {
   const ancf_scene *m = L->m;
   int dim = m->bodies[bodies[0]].type->dim;
   const char *key = dim == 1 ? "radius" : "offset";
@@ -232,7 +232,7 @@ static int contact_radius(loader *L, cnode *e, const int *bodies, int nb,
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: body '%s' has no contact radius (its section is "
                        "given by A and I): give radius:",
-                       case_where(L, e), m->bodies[bodies[i]].name);
+                       case_where(L, bn), m->bodies[bodies[i]].name);
     if (i > 0 && r != *R)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: the bodies' sections give different radii (%g, "
@@ -350,6 +350,7 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
       return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: a second contact named "
                        "'%s'", case_where(L, v ? v : e), P->name);
   ANCF_CALL(case_need(L, e, "bodies", "a contact", &v));
+  cnode *bodies_node = v;
   pair_bodies *B = &all[index];
   ANCF_CALL(contact_bodies(L, v, B->b, &B->n));
   ANCF_CALL(case_need(L, e, "with", "a contact", &v));
@@ -361,7 +362,7 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
                        "%s: this pair repeats contact '%s' (the same bodies "
                        "against the same primitive)",
                        case_where(L, with), m->contacts[k].name);
-  ANCF_CALL(contact_radius(L, e, B->b, B->n, &P->radius));
+  ANCF_CALL(contact_radius(L, e, bodies_node, B->b, B->n, &P->radius));
   ANCF_CALL(contact_law(L, e, P));
   int allow_initial;
   ANCF_CALL(contact_numerics(L, e, m->bodies[B->b[0]].type->dim, P,
