@@ -3,7 +3,7 @@
 #
 # usage: run.sh /path/to/ancf /path/to/tests/bad_input
 #
-# Every NN_*.yaml in the directory holds exactly one mistake and two header
+# Every NN_*.yaml (or NNN_*.yaml) in the directory holds exactly one mistake and two header
 # lines:
 #   # expect-where: LINE:COLUMN   position the message must carry (1-based)
 #   # expect: SUBSTRING           a distinctive piece of the message
@@ -91,7 +91,7 @@ run_check() {
 }
 
 shopt -s nullglob
-files=("$DIR"/[0-9][0-9]_*.yaml)
+files=("$DIR"/[0-9][0-9]_*.yaml "$DIR"/[0-9][0-9][0-9]_*.yaml)
 if [ ${#files[@]} -eq 0 ]; then
   fail "$DIR" "no NN_*.yaml test files"
 fi
