@@ -33,11 +33,18 @@ capstan (cases/contact/capstan.yaml, static, bristle friction), for mu in
      T1 exp(mu phi) / R (R the rope axis' radius; per reference length,
      which differs by the rope strain, < 0.5 %) within 2 % at every VTU
      sample point farther than theta / 10 from the ends of the wrap.
+restart mid-slip (the incline with bristle friction at alpha = 30 deg, the
+rod sliding, generalized-alpha):
+  6. a run to 0.4 s and a run stopped at 0.2 s (its checkpoint holds the
+     bristles' anchors and the friction work) and restarted with --restart:
+     probes.csv byte for byte equal.
 """
-import csv
+import filecmp
 import glob
 import math
 import os
+import shutil
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -147,5 +154,37 @@ for mu in (0.1, 0.3, 0.5):
               f"{worst:.2e}")
         if n < 50 or worst > 2e-2:
             fail.append(f"{name}: line load off by {worst:.2e} ({n} points)")
+
+# ---- 6: restart mid-slip -----------------------------------------------------
+sets = ["output.checkpoint_every=0.1", "output.vtk=false"]
+case = os.path.join(cases, "incline_stick.yaml")
+full, cut = os.path.join(out, "slip_full"), os.path.join(out, "slip_cut")
+for d in (full, cut):
+    shutil.rmtree(d, ignore_errors=True)
+base = ["--quiet", "--set", "parameters.alpha=30"]
+for s in sets:
+    base += ["--set", s]
+runs = [[ancf, "run", case, "-o", full] + base,
+        [ancf, "run", case, "-o", cut, "--set", "solver.t_end=0.2"] + base,
+        [ancf, "run", case, "--restart", cut, "--set", "solver.t_end=0.4"] +
+        base]
+for cmd in runs:
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        fail.append(f"restart mid-slip: {' '.join(cmd[2:])}: exit "
+                    f"{r.returncode}: {r.stderr.strip()}")
+        break
+else:
+    same = filecmp.cmp(os.path.join(full, "probes.csv"),
+                       os.path.join(cut, "probes.csv"), shallow=False)
+    slid = 0.0
+    with open(os.path.join(full, "probes.csv")) as f:
+        lines = f.read().splitlines()
+        slid = float(lines[-1].split(",")[2])
+    print(f"restart mid-slip (the rod slid {slid:.3f} m): probes.csv "
+          f"identical: {'yes' if same else 'no'}")
+    if not same or slid < 0.05:
+        fail.append("restart mid-slip: probes.csv differs from the "
+                    "uninterrupted run")
 
 finish(fail)
