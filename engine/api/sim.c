@@ -622,10 +622,12 @@ int ancf_sim_size(const ancf_sim *sim, enum ancf_size what) {
   case ANCF_SIZE_ELEMENTS: return m->nelements;
   case ANCF_SIZE_BODIES: return m->nbodies;
   case ANCF_SIZE_PROBES: return sim->c->nprobes;
+  case ANCF_SIZE_FORCE_ELEMENTS: return m->nforces;
+  case ANCF_SIZE_CONTACTS: return m->ncontacts;
   }
   sim_fail(sim, ANCF_ERR_INPUT,
            "ancf_sim_size: %d is not an enum ancf_size (COORDINATES ... "
-           "PROBES)",
+           "CONTACTS)",
            (int)what);
   return -1;
 }
@@ -688,6 +690,15 @@ static int sim_check_read(const ancf_sim *sim, const char *fn,
                     size == sim->c->scene->ncoord ? "ANCF_SIZE_COORDINATES"
                                                   : "ANCF_SIZE_MULTIPLIERS");
   return ANCF_OK;
+}
+
+int ancf_sim_check_state(const ancf_sim *sim, const char *fn,
+                         const void *out) {
+  return sim_check_read(sim, fn, out, 1, 1, "");
+}
+
+int ancf_sim_record_error(const ancf_sim *sim, int code, const char *message) {
+  return sim_fail(sim, code, "%s", message);
 }
 
 int ancf_sim_get_q(const ancf_sim *sim, double *out, int n) {

@@ -68,6 +68,13 @@ struct ancf_sim {
   ancf_run_stats stats;
 };
 
+/* sim.c: ANCF_OK if sim has a converged state to read and out is not
+ * NULL, else the failure recorded (fn names the caller); a failure's
+ * message recorded on sim. */
+int ancf_sim_check_state(const ancf_sim *sim, const char *fn,
+                         const void *out);
+int ancf_sim_record_error(const ancf_sim *sim, int code, const char *message);
+
 /* Frees the torques' and point forces' adapters (sim_forces.c). */
 void ancf_sim_vector_forces_free(ancf_sim *sim);
 

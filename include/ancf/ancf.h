@@ -90,7 +90,9 @@ enum ancf_size {
   ANCF_SIZE_NODES,
   ANCF_SIZE_ELEMENTS,
   ANCF_SIZE_BODIES,
-  ANCF_SIZE_PROBES
+  ANCF_SIZE_PROBES,
+  ANCF_SIZE_FORCE_ELEMENTS, /* the case's force_elements              */
+  ANCF_SIZE_CONTACTS        /* the case's contact pairs                */
 };
 int ancf_sim_size(const ancf_sim *sim, enum ancf_size what);
 /* The solver's name ("static", "generalized_alpha", "ida") and 1 if it is
@@ -204,6 +206,31 @@ typedef struct ancf_energies {
   double constraint_velocity;             /* max |Phi_q v + Phi_t|          */
 } ancf_energies;
 int ancf_sim_get_energies(const ancf_sim *sim, ancf_energies *out);
+
+/* Force element i (0 .. ANCF_SIZE_FORCE_ELEMENTS - 1; docs/case-format.md,
+ * "force_elements") at the current state: its force (a torque for the
+ * rotational kinds), elongation (or angle), its rate, the power it
+ * delivers to the bodies and its stored energy. */
+typedef struct ancf_force_element_info {
+  double force, elongation, rate, power, energy;
+} ancf_force_element_info;
+const char *ancf_sim_force_element_name(const ancf_sim *sim, int i);
+int ancf_sim_get_force_element(const ancf_sim *sim, int i,
+                               ancf_force_element_info *out);
+
+/* Contact pair i (0 .. ANCF_SIZE_CONTACTS - 1; docs/contact.md) at the
+ * current state: the points in contact, the largest penetration, the
+ * total normal and friction force on its bodies (world frame), its
+ * penalty (and bristle) energy, and the work its friction has dissipated
+ * since the start. */
+typedef struct ancf_contact_info {
+  int active_points;
+  double penetration;
+  double normal_force[3], friction_force[3];
+  double energy, dissipated;
+} ancf_contact_info;
+const char *ancf_sim_contact_name(const ancf_sim *sim, int i);
+int ancf_sim_get_contact(const ancf_sim *sim, int i, ancf_contact_info *out);
 
 /* The assembly, factor and solve seconds are known once the run ended. */
 typedef struct ancf_sim_timings {

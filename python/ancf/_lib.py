@@ -36,7 +36,8 @@ const char *ancf_sim_error(const ancf_sim *sim);
 
 enum ancf_size {
   ANCF_SIZE_COORDINATES, ANCF_SIZE_FREE, ANCF_SIZE_MULTIPLIERS,
-  ANCF_SIZE_NODES, ANCF_SIZE_ELEMENTS, ANCF_SIZE_BODIES, ANCF_SIZE_PROBES
+  ANCF_SIZE_NODES, ANCF_SIZE_ELEMENTS, ANCF_SIZE_BODIES, ANCF_SIZE_PROBES,
+  ANCF_SIZE_FORCE_ELEMENTS, ANCF_SIZE_CONTACTS
 };
 int ancf_sim_size(const ancf_sim *sim, enum ancf_size what);
 const char *ancf_sim_solver(const ancf_sim *sim);
@@ -82,6 +83,22 @@ typedef struct ancf_energies {
   double constraint_velocity;
 } ancf_energies;
 int ancf_sim_get_energies(const ancf_sim *sim, ancf_energies *out);
+
+typedef struct ancf_force_element_info {
+  double force, elongation, rate, power, energy;
+} ancf_force_element_info;
+const char *ancf_sim_force_element_name(const ancf_sim *sim, int i);
+int ancf_sim_get_force_element(const ancf_sim *sim, int i,
+                               ancf_force_element_info *out);
+
+typedef struct ancf_contact_info {
+  int active_points;
+  double penetration;
+  double normal_force[3], friction_force[3];
+  double energy, dissipated;
+} ancf_contact_info;
+const char *ancf_sim_contact_name(const ancf_sim *sim, int i);
+int ancf_sim_get_contact(const ancf_sim *sim, int i, ancf_contact_info *out);
 
 typedef struct ancf_sim_timings {
   double wall_seconds;

@@ -23,6 +23,8 @@ _SIZES = {
     "elements": "ANCF_SIZE_ELEMENTS",
     "bodies": "ANCF_SIZE_BODIES",
     "probes": "ANCF_SIZE_PROBES",
+    "force_elements": "ANCF_SIZE_FORCE_ELEMENTS",
+    "contacts": "ANCF_SIZE_CONTACTS",
 }
 _ENERGIES = ("kinetic", "strain", "gravity", "total",
              "constraint_position", "constraint_velocity")
@@ -392,6 +394,37 @@ class Simulation:
         out = ffi.new("ancf_energies *")
         self._check(lib.ancf_sim_get_energies(self._handle(), out))
         return {name: getattr(out, name) for name in _ENERGIES}
+
+    @property
+    def force_elements(self):
+        """{name: {force, elongation, rate, power, energy}} of the case's
+        force_elements at the current state."""
+        sim, result = self._handle(), {}
+        for i in range(self._size("force_elements")):
+            out = ffi.new("ancf_force_element_info *")
+            self._check(lib.ancf_sim_get_force_element(sim, i, out))
+            name = ffi.string(lib.ancf_sim_force_element_name(sim, i)).decode()
+            result[name] = {k: getattr(out, k) for k in
+                            ("force", "elongation", "rate", "power", "energy")}
+        return result
+
+    @property
+    def contacts(self):
+        """{name: {active_points, penetration, normal_force [3],
+        friction_force [3], energy, dissipated}} of the case's contact
+        pairs at the current state (docs/contact.md)."""
+        sim, result = self._handle(), {}
+        for i in range(self._size("contacts")):
+            out = ffi.new("ancf_contact_info *")
+            self._check(lib.ancf_sim_get_contact(sim, i, out))
+            name = ffi.string(lib.ancf_sim_contact_name(sim, i)).decode()
+            result[name] = {
+                "active_points": out.active_points,
+                "penetration": out.penetration,
+                "normal_force": np.array(list(out.normal_force)),
+                "friction_force": np.array(list(out.friction_force)),
+                "energy": out.energy, "dissipated": out.dissipated}
+        return result
 
     @property
     def timings(self):
