@@ -6,7 +6,7 @@
  * thread after the element loops. */
 #include "engine/core/force_assembly.h"
 
-#include "engine/core/contact/contact.h"
+#include "engine/core/contact/beam_contact.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -14,6 +14,9 @@
 
 size_t ancf_force_pattern_entries(const ancf_scene *m) {
   size_t n = 0;
+  for (int p = 0; p < m->ncontacts; p++)
+    if (m->contacts[p].beams)
+      n += (size_t)ancf_beam_contact_entries(m, &m->contacts[p]);
   for (int f = 0; f < ancf_scene_nforce_all(m); f++)
     n += (size_t)ancf_scene_force_at(m, f)->ncoord *
          (size_t)ancf_scene_force_at(m, f)->ncoord;
@@ -51,6 +54,9 @@ int64_t ancf_force_pairs(ancf_assembly *a, int64_t k_free, int64_t *rows,
       }
   }
   a->force_map_start[ancf_scene_nforce_all(m)] = k_all;
+  for (int p = 0; p < m->ncontacts; p++) /* beam against beam: bisected */
+    if (m->contacts[p].beams)
+      k_free = ancf_beam_contact_pairs(m, &m->contacts[p], k_free, rows, cols);
   return k_free;
 }
 
@@ -147,6 +153,11 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
     if (damp)
       force_scatter_matrix(a, f, C, damp);
   }
+  for (int p = 0; p < m->ncontacts; p++)
+    if (m->contacts[p].beams)
+      ANCF_CALL(ancf_beam_contact_assemble(m, &m->contacts[p], a->q, v,
+                                           a->colptr, a->rowind, R, vals,
+                                           damp, err));
   return ANCF_OK;
 }
 
@@ -176,6 +187,12 @@ int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
                        fe->name, fe->type->name);
     *V += r.energy;
   }
+  for (int p = 0; p < m->ncontacts; p++)
+    if (m->contacts[p].beams) {
+      ancf_contact_totals T;
+      ancf_beam_contact_totals(m, &m->contacts[p], a->q, NULL, &T);
+      *V += T.energy;
+    }
   return ANCF_OK;
 }
 
@@ -187,6 +204,8 @@ int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
 size_t ancf_assembly_state_count(const ancf_assembly *a) {
   const ancf_scene *m = a->scene;
   size_t n = (size_t)m->ncontacts * PAIR_STATE;
+  for (int p = 0; p < m->ncontacts; p++)
+    n += (size_t)ancf_beam_contact_state_size(&m->contacts[p]);
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
     if (fe->type->state_size)
@@ -201,6 +220,14 @@ void ancf_assembly_state_get(const ancf_assembly *a, double *out) {
     const ancf_contact_pair *P = &m->contacts[p];
     out[0] = P->dissipated, out[1] = P->last_power, out[2] = P->last_t;
     out[3] = P->have_last, out[4] = P->worst_penetration, out[5] = P->worst_t;
+  }
+  for (int p = 0; p < m->ncontacts; p++) {
+    int k = ancf_beam_contact_state_size(&m->contacts[p]);
+    if (k > 0) {
+      memcpy(out, ancf_beam_contact_state(&m->contacts[p]),
+             (size_t)k * sizeof *out);
+      out += k;
+    }
   }
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
@@ -219,6 +246,14 @@ void ancf_assembly_state_set(ancf_assembly *a, const double *in) {
     P->have_last = in[3] != 0.0;
     P->worst_penetration = in[4], P->worst_t = in[5];
   }
+  for (int p = 0; p < m->ncontacts; p++) {
+    int k = ancf_beam_contact_state_size(&m->contacts[p]);
+    if (k > 0) {
+      memcpy(ancf_beam_contact_state(&m->contacts[p]), in,
+             (size_t)k * sizeof *in);
+      in += k;
+    }
+  }
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
     if (fe->type->state_size && fe->type->state_size(fe) > 0) {
@@ -235,6 +270,8 @@ void ancf_assembly_state_reset(ancf_assembly *a, const double *q) {
     m->contacts[p].dissipated = m->contacts[p].last_power = 0.0;
     m->contacts[p].have_last = 0;
     m->contacts[p].worst_penetration = m->contacts[p].worst_t = 0.0;
+    if (m->contacts[p].beams)
+      ancf_beam_contact_commit(m, &m->contacts[p], q);
   }
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
@@ -261,6 +298,19 @@ int ancf_assembly_commit(ancf_assembly *a, const double *u, const double *w,
     P->last_power = T.dissipation, P->last_t = t, P->have_last = 1;
     if (T.max_penetration > P->worst_penetration)
       P->worst_penetration = T.max_penetration, P->worst_t = t;
+    if (P->beams) {
+      if (T.max_penetration > P->max_penetration * P->radius)
+        return ancf_fail(
+            err, ANCF_ERR_SOLVE,
+            "at t = %.6g: contact '%s': the beams penetrate each other by "
+            "%.3g of the smaller contact radius %g (the limit is "
+            "max_penetration: %g): they are passing through each other; "
+            "raise the contact stiffness (point_stiffness for crossing "
+            "beams), take smaller steps or refine the beams",
+            t, P->name, T.max_penetration / P->radius, P->radius,
+            P->max_penetration);
+      ancf_beam_contact_commit(m, P, a->q);
+    }
   }
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);

@@ -2,6 +2,8 @@
  * small queries on a scene (see scene.h). */
 #include "engine/core/scene.h"
 
+#include "engine/core/contact/beam_contact.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -128,6 +130,8 @@ void ancf_scene_free(ancf_scene *s) {
     if (s->contact_elements[f].type && s->contact_elements[f].type->free_data)
       s->contact_elements[f].type->free_data(s->contact_elements[f].data);
   free(s->contact_elements);
+  for (int p = 0; p < s->ncontacts; p++)
+    ancf_beam_contact_free(s->contacts[p].beams);
   free(s->contacts);
   for (int c = 0; c < s->nconstraints; c++)
     ancf_constraint_free(&s->constraints[c]);

@@ -89,6 +89,16 @@ typedef struct ancf_contact_force {
   int stick;             /* bristle: 1 while sticking                       */
 } ancf_contact_force;
 
+/* The normal law alone at depth p and depth rate pd: f_N = max(f_n(p) +
+ * c pd s(p), 0), its derivatives and the stored energy (per unit length or
+ * area; beam against beam uses it on its own gap). */
+typedef struct ancf_contact_normal {
+  double force, dp, dpdot, energy;
+} ancf_contact_normal;
+void ancf_contact_normal_force(const ancf_contact_law *law, double p,
+                               double pd, int statics,
+                               ancf_contact_normal *out);
+
 /* The law at a point in contact (g < 0 or within the onset): F and its
  * derivatives; all zero when g >= 0. */
 void ancf_contact_law_eval(const ancf_contact_law *law,
@@ -113,8 +123,14 @@ typedef struct ancf_contact_totals {
   double dissipation;    /* friction power                                  */
 } ancf_contact_totals;
 
+typedef struct ancf_beam_set ancf_beam_set; /* beam_contact.c */
+
 typedef struct ancf_contact_pair {
   char name[64];
+  /* beam against beam (or a beam with itself): the set, else NULL (a
+   * primitive: the fields below up to `radius` describe it) */
+  ancf_beam_set *beams;
+  double point_stiffness;    /* beams crossing: force per unit depth        */
   ancf_primitive primitive;  /* in the frame of `body_node` (or world)      */
   int body_node;             /* the rigid body's node carrying it, or -1    */
   ancf_contact_law law;

@@ -31,7 +31,7 @@
 #include <string.h>
 
 #include "elements/quadrature.h"
-#include "engine/core/contact/contact.h"
+#include "engine/core/contact/beam_contact.h"
 #include "engine/core/scene.h"
 
 #define CE_MAX_BLOCKS ANCF_POINT_MAX_BLOCKS
@@ -512,6 +512,10 @@ int ancf_contact_pair_totals(const ancf_scene *s, int pair, const double *q,
   double x[ANCF_FORCE_MAX_COORDS], xv[ANCF_FORCE_MAX_COORDS];
   double Q[ANCF_FORCE_MAX_COORDS];
   memset(out, 0, sizeof *out);
+  if (P->beams) {
+    ancf_beam_contact_totals(s, P, q, v, out);
+    return ANCF_OK;
+  }
   for (int e = P->first_element; e < P->first_element + P->nelements; e++) {
     const ancf_force_element *fe = &s->contact_elements[e];
     int pos = 0;

@@ -53,34 +53,49 @@ typedef struct normal_state {
   double p, fN, dfy[3], dfv[3], energy;
 } normal_state;
 
-static void normal_force(const ancf_contact_law *L, const ancf_contact_point *pt,
-                         normal_state *S) {
+void ancf_contact_normal_force(const ancf_contact_law *L, double p,
+                               double pd, int statics,
+                               ancf_contact_normal *out) {
   const double k = L->stiffness, delta = L->onset, c = L->damping;
-  double p = -pt->g, fn, dfn, s, ds;
-  memset(S, 0, sizeof *S);
-  S->p = p;
+  double fn, dfn, s, ds;
+  memset(out, 0, sizeof *out);
   if (p <= 0.0)
     return;
   if (p < delta) {
     fn = 0.5 * k * p * p / delta, dfn = k * p / delta;
     s = p / delta, ds = 1.0 / delta;
-    S->energy = k * p * p * p / (6.0 * delta);
+    out->energy = k * p * p * p / (6.0 * delta);
   } else {
     fn = k * (p - 0.5 * delta), dfn = k, s = 1.0, ds = 0.0;
-    S->energy = k * (0.5 * p * p - 0.5 * delta * p + delta * delta / 6.0);
+    out->energy = k * (0.5 * p * p - 0.5 * delta * p + delta * delta / 6.0);
   }
-  double pd = pt->statics ? 0.0 : -dot3(pt->n, pt->yd), Nyd[3];
-  sym_times(pt->N, pt->yd, Nyd);
-  double fN = fn + c * pd * s;
-  if (fN <= 0.0)
+  if (statics)
+    pd = 0.0;
+  double f = fn + c * pd * s;
+  if (f <= 0.0)
     return; /* separating faster than the damper allows: no force */
-  S->fN = fN;
+  out->force = f;
+  out->dp = dfn + c * pd * ds;
+  out->dpdot = statics ? 0.0 : c * s;
+}
+
+static void normal_force(const ancf_contact_law *L, const ancf_contact_point *pt,
+                         normal_state *S) {
+  double p = -pt->g, Nyd[3];
+  double pd = pt->statics ? 0.0 : -dot3(pt->n, pt->yd);
+  ancf_contact_normal N;
+  ancf_contact_normal_force(L, p, pd, pt->statics, &N);
+  memset(S, 0, sizeof *S);
+  S->p = p;
+  S->energy = N.energy;
+  if (N.force <= 0.0)
+    return;
+  S->fN = N.force;
+  sym_times(pt->N, pt->yd, Nyd);
+  /* p = -g(y): dp/dy = -n; pd = -n . yd: dpd/dy = -(N yd), dpd/dyd = -n */
   for (int j = 0; j < 3; j++) {
-    S->dfy[j] = -dfn * pt->n[j];
-    if (c != 0.0 && !pt->statics) {
-      S->dfy[j] += c * (-s * Nyd[j] - pd * ds * pt->n[j]);
-      S->dfv[j] = -c * s * pt->n[j];
-    }
+    S->dfy[j] = -N.dp * pt->n[j] - N.dpdot * Nyd[j];
+    S->dfv[j] = -N.dpdot * pt->n[j];
   }
 }
 
