@@ -583,3 +583,22 @@ add_test(NAME rotational_force_elements
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_rotational_forces.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/rotational_forces)
 set_tests_properties(rotational_force_elements PROPERTIES LABELS "reference;dynamics")
+
+# Impacts and indentation with the penalty contact (engine/core/contact/):
+# a rod and a closed ring bouncing on the ground (energy over the bounces
+# within the generalized-alpha step-error estimate, the rod's contact time
+# and penetration against the energy integral, damped rest against a
+# static run and w/k + onset/2, GA against IDA) and a sphere pressed into a
+# clamped plate (Timoshenko's point-load deflection, contact force = load)
+# (tests/check_contact_dynamics.py); the slow one adds h/4 and a mesh
+# sequence of the plate
+add_test(NAME contact_dynamics
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_contact_dynamics.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/contact_dynamics)
+set_tests_properties(contact_dynamics PROPERTIES LABELS "reference;dynamics")
+add_test(NAME contact_dynamics_slow
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_contact_dynamics.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/contact_dynamics_slow
+                 --slow)
+set_tests_properties(contact_dynamics_slow PROPERTIES
+                     LABELS "reference;dynamics;slow")
