@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the fuzzers with clang (libFuzzer + ASan + UBSan) and runs each for
 # RUNS inputs (default 100000), two at a time (the machine has two cores):
-#   fuzz_case_loader  any case file text            (seeds: every case file)
+#   fuzz_case_loader  any case file text            (seeds: every case file,
+#                     tests/fuzz/seeds/)
 #   fuzz_set          --set overrides on three cases (seeds: tests/fuzz/sets.txt)
 #   fuzz_checkpoint   --restart checkpoint files    (seeds: checkpoints of
 #                     generalized-alpha and IDA runs of the flexible pendulum)
@@ -22,6 +23,9 @@ mkdir -p "$out/corpus_case_loader" "$out/corpus_set" "$out/corpus_checkpoint" \
   "$out/corpus_compare"
 c="$out/corpus_case_loader"
 cp cases/*/*.yaml tests/bad_input/*.yaml tests/cases/*.yaml "$c/" 2>/dev/null
+# small seeds of the force elements, the torque load and point_force at points
+# (named seed_*: no clash with a case file of the same name)
+for f in tests/fuzz/seeds/*.yaml; do cp "$f" "$c/seed_$(basename "$f")"; done
 # the two large bad inputs are not useful seeds
 rm -f "$c/37_expression_minus_chain.yaml" "$c/38_deep_nesting.yaml"
 # nor the alias bomb: its mutants take 2-3 s each under ASan before the
