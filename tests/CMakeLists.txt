@@ -409,6 +409,16 @@ add_test(NAME contact_primitives
                  ${PROJECT_SOURCE_DIR} ${OUT}/contact_primitives)
 set_tests_properties(contact_primitives PROPERTIES LABELS "reference;dynamics")
 
+# Beam against beam contact (engine/core/contact/beam_contact.c): crossed
+# cantilevers against the series-spring closed form (point contact), a rod
+# rolled past one turn onto itself (self-contact, line contact, end
+# points): no part of its axis closer to another than 2 R less the law's
+# penetration (tests/check_beam_contact.py)
+add_test(NAME beam_contact
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_beam_contact.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/beam_contact)
+set_tests_properties(beam_contact PROPERTIES LABELS "reference;slow")
+
 # The explicit Runge-Kutta method (engine/solvers/explicit_rk.c) on the
 # rigid double pendulum against its minimal-coordinate reference: order 3,
 # joints held by the projection, adaptive runs within their local

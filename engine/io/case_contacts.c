@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/core/contact/contact.h"
+#include "engine/core/contact/beam_contact.h"
 #include "engine/io/case_loader.h"
 
 /* The default contact radius of beam body b: half the diameter of a
@@ -309,6 +309,8 @@ static int same_pair(const ancf_contact_pair *a, const int *ba, int na,
 
 typedef struct pair_bodies {
   int b[64], n;
+  int other[64], nother; /* beam against beam: the other side's bodies   */
+  int self;              /* a beam body against itself                  */
 } pair_bodies;
 
 static int contact_elements(loader *L, ancf_contact_pair *P,
@@ -336,13 +338,116 @@ static int contact_elements(loader *L, ancf_contact_pair *P,
   return ANCF_OK;
 }
 
+/* The initial-penetration check of pair `index` (at the reference). */
+static int contact_initial(loader *L, int index, int allow, const cnode *at) {
+  ancf_scene *m = L->m;
+  const ancf_contact_pair *P = &m->contacts[index];
+  ancf_contact_totals T;
+  ancf_contact_pair_totals(m, index, m->q_ref, NULL, &T);
+  if (!allow && T.max_penetration > P->radius)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: in the reference state the bodies penetrate %s by "
+                     "%g, more than the contact radius %g: move them apart, "
+                     "or say initial_penetration: allowed if that is meant",
+                     case_where(L, at),
+                     P->beams ? "each other" : "the primitive",
+                     T.max_penetration, P->radius);
+  return ANCF_OK;
+}
+
+/* Beam against beam: `with: {bodies: [...], radius}` or `self: true`. */
+static int contact_beams(loader *L, cnode *e, int index, pair_bodies *B,
+                         cnode *bodies_node, cnode *with) {
+  ancf_scene *m = L->m;
+  ancf_contact_pair *P = &m->contacts[index];
+  cnode *v;
+  for (int i = 0; i < B->n; i++)
+    if (m->bodies[B->b[i]].type->dim != 1)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: body '%s' is a shell: contact between bodies is "
+                       "for beams (a shell against rigid primitives only)",
+                       case_where(L, bodies_node), m->bodies[B->b[i]].name);
+  double Ra, Rb;
+  ANCF_CALL(contact_radius(L, e, bodies_node, B->b, B->n, &Ra));
+  Rb = Ra;
+  if (with) {
+    ANCF_CALL(case_expect_kind(L, with, CN_MAP, "with"));
+    cnode *wb = cn_get(with, "bodies");
+    ANCF_CALL(contact_bodies(L, wb, B->other, &B->nother));
+    for (int i = 0; i < B->nother; i++) {
+      if (m->bodies[B->other[i]].type->dim != 1)
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: body '%s' is a shell: contact between bodies "
+                         "is for beams",
+                         case_where(L, wb), m->bodies[B->other[i]].name);
+      for (int j = 0; j < B->n; j++)
+        if (B->other[i] == B->b[j])
+          return ancf_fail(L->err, ANCF_ERR_INPUT,
+                           "%s: body '%s' is on both sides: a body against "
+                           "itself is self: true",
+                           case_where(L, wb), m->bodies[B->other[i]].name);
+    }
+    ANCF_CALL(contact_radius(L, with, wb, B->other, B->nother, &Rb));
+    ANCF_CALL(cn_check_unused(with, "with", "bodies, radius", L->err));
+  }
+  P->radius = fmin(Ra, Rb);
+  ANCF_CALL(contact_law(L, e, P));
+  if (P->law.friction != ANCF_FRICTION_NONE)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: friction between beams is not implemented: this "
+                     "contact would be frictionless; leave friction: out "
+                     "(docs/contact.md, limits)",
+                     case_where(L, cn_get(e, "friction")));
+  P->point_stiffness = P->law.stiffness * (Ra + Rb);
+  if ((v = cn_get(e, "point_stiffness")))
+    ANCF_CALL(case_read_positive(L, v, "point_stiffness",
+                                 &P->point_stiffness));
+  double exclusion = 6.0 * Ra;
+  if ((v = cn_get(e, "self_exclusion"))) {
+    if (!B->self)
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: self_exclusion is for self: true (the arc "
+                       "length within which parts of one body never touch)",
+                       case_where(L, v));
+    ANCF_CALL(case_read_positive(L, v, "self_exclusion", &exclusion));
+  }
+  int allow_initial;
+  ANCF_CALL(contact_numerics(L, e, 1, P, &allow_initial));
+  ANCF_CALL(cn_check_unused(e, "a beam contact",
+                            "name, bodies, with, self, radius, stiffness, "
+                            "point_stiffness, damping, onset, friction, "
+                            "points, self_exclusion, max_penetration, "
+                            "initial_penetration",
+                            L->err));
+  ancf_error why;
+  if (ancf_beam_contact_build(P, m, B->b, B->n, B->other, B->nother, B->self,
+                              exclusion, &why) != ANCF_OK)
+    return ancf_fail(L->err, why.code, "%s: %s", case_where(L, bodies_node),
+                     why.message);
+  ancf_beam_contact_set_radius(P, Ra + Rb);
+  return contact_initial(L, index, allow_initial, bodies_node);
+}
+
+/* 1 if beam pairs a and b are the same (sides in either order). */
+static int same_beams(const pair_bodies *a, const pair_bodies *b) {
+  if (a->self != b->self)
+    return 0;
+  if (a->n == b->n && a->nother == b->nother &&
+      !memcmp(a->b, b->b, (size_t)a->n * sizeof *a->b) &&
+      !memcmp(a->other, b->other, (size_t)a->nother * sizeof *a->other))
+    return 1;
+  return a->n == b->nother && a->nother == b->n &&
+         !memcmp(a->b, b->other, (size_t)a->n * sizeof *a->b) &&
+         !memcmp(a->other, b->b, (size_t)a->nother * sizeof *a->other);
+}
+
 static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
                        int *cap) {
   ancf_scene *m = L->m;
   ancf_contact_pair *P = &m->contacts[index];
   cnode *v;
   ANCF_CALL(case_expect_kind(L, e, CN_MAP, "a contact"));
-  snprintf(P->name, sizeof P->name, "contact %d", index);
+  snprintf(P->name, sizeof P->name, "contact_%d", index);
   if ((v = cn_get(e, "name")))
     ANCF_CALL(case_read_name(L, v, "contact name", P->name));
   for (int k = 0; k < index; k++)
@@ -353,11 +458,34 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
   cnode *bodies_node = v;
   pair_bodies *B = &all[index];
   ANCF_CALL(contact_bodies(L, v, B->b, &B->n));
-  ANCF_CALL(case_need(L, e, "with", "a contact", &v));
-  cnode *with = v;
+  cnode *with = cn_get(e, "with"), *sn = cn_get(e, "self");
+  if (sn)
+    ANCF_CALL(case_read_choice(L, sn, "self", "true", "false", &B->self));
+  if (B->self && with)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: self: true is the bodies against themselves: "
+                     "leave with: out",
+                     case_where(L, with));
+  if (!B->self && !with)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: a contact needs with: (a primitive, or other "
+                     "bodies) or self: true",
+                     case_where(L, e));
+  if (B->self || (with->kind == CN_MAP && cn_get(with, "bodies"))) {
+    ANCF_CALL(contact_beams(L, e, index, B, bodies_node, with));
+    for (int k = 0; k < index; k++)
+      if (m->contacts[k].beams && same_beams(B, &all[k]))
+        return ancf_fail(L->err, ANCF_ERR_INPUT,
+                         "%s: this pair repeats contact '%s' (the same "
+                         "bodies against each other)",
+                         case_where(L, with ? with : sn),
+                         m->contacts[k].name);
+    return ANCF_OK;
+  }
   ANCF_CALL(contact_primitive(L, with, P));
   for (int k = 0; k < index; k++)
-    if (same_pair(P, B->b, B->n, &m->contacts[k], all[k].b, all[k].n))
+    if (!m->contacts[k].beams &&
+        same_pair(P, B->b, B->n, &m->contacts[k], all[k].b, all[k].n))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: this pair repeats contact '%s' (the same bodies "
                        "against the same primitive)",
@@ -373,16 +501,7 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
                             "max_penetration, initial_penetration",
                             L->err));
   ANCF_CALL(contact_elements(L, P, B, cap));
-  ancf_contact_totals T;
-  ancf_contact_pair_totals(m, index, m->q_ref, NULL, &T);
-  if (!allow_initial && T.max_penetration > P->radius)
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: in the reference state the bodies penetrate the "
-                     "primitive by %g, more than the contact radius %g: move "
-                     "them apart, or say initial_penetration: allowed if "
-                     "that is meant",
-                     case_where(L, with), T.max_penetration, P->radius);
-  return ANCF_OK;
+  return contact_initial(L, index, allow_initial, with);
 }
 
 int case_load_contacts(loader *L, cnode *contacts) {

@@ -37,6 +37,7 @@
 struct ancf_beam_set {
   int n, self, nb, ngauss;
   int *element, *group;   /* [n] scene element, side (0 or 1)          */
+  int *ends;              /* [n] 1: first of its body, 2: last, 3: both */
   int *body;              /* [n]                                        */
   double *arc0, *arc1;    /* [n] arc-length interval along its body     */
   double *S4;             /* [n x 4 nb] shape weights at 0, 1/3, 2/3, 1 */
@@ -55,6 +56,7 @@ void ancf_beam_contact_free(ancf_beam_set *B) {
   if (!B)
     return;
   free(B->element);
+  free(B->ends);
   free(B->group);
   free(B->body);
   free(B->arc0);
@@ -97,6 +99,8 @@ static int add_bodies(ancf_beam_set *B, const ancf_scene *s, const int *bodies,
                          bd->name);
       int it = B->n++;
       B->element[it] = k, B->group[it] = group, B->body[it] = bodies[i];
+      B->ends[it] = (k == bd->first_element) |
+                    (k == bd->first_element + bd->nelements - 1) << 1;
       const void *data = ancf_scene_element_data(s, k);
       for (int p = 0; p < 4; p++) {
         double xi = p / 3.0;
@@ -138,6 +142,7 @@ int ancf_beam_contact_build(ancf_contact_pair *P, const ancf_scene *s,
   B->exclusion = self_exclusion, B->ncoord = s->ncoord;
   ancf_gauss_legendre(B->ngauss, B->gxi, B->gw);
   B->element = malloc((size_t)n * sizeof *B->element);
+  B->ends = malloc((size_t)n * sizeof *B->ends);
   B->group = malloc((size_t)n * sizeof *B->group);
   B->body = malloc((size_t)n * sizeof *B->body);
   B->arc0 = malloc((size_t)n * sizeof *B->arc0);
@@ -149,7 +154,7 @@ int ancf_beam_contact_build(ancf_contact_pair *P, const ancf_scene *s,
   B->ev = malloc((size_t)n * 3 * B->nb * sizeof *B->ev);
   B->ec = malloc((size_t)n * 3 * B->nb * sizeof *B->ec);
   B->q_commit = malloc(((size_t)s->ncoord + 1) * sizeof *B->q_commit);
-  if (!B->element || !B->group || !B->body || !B->arc0 || !B->arc1 ||
+  if (!B->element || !B->ends || !B->group || !B->body || !B->arc0 || !B->arc1 ||
       !B->len || !B->S4 || !B->box || !B->e || !B->ev || !B->ec ||
       !B->q_commit)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
@@ -358,17 +363,63 @@ static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i,
     int npts = point ? 1 : B->ngauss;
     for (int g = 0; g < npts; g++) {
       double xa = point ? 0.5 : B->gxi[g], xb = 0.5;
-      if (ancf_beam_pair_project(&A, &C, point, &xa, &xb) != 0)
+      int mode = point ? 2 : 1, found;
+      found = ancf_beam_pair_project(&A, &C, point, &xa, &xb);
+      if (found == 1 && !point && ((xb < 0.0 && (B->ends[b] & 1)) ||
+                                   (xb >= 1.0 && (B->ends[b] & 2)))) {
+        /* beyond the end of b's body: the end itself is the closest */
+        xb = xb < 0.0 ? 0.0 : 1.0;
+        mode = 0;
+      } else if (found != 0) {
         continue;
+      }
       ancf_contact_law L = point ? point_law(P) : P->law;
       double w = point ? 1.0 : 0.5 * B->gw[g] * B->len[a];
-      int rc = ancf_beam_pair_force(&A, &C, point, xa, xb, B->radius_sum, &L,
+      int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L,
                                     w, vp, statics, &B->out);
       if (rc < 0)
         return -1;
       if (rc == 0)
         sink_add(k, a, b, &B->out, vp);
     }
+  }
+  return 0;
+}
+
+/* The ends of item a's body that a holds (its first or last element)
+ * against b's axis: a point force each (point_stiffness), so a tip that
+ * lands on another part is felt at its end and not only where a Gauss
+ * point happens to be. */
+static int pair_ends(const ancf_contact_pair *P, pair_sink *k, int a, int b,
+                     int statics) {
+  ancf_beam_set *B = (ancf_beam_set *)P->beams;
+  const int nb = B->nb, nc = 3 * nb;
+  ancf_beam_curve A = {nb, B->S4 + (size_t)a * 4 * nb,
+                       B->e + (size_t)a * 3 * nb};
+  ancf_beam_curve C = {nb, B->S4 + (size_t)b * 4 * nb,
+                       B->e + (size_t)b * 3 * nb};
+  double vp[ANCF_BEAM_NC];
+  memcpy(vp, B->ev + (size_t)a * nc, (size_t)nc * sizeof *vp);
+  memcpy(vp + nc, B->ev + (size_t)b * nc, (size_t)nc * sizeof *vp);
+  for (int end = 0; end < 2; end++) {
+    if (!(B->ends[a] & (1 << end)))
+      continue;
+    double xa = end, xb = 0.5;
+    int mode = 1, found = ancf_beam_pair_project(&A, &C, 0, &xa, &xb);
+    if (found == 1 && ((xb < 0.0 && (B->ends[b] & 1)) ||
+                       (xb >= 1.0 && (B->ends[b] & 2)))) {
+      xb = xb < 0.0 ? 0.0 : 1.0; /* end against end */
+      mode = 0;
+    } else if (found != 0) {
+      continue;
+    }
+    ancf_contact_law L = point_law(P);
+    int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L,
+                                  1.0, vp, statics, &B->out);
+    if (rc < 0)
+      return -1;
+    if (rc == 0)
+      sink_add(k, a, b, &B->out, vp);
   }
   return 0;
 }
@@ -391,7 +442,9 @@ static int evaluate_all(const ancf_scene *s, ancf_contact_pair *P,
     int i = B->bp.pairs[2 * c], j = B->bp.pairs[2 * c + 1];
     if (!allowed(B, i, j))
       continue;
-    if (pair_evaluate(P, k, i, j, v == NULL, point_treatment(B, i, j)) != 0)
+    if (pair_evaluate(P, k, i, j, v == NULL, point_treatment(B, i, j)) != 0 ||
+        pair_ends(P, k, i, j, v == NULL) != 0 ||
+        pair_ends(P, k, j, i, v == NULL) != 0)
       return ANCF_ERR_SOLVE;
   }
   return ANCF_OK;
@@ -437,4 +490,37 @@ double *ancf_beam_contact_state(ancf_contact_pair *P) {
 
 void ancf_beam_contact_set_radius(ancf_contact_pair *P, double radius_sum) {
   P->beams->radius_sum = radius_sum;
+}
+
+void ancf_beam_contact_sample(const ancf_scene *s, const ancf_contact_pair *P,
+                              int k, double xi, const double *q,
+                              double *pressure) {
+  const ancf_beam_set *B = P->beams;
+  const int nb = B->nb;
+  double ea[3 * ANCF_BEAM_MAX_BLOCKS], eb[3 * ANCF_BEAM_MAX_BLOCKS];
+  for (int i = 0; i < B->n; i++) {
+    if (B->element[i] != k)
+      continue;
+    ancf_scene_gather(s, k, q, ea);
+    ancf_beam_curve A = {nb, B->S4 + (size_t)i * 4 * nb, ea};
+    for (int j = 0; j < B->n; j++) {
+      if (!allowed(B, i, j))
+        continue;
+      ancf_scene_gather(s, B->element[j], q, eb);
+      ancf_beam_curve C = {nb, B->S4 + (size_t)j * 4 * nb, eb};
+      double xa = xi, xb = 0.5;
+      if (ancf_beam_pair_project(&A, &C, 0, &xa, &xb) != 0)
+        continue;
+      double S[ANCF_BEAM_MAX_BLOCKS], dS[ANCF_BEAM_MAX_BLOCKS];
+      double d2S[ANCF_BEAM_MAX_BLOCKS], ra[3], rb[3], t[3], t2[3];
+      ancf_beam_curve_eval(&A, xi, S, dS, d2S, ra, t, t2);
+      ancf_beam_curve_eval(&C, xb, S, dS, d2S, rb, t, t2);
+      double dx = ra[0] - rb[0], dy = ra[1] - rb[1], dz = ra[2] - rb[2];
+      double p = B->radius_sum - sqrt(dx * dx + dy * dy + dz * dz);
+      ancf_contact_normal N;
+      ancf_contact_normal_force(&P->law, p, 0.0, 1, &N);
+      *pressure += N.force;
+    }
+    return;
+  }
 }

@@ -38,12 +38,14 @@ typedef struct ancf_beam_pair_out {
   double K[ANCF_BEAM_NC * ANCF_BEAM_NC], C[ANCF_BEAM_NC * ANCF_BEAM_NC];
   double H[ANCF_BEAM_NC * ANCF_BEAM_NC]; /* scratch: the gap's Hessian     */
 } ancf_beam_pair_out;
-/* The normal law at the stationary point (xa, xb) of (A, B), times weight
- * (1: point contact, a force per depth; a Gauss weight times length: line
- * contact): Q, dQ/dx, dQ/dv over [e_A, e_B] with v their velocities. 0 in
- * contact, 1 not (g >= 0), -1 degenerate (coincident axes). */
+/* The normal law at (xa, xb) of (A, B), times weight (1: point contact, a
+ * force per depth; a Gauss weight times length: line contact): Q, dQ/dx,
+ * dQ/dv over [e_A, e_B] with v their velocities. mode: 2 point contact
+ * (both a stationary point), 1 line contact (xb stationary), 0 both fixed
+ * (a point against a body's end). 0 in contact, 1 not (g >= 0), -1
+ * degenerate (coincident axes). */
 int ancf_beam_pair_force(const ancf_beam_curve *A, const ancf_beam_curve *B,
-                         int point, double xa, double xb, double radius_sum,
+                         int mode, double xa, double xb, double radius_sum,
                          const ancf_contact_law *law, double weight,
                          const double *v, int statics,
                          ancf_beam_pair_out *out);
@@ -104,6 +106,13 @@ void ancf_beam_contact_totals(const struct ancf_scene *s,
  * the next step, from the angle of the axes at q. */
 void ancf_beam_contact_commit(const struct ancf_scene *s, ancf_contact_pair *P,
                               const double *q);
+
+/* The line load of the normal law (without its damper) at the point xi of
+ * scene element k against the axes of the set's other elements, at q:
+ * added to *pressure (for output). */
+void ancf_beam_contact_sample(const struct ancf_scene *s,
+                              const ancf_contact_pair *P, int k, double xi,
+                              const double *q, double *pressure);
 
 /* The set's state (the last accepted coordinates, ncoord doubles, which
  * choose each pair's treatment) for checkpoints; the radii's sum. */

@@ -139,7 +139,9 @@ int ancf_beam_pair_project(const ancf_beam_curve *A, const ancf_beam_curve *B,
 }
 
 /* g, g_x [N] and H [N x N] (column-major) at the stationary point; m = 1
- * (line: xi_A fixed) or 2 (point). N = 3 (nbA + nbB). */
+ * (line: xi_A fixed) or 2 (point), or m = 0: both points fixed (a point
+ * against the end of a body's axis, where the closest point is the end
+ * itself, not a stationary point). N = 3 (nbA + nbB). */
 static int pair_gap(const ancf_beam_curve *A, const ancf_beam_curve *B,
                     int m, double xa, double xb, double radius_sum,
                     double *g, double *gx, double *H) {
@@ -174,6 +176,8 @@ static int pair_gap(const ancf_beam_curve *A, const ancf_beam_curve *B,
   /* the xi terms: dd/dxi_A = r_A', dd/dxi_B = -r_B' */
   double dd[2][3], X[2][6 * ANCF_BEAM_MAX_BLOCKS], M[4];
   int np = 0;
+  if (m == 0)
+    return 0;
   if (m == 2) {
     memcpy(dd[np], G.drA, sizeof G.drA);
     np++;
@@ -230,14 +234,14 @@ static int pair_gap(const ancf_beam_curve *A, const ancf_beam_curve *B,
 }
 
 int ancf_beam_pair_force(const ancf_beam_curve *A, const ancf_beam_curve *B,
-                         int point, double xa, double xb, double radius_sum,
+                         int mode, double xa, double xb, double radius_sum,
                          const ancf_contact_law *law, double weight,
                          const double *v, int statics,
                          ancf_beam_pair_out *out) {
   const int N = 3 * (A->nb + B->nb);
   double gx[6 * ANCF_BEAM_MAX_BLOCKS];
   double *H = out->H;
-  if (pair_gap(A, B, point ? 2 : 1, xa, xb, radius_sum, &out->g, gx, H) != 0)
+  if (pair_gap(A, B, mode, xa, xb, radius_sum, &out->g, gx, H) != 0)
     return -1;
   if (out->g >= 0.0)
     return 1;

@@ -458,6 +458,11 @@ void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
   const ancf_element_type *T = s->element_type[k];
   const void *data = ancf_scene_element_data(s, k);
   for (int p = 0; p < s->ncontacts; p++) {
+    if (s->contacts[p].beams) {
+      if (T->dim == 1)
+        ancf_beam_contact_sample(s, &s->contacts[p], k, xi[0], q, pressure);
+      continue;
+    }
     const ancf_force_element *fe = ce_find(s, &s->contacts[p], k);
     if (!fe)
       continue;
