@@ -177,6 +177,17 @@ target_link_libraries(test_force_elements PRIVATE ancf)
 add_test(NAME force_elements_fd COMMAND test_force_elements)
 set_tests_properties(force_elements_fd PROPERTIES LABELS unit)
 
+# Contact with rigid primitives (engine/core/contact/): the gap functions'
+# n and N, the law's dF/dy and dF/dyd, and whole contact elements' K and C
+# (beam and shell against a plane, a sphere and a cylinder, fixed to ground
+# or carried by a rigid body; penalty, damping, Coulomb and bristle
+# friction) against central differences at random states; rigid-motion
+# invariance (tests/test_contact.c)
+add_executable(test_contact test_contact.c)
+target_link_libraries(test_contact PRIVATE ancf)
+add_test(NAME contact_jacobians COMMAND test_contact)
+set_tests_properties(contact_jacobians PROPERTIES LABELS unit)
+
 # Double shell pendulum (seed Sect. 6.4): mesh sequence with generalized-
 # alpha, 12x8 with IDA too (tests/check_double_pendulum.py)
 add_test(NAME double_shell_pendulum_mesh_sequence
