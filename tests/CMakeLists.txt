@@ -583,3 +583,12 @@ add_test(NAME rotational_force_elements
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_rotational_forces.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/rotational_forces)
 set_tests_properties(rotational_force_elements PROPERTIES LABELS "reference;dynamics")
+
+# A flat-belt drive: two pulleys, a closed pre-tensioned ANCF belt with
+# friction, a motor and a viscous brake (cases/contact/belt_drive.yaml):
+# transmitted torque, Euler-Eytelwein along the slip arc, force balance of
+# the wraps and the tensioner, GA against IDA (tests/check_belt_drive.py)
+add_test(NAME belt_drive
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_belt_drive.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/belt_drive)
+set_tests_properties(belt_drive PROPERTIES LABELS "reference;dynamics")
