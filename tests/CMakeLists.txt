@@ -623,3 +623,12 @@ add_test(NAME contact_dynamics_slow
                  --slow)
 set_tests_properties(contact_dynamics_slow PROPERTIES
                      LABELS "reference;dynamics;slow")
+
+# A flat-belt drive: two pulleys, a closed pre-tensioned ANCF belt with
+# friction, a motor and a viscous brake (cases/contact/belt_drive.yaml):
+# transmitted torque, Euler-Eytelwein along the slip arc, force balance of
+# the wraps and the tensioner, GA against IDA (tests/check_belt_drive.py)
+add_test(NAME belt_drive
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_belt_drive.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/belt_drive)
+set_tests_properties(belt_drive PROPERTIES LABELS "reference;dynamics")
