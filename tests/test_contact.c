@@ -548,7 +548,7 @@ static int eval_at(const scene_info *si, const double *x, const double *v,
   memset(o->Q, 0, (size_t)n * sizeof(double));
   memset(o->K, 0, (size_t)n * (size_t)n * sizeof(double));
   memset(o->C, 0, (size_t)n * (size_t)n * sizeof(double));
-  ancf_force_eval ev = {x, v, 0.5, si->st->statics, o->Q, o->K, o->C};
+  ancf_force_eval ev = {x, v, 0.5, si->st->statics, o->Q, o->K, o->C, NULL, 0};
   return si->fe->type->eval(si->fe, &ev);
 }
 
@@ -556,7 +556,7 @@ static double energy_at(const scene_info *si, const double *x,
                         const double *v) {
   double Q[NMAX];
   ancf_force_report r;
-  ancf_force_eval ev = {x, v, 0.5, si->st->statics, Q, NULL, NULL};
+  ancf_force_eval ev = {x, v, 0.5, si->st->statics, Q, NULL, NULL, NULL, 0};
   si->fe->type->report(si->fe, &ev, &r);
   return r.energy;
 }

@@ -110,14 +110,14 @@ static int eval_at(const ancf_force_element *fe, const double *x,
   memset(o->Q, 0, sizeof o->Q);
   memset(o->K, 0, (size_t)n * (size_t)n * sizeof(double));
   memset(o->C, 0, (size_t)n * (size_t)n * sizeof(double));
-  ancf_force_eval ev = {x, v, T_EVAL, statics, o->Q, o->K, o->C};
+  ancf_force_eval ev = {x, v, T_EVAL, statics, o->Q, o->K, o->C, NULL, 0};
   return fe->type->eval(fe, &ev);
 }
 
 static int report_at(const ancf_force_element *fe, const double *x,
                      const double *v, int statics, ancf_force_report *r) {
   double Q[NMAX];
-  ancf_force_eval ev = {x, v, T_EVAL, statics, Q, NULL, NULL};
+  ancf_force_eval ev = {x, v, T_EVAL, statics, Q, NULL, NULL, NULL, 0};
   return fe->type->report(fe, &ev, r);
 }
 

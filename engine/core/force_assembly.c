@@ -135,14 +135,17 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
       memset(K, 0, (size_t)n * (size_t)n * sizeof *K);
     if (damp)
       memset(C, 0, (size_t)n * (size_t)n * sizeof *C);
+    char why[200] = "";
     ancf_force_eval ev = {x, xv, t, v == NULL, Q, vals ? K : NULL,
-                          damp ? C : NULL};
+                          damp ? C : NULL, why, sizeof why};
     if (fe->type->eval(fe, &ev) != 0)
       return ancf_fail(err, ANCF_ERR_SOLVE,
                        "at t = %.6g: force element '%s' (%s) cannot be "
-                       "evaluated at this state (coincident points, or a "
-                       "value that is not finite)",
-                       t, fe->name, fe->type->name);
+                       "evaluated at this state: %s",
+                       t, fe->name, fe->type->name,
+                       why[0] ? why
+                              : "coincident points, or a value that is not "
+                                "finite");
     for (int i = 0; R && i < n; i++) {
       int d = m->dof_of_coord[force_coord(m, fe, i)];
       if (d >= 0)
@@ -178,7 +181,7 @@ int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
     force_gather(m, fe, a->q, x);
-    ancf_force_eval ev = {x, a->force_zero, t, 0, Q, NULL, NULL};
+    ancf_force_eval ev = {x, a->force_zero, t, 0, Q, NULL, NULL, NULL, 0};
     ancf_force_report r;
     if (fe->type->report(fe, &ev, &r) != 0)
       return ancf_fail(err, ANCF_ERR_SOLVE,
@@ -318,7 +321,7 @@ int ancf_assembly_commit(ancf_assembly *a, const double *u, const double *w,
       continue;
     force_gather(m, fe, a->q, x);
     force_gather(m, fe, v ? v : a->force_zero, xv);
-    ancf_force_eval ev = {x, xv, t, v == NULL, Q, NULL, NULL};
+    ancf_force_eval ev = {x, xv, t, v == NULL, Q, NULL, NULL, NULL, 0};
     ANCF_CALL(fe->type->commit(fe, &ev, err));
   }
   return ANCF_OK;

@@ -22,6 +22,8 @@
 #ifndef ANCF_FORCE_ELEMENT_H
 #define ANCF_FORCE_ELEMENT_H
 
+#include <stddef.h>
+
 #include "engine/base/params.h"
 #include "engine/base/status.h"
 
@@ -48,6 +50,10 @@ typedef struct ancf_force_eval {
   double *Q;        /* out [ncoord]: the generalized force                   */
   double *K;        /* out [ncoord^2] dQ/dx, column-major, or NULL           */
   double *C;        /* out [ncoord^2] dQ/dv, column-major, or NULL           */
+  /* out: when eval fails, why (a kind may fill it, why_size bytes; the
+   * caller zeroes it); NULL: no room for a reason */
+  char *why;
+  size_t why_size;
 } ancf_force_eval;
 
 /* What summary.json and the `force_element` probe report of an element. */
@@ -80,8 +86,9 @@ typedef struct ancf_force_type {
   /* 1 if dQ/dx may be unsymmetric (dampers, follower torques, motors), so
    * CHOLMOD may not factor the iteration matrix. */
   int (*unsymmetric)(const ancf_force_element *fe);
-  /* 1 if it depends on the velocities (dQ/dv not zero): the modal solver
-   * refuses it (its modes are undamped). */
+  /* 1 if it depends on the velocities (dQ/dv not zero): a damping matrix
+   * is assembled for the dynamic solvers (modal analysis ignores it, as it
+   * ignores Rayleigh damping: its modes are the undamped ones). */
   int (*velocity_dependent)(const ancf_force_element *fe);
   /* Kinds with a state (the anchors of contact friction) or a check of
    * the accepted state; all may be NULL. commit: after every accepted step

@@ -28,7 +28,7 @@ static int force_one(loader *L, cnode *f, int index, int *cap) {
   ancf_force_element fe;
   memset(&fe, 0, sizeof fe);
   fe.type = T;
-  snprintf(fe.name, sizeof fe.name, "force %d", index);
+  snprintf(fe.name, sizeof fe.name, "force_%d", index);
   if ((name = cn_get(f, "name"))) {
     ANCF_CALL(case_read_name(L, name, "force element name", fe.name));
     for (int k = 0; k < m->nforces; k++)

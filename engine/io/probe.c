@@ -83,7 +83,7 @@ int ancf_probe_force_element(const ancf_case *cs, int f, const double *q,
       xv[pos] = v ? v[off + c] : 0.0;
     }
   }
-  ancf_force_eval ev = {x, xv, t, statics, Q, NULL, NULL};
+  ancf_force_eval ev = {x, xv, t, statics, Q, NULL, NULL, NULL, 0};
   return fe->type->report(fe, &ev, out);
 }
 

@@ -531,7 +531,7 @@ int ancf_contact_pair_totals(const ancf_scene *s, int pair, const double *q,
         xv[pos] = v ? v[off + c] : 0.0;
       }
     }
-    ancf_force_eval ev = {x, xv, 0.0, v == NULL, Q, NULL, NULL};
+    ancf_force_eval ev = {x, xv, 0.0, v == NULL, Q, NULL, NULL, NULL, 0};
     ce_totals(fe, &ev, out);
   }
   return ANCF_OK;

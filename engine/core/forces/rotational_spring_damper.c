@@ -41,6 +41,7 @@
  * ramp: TIME FUNCTION (of the torque), allow_negative: false}. k and c
  * must be >= 0 unless allow_negative: true. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -127,8 +128,16 @@ static int rsd_law(const rsd_data *D, const ancf_force_eval *ev,
   if (ancf_revolute_angle_eval(&D->angle, ev->x, ev->statics ? NULL : ev->v,
                                S) != 0)
     return -1;
-  if (D->k != 0.0 && fabs(S->phi) > RSD_PHI_LIMIT)
-    return -1; /* the spring's range (file comment, Choices) */
+  if (D->k != 0.0 && fabs(S->phi) > RSD_PHI_LIMIT) {
+    /* the spring's range (file comment, Choices) */
+    if (ev->why)
+      snprintf(ev->why, ev->why_size,
+               "the joint turned %.3g rad from the reference, beyond the "
+               "spring's range |phi| < 0.9 pi (a pure function of the "
+               "state cannot count turns)",
+               S->phi);
+    return -1;
+  }
   double g = D->has_ramp ? ancf_ramp_value(&D->ramp, ev->t) : 1.0;
   *tau = -D->k * (S->phi - D->phi0) - D->c * S->rate + D->torque * g;
   return isfinite(*tau) ? 0 : -1;

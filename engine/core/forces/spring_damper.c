@@ -71,13 +71,21 @@ static void sd_free(void *data) {
 }
 
 /* A table law: a piecewise-linear table of (argument, force). */
-static int sd_table(const ancf_param_value *v, int *has, ancf_ramp *out,
-                    ancf_error *err) {
+static int sd_table(const ancf_param_value *v, int allow_negative, int *has,
+                    ancf_ramp *out, ancf_error *err) {
   if (!v->present)
     return ANCF_OK;
   if (v->ramp.kind != ANCF_RAMP_TABLE)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "give a table of [argument, force] rows");
+  for (int i = 1; !allow_negative && i < v->ramp.npoints; i++)
+    if (v->ramp.f[i] < v->ramp.f[i - 1])
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "the force must not fall as its argument grows (row "
+                       "%d: a negative stiffness or damping feeds energy "
+                       "into the bodies; say allow_negative: true if that "
+                       "is meant)",
+                       i + 1);
   *has = 1;
   return ancf_ramp_copy(out, &v->ramp);
 }
@@ -170,11 +178,17 @@ static int sd_build(ancf_force_element *fe, const ancf_scene *s,
                      "the rest length must be > 0, got %g", D->L0);
   }
   *bad = SD_FTAB;
-  ANCF_CALL(sd_table(&v[SD_FTAB], &D->has_force_table, &D->force_table, err));
+  int neg = v[SD_NEG].present && v[SD_NEG].flag;
+  ANCF_CALL(sd_table(&v[SD_FTAB], neg, &D->has_force_table, &D->force_table,
+                     err));
   *bad = SD_CTAB;
-  ANCF_CALL(
-      sd_table(&v[SD_CTAB], &D->has_damping_table, &D->damping_table, err));
+  ANCF_CALL(sd_table(&v[SD_CTAB], neg, &D->has_damping_table,
+                     &D->damping_table, err));
   *bad = SD_RAMP;
+  if (v[SD_RAMP].present && !v[SD_ACT].present)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "ramp: is the actuator's time function: give actuator: "
+                     "(a force), or leave ramp: out");
   if (v[SD_RAMP].present) {
     D->has_ramp = 1;
     ANCF_CALL(ancf_ramp_copy(&D->ramp, &v[SD_RAMP].ramp));
