@@ -165,14 +165,16 @@ typedef struct setting { /* damping c; Coulomb: slip speed eps, (law) |v_t|
                             U(lo, hi) */
   const char *name;
   double c;
-  int friction;
+  const ancf_friction_type *friction;
   double eps, lo, hi;
   int statics, separating;
 } setting;
 
-#define NONE ANCF_FRICTION_NONE
-#define COUL ANCF_FRICTION_COULOMB
-#define BRIS ANCF_FRICTION_BRISTLE
+extern const ancf_friction_type ancf_friction_coulomb;
+extern const ancf_friction_type ancf_friction_bristle;
+#define NONE ((const ancf_friction_type *)NULL)
+#define COUL (&ancf_friction_coulomb)
+#define BRIS (&ancf_friction_bristle)
 static const setting law_settings[] = {
     {"penalty", 0.0, NONE, 0, 0, 1, 0, 0},
     {"penalty + damping", 0.5, NONE, 0, 0, 1, 0, 0},

@@ -166,44 +166,41 @@ static int contact_primitive(loader *L, cnode *with, ancf_contact_pair *P) {
   return ANCF_OK;
 }
 
+/* friction: {law: NAME, ...}: a friction law of the registry
+ * (engine/core/contact/friction_registry.c) and its keys. */
 static int contact_friction(loader *L, cnode *f, int dynamic,
                             ancf_contact_law *law) {
   cnode *v;
   ANCF_CALL(case_expect_kind(L, f, CN_MAP, "friction"));
   ANCF_CALL(case_need(L, f, "law", "friction", &v));
   ANCF_CALL(case_expect_kind(L, v, CN_SCALAR, "friction law"));
-  if (strcmp(v->scalar, "coulomb") == 0) {
-    law->friction = ANCF_FRICTION_COULOMB;
-    if (!dynamic)
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: friction law coulomb is regularized in the slip "
-                       "speed, which a static solve does not have (no "
-                       "friction would act): use law: bristle",
-                       case_where(L, v));
-  } else if (strcmp(v->scalar, "bristle") == 0) {
-    law->friction = ANCF_FRICTION_BRISTLE;
-  } else {
+  const ancf_friction_type *T = ancf_friction_type_find(v->scalar);
+  if (!T) {
+    char known[256];
+    ancf_friction_type_list(known, sizeof known);
     return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: unknown friction law '%s' (coulomb: regularized "
-                     "Coulomb; bristle: elastic stick-slip)",
-                     case_where(L, v), v->scalar);
+                     "%s: unknown friction law '%s' (%s; docs/contact.md)",
+                     case_where(L, v), v->scalar, known);
   }
-  ANCF_CALL(case_need(L, f, "mu", "friction", &v));
-  ANCF_CALL(case_read_number(L, v, &law->mu));
-  if (!(law->mu >= 0.0) || !isfinite(law->mu))
+  if (T->needs_velocities && !dynamic)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: mu must be a finite number >= 0, got %g",
-                     case_where(L, v), law->mu);
-  if (law->friction == ANCF_FRICTION_COULOMB) {
-    ANCF_CALL(case_need(L, f, "slip_speed", "coulomb friction", &v));
-    ANCF_CALL(case_read_positive(L, v, "slip_speed", &law->slip_speed));
-    return cn_check_unused(f, "coulomb friction", "law, mu, slip_speed",
-                           L->err);
+                     "%s: friction law %s is regularized in the slip speed, "
+                     "which a static solve does not have (no friction would "
+                     "act): use law: bristle",
+                     case_where(L, v), T->name);
+  char what[96];
+  snprintf(what, sizeof what, "%s friction", T->name);
+  case_params P;
+  int rc = case_read_params(L, f, what, "law", T->params, &P);
+  if (rc == ANCF_OK) {
+    ancf_error why;
+    int bad = -1;
+    law->friction = T;
+    if (T->build(law, P.v, &bad, &why) != ANCF_OK)
+      rc = case_param_error(L, &P, f, bad, &why);
   }
-  ANCF_CALL(case_need(L, f, "stiffness", "bristle friction", &v));
-  ANCF_CALL(case_read_positive(L, v, "tangential stiffness",
-                               &law->tangential_stiffness));
-  return cn_check_unused(f, "bristle friction", "law, mu, stiffness", L->err);
+  case_params_free(&P);
+  return rc;
 }
 
 /* radius: (beams) or offset: (shells), with their defaults. */
@@ -392,7 +389,7 @@ static int contact_beams(loader *L, cnode *e, int index, pair_bodies *B,
   }
   P->radius = fmin(Ra, Rb);
   ANCF_CALL(contact_law(L, e, P));
-  if (P->law.friction != ANCF_FRICTION_NONE)
+  if (P->law.friction)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: friction between beams is not implemented: this "
                      "contact would be frictionless; leave friction: out "

@@ -23,6 +23,7 @@
 #ifndef ANCF_CONTACT_H
 #define ANCF_CONTACT_H
 
+#include "engine/base/params.h"
 #include "engine/base/status.h"
 #include "engine/core/force_element.h"
 
@@ -52,20 +53,15 @@ typedef struct ancf_primitive {
 int ancf_primitive_gap(const ancf_primitive *P, const double y[3],
                        double offset, double *g, double n[3], double N[9]);
 
-/* ---- the laws at one point (contact_law.c) --------------------------------- */
-enum ancf_friction_law {
-  ANCF_FRICTION_NONE,
-  ANCF_FRICTION_COULOMB, /* regularized: F_t = -mu F_n v_t / sqrt(v_t^2 + eps^2) */
-  ANCF_FRICTION_BRISTLE  /* elastic stick-slip: a tangential spring to an
-                            anchor, capped at mu F_n (return mapping)      */
-};
+/* ---- the laws at one point (contact_law.c, friction_*.c) ------------------ */
+struct ancf_friction_type;
 
 typedef struct ancf_contact_law {
   double stiffness;  /* k, normal force per unit length (area) and depth   */
   double damping;    /* c, per unit length (area) and penetration rate     */
   double onset;      /* delta: the depth over which the stiffness ramps
                         from 0 to k (the force is C1 in the depth)         */
-  int friction;      /* enum ancf_friction_law                             */
+  const struct ancf_friction_type *friction; /* its kind, NULL: none       */
   double mu;         /* Coulomb coefficient                                */
   double slip_speed; /* eps of the regularized law                         */
   double tangential_stiffness; /* k_t of the bristle law, per unit length  */
@@ -98,6 +94,40 @@ typedef struct ancf_contact_normal {
 void ancf_contact_normal_force(const ancf_contact_law *law, double p,
                                double pd, int statics,
                                ancf_contact_normal *out);
+
+/* The normal force at a point and its gradients (rows) in y and y', the
+ * penalty energy: what a friction law builds on. */
+typedef struct ancf_contact_normal_state {
+  double p, fN, dfy[3], dfv[3], energy;
+} ancf_contact_normal_state;
+void ancf_contact_normal_state_at(const ancf_contact_law *law,
+                                  const ancf_contact_point *pt,
+                                  ancf_contact_normal_state *S);
+
+/* A friction law: one file (friction_*.c) and one line in
+ * friction_registry.c (docs/architecture.md). Its keys besides `law` are
+ * its parameter table; build fills the law's numbers it uses. */
+typedef struct ancf_friction_type {
+  const char *name;           /* friction: {law: NAME}                      */
+  const ancf_param *params;   /* its keys (mu, ...)                         */
+  int (*build)(ancf_contact_law *law, const ancf_param_value *values,
+               int *bad_param, ancf_error *err);
+  int needs_velocities;       /* 1: a static solve refuses it               */
+  int anchored;               /* 1: a tangential anchor per contact point,
+                                 state carried between steps                */
+  /* adds its force to out (F, Fy, Fv, tangential, energy, dissipation,
+   * stick) at a point in contact with the normal state S */
+  void (*eval)(const ancf_contact_law *law, const ancf_contact_point *pt,
+               const ancf_contact_normal_state *S, ancf_contact_force *out);
+  /* anchored laws: the anchor after an accepted step, in contact */
+  void (*commit)(const ancf_contact_law *law, const ancf_contact_point *pt,
+                 const ancf_contact_normal_state *S, double *anchor);
+  /* for output at a point between the Gauss points (no anchor there): its
+   * force per unit length or area, from the force of the law there */
+  double (*sample)(const ancf_contact_law *law, const ancf_contact_force *cf);
+} ancf_friction_type;
+const ancf_friction_type *ancf_friction_type_find(const char *name);
+void ancf_friction_type_list(char *buf, int size);
 
 /* The law at a point in contact (g < 0 or within the onset): F and its
  * derivatives; all zero when g >= 0. */

@@ -154,7 +154,7 @@ int ancf_contact_element_build(ancf_force_element *fe, const ancf_scene *s,
   D->w = malloc((size_t)D->npts * sizeof *D->w);
   if (!D->S || !D->w)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  if (pair->law.friction == ANCF_FRICTION_BRISTLE) {
+  if (pair->law.friction && pair->law.friction->anchored) {
     D->anchor = malloc((size_t)D->npts * 3 * sizeof *D->anchor);
     if (!D->anchor)
       return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
@@ -429,7 +429,7 @@ static void ce_state_reset(const ancf_force_element *fe, const double *x) {
  * penalty energy: a symmetric tangent that depends on positions only. */
 static int ce_unsymmetric(const ancf_force_element *fe) {
   const ce_data *D = fe->data;
-  return D->pair->law.friction != ANCF_FRICTION_NONE ||
+  return D->pair->law.friction != NULL ||
          D->pair->law.damping != 0.0;
 }
 
@@ -493,8 +493,8 @@ void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
         pt.g >= 0.0)
       continue;
     ancf_contact_law law = D->pair->law;
-    if (law.friction == ANCF_FRICTION_BRISTLE)
-      law.friction = ANCF_FRICTION_NONE; /* no anchor between Gauss points */
+    if (law.friction && law.friction->anchored)
+      law.friction = NULL; /* no anchor between Gauss points */
     ancf_contact_force cf;
     ancf_contact_law_eval(&law, &pt, &cf);
     *pressure += cf.normal;
@@ -502,12 +502,8 @@ void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
     for (int c = 0; c < 3; c++)
       vt2 += (yd[c] - nyd * pt.n[c]) * (yd[c] - nyd * pt.n[c]);
     *slip = fmax(*slip, sqrt(vt2));
-    if (D->pair->law.friction == ANCF_FRICTION_COULOMB)
-      *friction += sqrt(cf.tangential[0] * cf.tangential[0] +
-                        cf.tangential[1] * cf.tangential[1] +
-                        cf.tangential[2] * cf.tangential[2]);
-    else if (D->pair->law.friction == ANCF_FRICTION_BRISTLE)
-      *friction += D->pair->law.mu * cf.normal; /* its cap (see docs) */
+    if (D->pair->law.friction)
+      *friction += D->pair->law.friction->sample(&D->pair->law, &cf);
   }
 }
 
