@@ -141,6 +141,11 @@ set_target_properties(ancf_cli PROPERTIES
   INSTALL_RPATH "$ORIGIN/${ANCF_BIN_TO_LIB}")
 target_link_libraries(ancf_cli PRIVATE ancf)
 
+# Measurements, not tests (docs/performance.md): the cost of contact
+# detection against the element count.
+add_executable(bench_broad_phase bench/broad_phase.c)
+target_link_libraries(bench_broad_phase PRIVATE ancf_static m)
+
 # ---- install: header, libraries, CLI, pkg-config file, CMake package ----
 include(CMakePackageConfigHelpers)
 set(ANCF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ancf)

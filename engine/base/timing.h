@@ -35,6 +35,9 @@ typedef struct ancf_timings {
   /* CHOLMOD: factorizations done by its LU fallback (matrices that were
    * not positive definite, and those until Cholesky is tried again) */
   long fallback_factorizations;
+  /* the force elements and contacts of residual and Jacobian assemblies
+   * (inside residual_assembly and jacobian_assembly); calls = assemblies */
+  ancf_timer force_elements;
 } ancf_timings;
 
 static inline double ancf_clock(void) {

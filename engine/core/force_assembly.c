@@ -118,6 +118,11 @@ static void force_scatter_matrix(const ancf_assembly *a, int f,
       values[map[k]] -= B[k];
 }
 
+static int force_assemble_all(ancf_assembly *a, const double *v, double t,
+                              double *R, double *vals, double *damp,
+                              double *x, double *xv, double *Q, double *K,
+                              double *C, ancf_error *err);
+
 int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
                         double *R, double *vals, double *damp,
                         ancf_error *err) {
@@ -125,6 +130,20 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
   const size_t nc = ANCF_FORCE_MAX_COORDS;
   double *x = a->force_scratch, *xv = x + nc, *Q = xv + nc;
   double *K = Q + nc, *C = K + nc * nc;
+  if (ancf_scene_nforce_all(m) == 0 && m->ncontacts == 0)
+    return ANCF_OK;
+  double t_start = ancf_clock();
+  int rc = force_assemble_all(a, v, t, R, vals, damp, x, xv, Q, K, C, err);
+  ancf_timer_add(&a->timings.force_elements, t_start, 1);
+  return rc;
+}
+
+/* The loop of ancf_force_assemble (timed there). */
+static int force_assemble_all(ancf_assembly *a, const double *v, double t,
+                              double *R, double *vals, double *damp,
+                              double *x, double *xv, double *Q, double *K,
+                              double *C, ancf_error *err) {
+  const ancf_scene *m = a->scene;
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
     int n = fe->ncoord;

@@ -222,6 +222,7 @@ static void json_timings(FILE *f, const ancf_case *cs,
   json_timer(f, "element_jacobians", &T->element_jacobians, 1, ",");
   json_timer(f, "residual_assembly", &T->residual_assembly, 1, ",");
   json_timer(f, "jacobian_assembly", &T->jacobian_assembly, 1, ",");
+  json_timer(f, "force_elements_and_contact", &T->force_elements, 1, ",");
   json_timer(f, "factorization_symbolic", &T->symbolic, lin, ",");
   json_timer(f, "factorization_numeric", &T->numeric, lin, ",");
   json_timer(f, "solves", &T->solves, lin, ",");
