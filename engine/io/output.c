@@ -53,6 +53,8 @@ static void probes_header(FILE *f, const ancf_case *cs, int monitors) {
     fprintf(f, ",energy.kinetic,energy.strain,energy.gravity,"
                "energy.total,constraint.position,"
                "constraint.velocity");
+  if (monitors && cs->scene->ncontacts > 0)
+    fprintf(f, ",energy.friction_work");
   fprintf(f, "\n");
 }
 
@@ -434,6 +436,8 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
     fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.6g,%.6g", mon->kinetic,
             mon->strain, mon->gravity, mon->total, mon->position,
             mon->velocity);
+    if (cs->scene->ncontacts > 0)
+      fprintf(out->probes, ",%.12g", mon->dissipated);
     const double *v = &mon->kinetic;
     double *lo = &out->extreme_min.kinetic, *hi = &out->extreme_max.kinetic;
     for (int i = 0; i < 6; i++) {

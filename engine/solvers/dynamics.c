@@ -437,6 +437,7 @@ int ancf_dynamics_monitors(ancf_dynamics *d, const double *u, const double *w,
       for (int i = 0; i < n; i++)
         V -= s * g[i] * u[i];
     }
+  mon->dissipated = ancf_assembly_dissipated(d->a);
   mon->kinetic = T;
   mon->strain = U;
   mon->gravity = V;

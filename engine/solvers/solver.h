@@ -55,6 +55,9 @@ typedef struct ancf_run_stats {
 typedef struct ancf_monitors {
   double kinetic, strain, gravity, total;
   double position, velocity;   /* max |Phi|, max |Phi_u w + Phi_t|            */
+  /* the work contact friction has dissipated since the start (scenes
+   * with contacts; total + dissipated is the energy balance) */
+  double dissipated;
 } ancf_monitors;
 
 /* How Jacobians and linear systems are computed, the same for every solver
