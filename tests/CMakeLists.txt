@@ -188,6 +188,17 @@ target_link_libraries(test_contact PRIVATE ancf)
 add_test(NAME contact_jacobians COMMAND test_contact)
 set_tests_properties(contact_jacobians PROPERTIES LABELS unit)
 
+# Beam against beam contact (engine/core/contact/beam_pair.c,
+# beam_contact.c): the projection's stationarity, the pair's K, C in modes
+# 0, 1, 2 against central differences (re-projecting: the implicit-function
+# Hessian), Q = -dV/dx, rigid motion, and the set's scatter through the
+# assembly (crossed beams, a self-touching hairpin) against central
+# differences of the residual (tests/test_beam_contact.c)
+add_executable(test_beam_contact test_beam_contact.c)
+target_link_libraries(test_beam_contact PRIVATE ancf)
+add_test(NAME beam_contact_jacobians COMMAND test_beam_contact)
+set_tests_properties(beam_contact_jacobians PROPERTIES LABELS unit)
+
 # Double shell pendulum (seed Sect. 6.4): mesh sequence with generalized-
 # alpha, 12x8 with IDA too (tests/check_double_pendulum.py)
 add_test(NAME double_shell_pendulum_mesh_sequence
