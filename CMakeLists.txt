@@ -145,6 +145,8 @@ target_link_libraries(ancf_cli PRIVATE ancf)
 # detection against the element count.
 add_executable(bench_broad_phase bench/broad_phase.c)
 target_link_libraries(bench_broad_phase PRIVATE ancf_static m)
+add_executable(bench_ida_contact bench/ida_contact_events.c)
+target_link_libraries(bench_ida_contact PRIVATE ancf_static m)
 
 # ---- install: header, libraries, CLI, pkg-config file, CMake package ----
 include(CMakePackageConfigHelpers)

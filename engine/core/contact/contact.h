@@ -195,6 +195,12 @@ void ancf_contact_sample(const struct ancf_scene *s, int k, const double *xi,
                          const double *q, const double *v, double *pressure,
                          double *friction, double *slip);
 
+/* The smallest gap over the Gauss points of primitive pair `pair` at the
+ * full coordinates q (+inf without a point where the gap is defined): an
+ * event function for contact onset (bench/ida_contact_events.c). */
+double ancf_contact_min_gap(const struct ancf_scene *s, int pair,
+                            const double *q);
+
 /* The pair's totals at the full coordinates q and velocities v (NULL:
  * statics). */
 int ancf_contact_pair_totals(const struct ancf_scene *s, int pair,

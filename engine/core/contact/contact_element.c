@@ -507,6 +507,30 @@ void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
   }
 }
 
+double ancf_contact_min_gap(const ancf_scene *s, int pair, const double *q) {
+  const ancf_contact_pair *P = &s->contacts[pair];
+  double x[ANCF_FORCE_MAX_COORDS], zero[ANCF_FORCE_MAX_COORDS] = {0};
+  double best = INFINITY;
+  for (int e = P->first_element; !P->beams && e < P->first_element + P->nelements;
+       e++) {
+    const ancf_force_element *fe = &s->contact_elements[e];
+    const ce_data *D = fe->data;
+    int pos = 0;
+    for (int k = 0; k < fe->nnodes; k++) {
+      int off = s->node_offset[fe->node[k]];
+      for (int c = 0; c < s->node_ncoord[fe->node[k]]; c++)
+        x[pos++] = q[off + c];
+    }
+    for (int i = 0; i < D->npts; i++) {
+      double y[3], yd[3], g, n[3], N[9];
+      ce_kinematics(D, i, fe->ncoord, x, zero, y, yd, NULL);
+      if (!ancf_primitive_gap(&P->primitive, y, P->radius, &g, n, N))
+        best = fmin(best, g);
+    }
+  }
+  return best;
+}
+
 int ancf_contact_pair_totals(const ancf_scene *s, int pair, const double *q,
                              const double *v, ancf_contact_totals *out) {
   const ancf_contact_pair *P = &s->contacts[pair];
