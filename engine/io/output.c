@@ -409,6 +409,38 @@ int ancf_output_checkpoint(ancf_output *out, double t, long next_output,
   return ANCF_OK;
 }
 
+/* A row's monitors (and the finiteness of the state, the first and the
+ * extreme monitors for summary.json). */
+static void output_monitors(ancf_output *out, double t, const double *q,
+                            const ancf_monitors *mon) {
+  const ancf_scene *m = out->model;
+  int finite = 1;
+  for (int i = 0; i < m->ncoord && finite; i++)
+    finite = isfinite(q[i]);
+  if (out->monitors && mon)
+    for (const double *v = &mon->kinetic; v <= &mon->velocity && finite; v++)
+      finite = isfinite(*v);
+  if (!finite && out->nonfinite_steps++ == 0)
+    out->nonfinite_t = t;
+  if (!out->monitors || !mon)
+    return;
+  if (out->steps_written == 0)
+    out->first = *mon;
+  fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.6g,%.6g", mon->kinetic,
+          mon->strain, mon->gravity, mon->total, mon->position,
+          mon->velocity);
+  if (out->cs->scene->ncontacts > 0)
+    fprintf(out->probes, ",%.12g", mon->dissipated);
+  const double *v = &mon->kinetic;
+  double *lo = &out->extreme_min.kinetic, *hi = &out->extreme_max.kinetic;
+  for (int i = 0; i < 6; i++) {
+    if (out->steps_written == 0 || v[i] < lo[i])
+      lo[i] = v[i];
+    if (out->steps_written == 0 || v[i] > hi[i])
+      hi[i] = v[i];
+  }
+}
+
 int ancf_output_step(ancf_output *out, long step, double t, const double *q,
                      const double *v, const double *lambda,
                      const ancf_monitors *mon, int newton_iterations,
@@ -422,31 +454,7 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
     for (int k = 0; k < n; k++)
       fprintf(out->probes, ",%.12g", x[k]);
   }
-  int finite = 1;
-  for (int i = 0; i < m->ncoord && finite; i++)
-    finite = isfinite(q[i]);
-  if (out->monitors && mon)
-    for (const double *v = &mon->kinetic; v <= &mon->velocity && finite; v++)
-      finite = isfinite(*v);
-  if (!finite && out->nonfinite_steps++ == 0)
-    out->nonfinite_t = t;
-  if (out->monitors && mon && out->steps_written == 0)
-    out->first = *mon;
-  if (out->monitors && mon) {
-    fprintf(out->probes, ",%.12g,%.12g,%.12g,%.12g,%.6g,%.6g", mon->kinetic,
-            mon->strain, mon->gravity, mon->total, mon->position,
-            mon->velocity);
-    if (cs->scene->ncontacts > 0)
-      fprintf(out->probes, ",%.12g", mon->dissipated);
-    const double *v = &mon->kinetic;
-    double *lo = &out->extreme_min.kinetic, *hi = &out->extreme_max.kinetic;
-    for (int i = 0; i < 6; i++) {
-      if (out->steps_written == 0 || v[i] < lo[i])
-        lo[i] = v[i];
-      if (out->steps_written == 0 || v[i] > hi[i])
-        hi[i] = v[i];
-    }
-  }
+  output_monitors(out, t, q, mon);
   fprintf(out->probes, "\n");
   char path[1100];
   snprintf(path, sizeof path, "%s/probes.csv", out->directory);
