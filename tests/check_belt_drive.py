@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """check_belt_drive.py ANCF SRC OUT - a flat-belt drive
-(cases/contact/belt_drive.yaml: two pulleys, a closed ANCF belt of 36
+(cases/contact/belt_drive.yaml: two pulleys, a closed ANCF belt of 46
 elements with bristle friction mu = 0.3, a dead-weight tensioner F, the
 driver turned by a motor joint, the driven pulley braked by a viscous
 torque) against the closed forms of belt-drive theory:
@@ -16,6 +16,15 @@ torque) against the closed forms of belt-drive theory:
       T(phi) - m'v^2 = max(T_s - m'v^2, (T_t - m'v^2) exp(-mu psi)),
   psi the angle back from the exit, and the slip arc is
   ln((T_t - m'v^2) / (T_s - m'v^2)) / mu (< the wrap pi: no gross slip).
+  (Driver P1 winds in the top span, so the top is tight; the driven P2
+  takes the belt from the bottom, slack, span at -90 deg and pays it out
+  into the tight one at +90 deg: the slip arc ends at +90 deg.)
+  This is rigid-tangent creep (the belt sticks rigidly to the pulley in
+  the adhesion arc). The bristle law adds an elastic shear layer: in the
+  adhesion arc T'' = (k_t / EA)(T - T_s), so the slip arc is preceded by a
+  rise of length l = sqrt(EA / k_t) and starts at T_s / (1 - mu l / rho),
+  not T_s; the closed form holds to mu l / rho, which the case keeps at
+  2 % (k_t = 1e9) and this checker requires below the 3 % bound.
 
 Measured on the final state (t = 0.6 s; driver at constant speed since
 0.15 s), averaged over the VTU snapshots of the last 0.1 s (11 states 0.01 s
@@ -72,6 +81,14 @@ for name, val in (("R", R), ("rc", rc), ("D", D), ("mu", mu), ("F", F),
     if not m or float(m.group(1)) != val:
         fail.append(f"the case's parameter {name} is not {val}: update this "
                     "checker")
+# the bristles' shear layer against the rigid-tangent closed form (above)
+m = re.search(r"^  kt: ([0-9.e+-]+)", text, re.M)
+shear = mu * math.sqrt(EA / float(m.group(1))) / rho if m else 1.0
+print(f"bristle shear layer: mu sqrt(EA / k_t) / rho = {shear:.2e}")
+if not shear < 0.03:
+    fail.append(f"the bristles' shear layer mu sqrt(EA / k_t) / rho = "
+                f"{shear:.2e} is not below the 3 % bound of the profile: the "
+                "rigid-tangent creep profile does not apply; stiffen k_t")
 
 
 def row_at(rows, t):

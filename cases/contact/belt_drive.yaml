@@ -1,5 +1,5 @@
 # A flat-belt drive: two equal pulleys (surface radius R = 0.1 m, centre
-# distance D = 0.3 m, wrap pi on each), a closed belt of 36 ANCF beam
+# distance D = 0.3 m, wrap pi on each), a closed belt of 46 ANCF beam
 # elements with bristle (elastic stick-slip) friction mu = 0.3,
 # pre-tensioned by a dead-weight tensioner, the driver turned by a motor joint (spin-up to
 # omega), the driven pulley braked by a viscous torque c omega_2.
@@ -49,10 +49,30 @@
 # Belt: EA = 5e4 N (strain 0.5 % at T_t), EI = 5e-4 N m^2 (a belt:
 # EI / (T_s rho^2) = 3e-4, bending negligible), m' = 0.12 kg/m; bending:
 # exact, so that axial_strain is eps = |r'| - 1 and the tension T = EA eps.
-# Friction: bristle, k_t = 1e8 N/m per m (its elastic stretch at mu p, 7 um,
-# is 3 % of the creep slip over the slip arc). Regularized Coulomb
-# (slip_speed 1e-5, 1/200 of the largest creep speed) made generalized-alpha
-# halve its step 1400 times in 0.15 s (Newton's iterate leaves the band
+# Friction: bristle, k_t = 1e9 N/m per m. What k_t must be stiff against is
+# not its elastic stretch mu p / k_t (0.5 um) but the shear layer it adds:
+# in the adhesion arc the belt on the bristles obeys T'' = (k_t / EA)(T - T_s)
+# (dT/ds = k_t d, d' = eps - eps_s), so the slip arc is preceded by an
+# elastic rise of length l = sqrt(EA / k_t) and starts at
+# T_1 = T_s / (1 - mu l / rho) instead of T_s (rigid-tangent creep theory,
+# which the checker uses, is l -> 0). mu l / rho = 2.0 % here; k_t = 1e8
+# gave l = 22 mm, 6.4 %: the rise began near -45 deg instead of -22 deg.
+# The mesh is uniform along the loop (spans 27.3 mm, wraps 27.5 mm): the
+# belt moves through the pulleys (half the loop by t = 0.6), so with 6
+# elements per span the 50 mm span elements sat on the driven wrap during
+# the measured window (27 deg each: the bump at 40-65 deg). The driven
+# pulley's speed ripple (+-0.5 %) is the elements' passing (v / L_e =
+# 38 Hz and its harmonics 76, 114, 152 Hz, near the pulley's torsional mode
+# on the spans' stiffness, about 110 to 140 Hz; not the tensioner: 5 times
+# its damping left it); elements 0.73 times as long (16 per wrap) cut its rms
+# from 0.028 to 0.012 rad/s.
+# rho_inf 0.5: the bristle law has no tangential damping, and its stick
+# mode (k_t on the belt's mass, 14 kHz, omega h = 18) is far beyond what
+# h resolves; with rho_inf 0.8 it rang at each stick/slip switch and the
+# points along the slip arc stuck part of the time (the tension there
+# 1.5-2 % above the profile; with k_t = 1e8 4 %, h/2 did not change it).
+# Regularized Coulomb (slip_speed 1e-5, 1/200 of the largest creep speed)
+# made generalized-alpha halve its step 1400 times in 0.15 s (Newton's iterate leaves the band
 # |v_t| ~ eps where the law's tangent holds); a contact onset of 1e-6
 # (instead of the default 0.01 rc) did the same at first contact.
 # linear_solver klu: `auto` picks UMFPACK here (the pulleys' columns are
@@ -78,10 +98,10 @@ parameters:
   E: 5e8
   A: 1e-4
   I: 1e-12
-  ns: 6                  # elements per span
+  ns: 11                 # elements per span (27 mm, as the wraps' 27.5 mm)
   nw: 12                 # elements per wrap
   ms: 1e-3               # splice mass
-  kt: 1e8                # bristle stiffness (N/m per m)
+  kt: 1e9                # bristle stiffness (N/m per m)
 materials:
   belt: {E: E, nu: 0.3, rho: 1200}
 bodies:
@@ -157,7 +177,7 @@ solver:
   type: generalized_alpha
   t_end: 0.6
   output_interval: 0.01
-  generalized_alpha: {h: 2e-4, rho_inf: 0.8}
+  generalized_alpha: {h: 2e-4, rho_inf: 0.5}
   ida: {rtol: 1e-6}
   linear_solver: klu
 output:
