@@ -68,9 +68,12 @@
 # from 0.028 to 0.012 rad/s.
 # rho_inf 0.5: the bristle law has no tangential damping, and its stick
 # mode (k_t on the belt's mass, 14 kHz, omega h = 18) is far beyond what
-# h resolves; with rho_inf 0.8 it rang at each stick/slip switch and the
-# points along the slip arc stuck part of the time (the tension there
-# 1.5-2 % above the profile; with k_t = 1e8 4 %, h/2 did not change it).
+# h resolves; with k_t = 1e8 and rho_inf 0.8 the tension along the slip arc
+# stood 4 % above the profile (the points there stuck part of the time;
+# h/2 did not change it), with rho_inf 0.5 0.5 %. With k_t = 1e9 the two
+# differ less than the runs' scatter (rho_inf 0.8: worst 0.8 % with this
+# output_interval, 2.2 % with 2e-3, which changes Newton's tolerance);
+# rho_inf 0.5 also halves the failed steps.
 # Regularized Coulomb (slip_speed 1e-5, 1/200 of the largest creep speed)
 # made generalized-alpha halve its step 1400 times in 0.15 s (Newton's iterate leaves the band
 # |v_t| ~ eps where the law's tangent holds); a contact onset of 1e-6
