@@ -30,8 +30,7 @@ static void coil_boxes(int n, double *box, int *group) {
     double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int s = 0; s < 4; s++) {
       double phi = (i + s / 3.0) * dphi;
-      double p[3] = {rc * cos(phi), rc * sin(phi),
-                     pitch * phi / (2.0 * M_PI)};
+      double p[3] = {rc * cos(phi), rc * sin(phi), pitch * phi / (2.0 * M_PI)};
       for (int k = 0; k < 3; k++)
         lo[k] = fmin(lo[k], p[k]), hi[k] = fmax(hi[k], p[k]);
     }

@@ -4,8 +4,8 @@
  * non-terminal event at every zero of the smallest contact gap
  * (ancf_contact_min_gap through ancf_stepper_run_events, IDARootInit),
  * and prints the steps, Newton iterations, error-test failures, the
- * largest penetration at the output rows and the run time. A measurement, not a test: `build/bench_ida_contact
- * SOURCE_DIR`. */
+ * largest penetration at the output rows and the run time. A measurement, not a
+ * test: `build/bench_ida_contact SOURCE_DIR`. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -63,8 +63,8 @@ int main(int argc, char **argv) {
            argc > 1 ? argv[1] : ".");
   const char *sets[3] = {"solver.type=ida", "solver.t_end=0.05",
                          "solver.output_interval=1e-4"};
-  printf("%-22s %8s %8s %8s %14s %10s\n", "IDA", "steps", "newton",
-         "err.fail", "penetration", "seconds");
+  printf("%-22s %8s %8s %8s %14s %10s\n", "IDA", "steps", "newton", "err.fail",
+         "penetration", "seconds");
   for (int with_events = 0; with_events < 2; with_events++) {
     ancf_case *c;
     ancf_error err;
@@ -73,9 +73,13 @@ int main(int argc, char **argv) {
       return 1;
     }
     run_ctx R = {c->scene, malloc((size_t)c->scene->ncoord * sizeof(double)),
-                 0.0, 0, INFINITY, -INFINITY};
-    ancf_event ev = {.name = "contact onset", .value = min_gap, .ctx = &R,
-                     .direction = 0, .terminal = 0};
+                 0.0,      0,
+                 INFINITY, -INFINITY};
+    ancf_event ev = {.name = "contact onset",
+                     .value = min_gap,
+                     .ctx = &R,
+                     .direction = 0,
+                     .terminal = 0};
     ancf_solver_io io;
     memset(&io, 0, sizeof io);
     io.ctx = &R, io.begin = io_begin, io.step = io_step;
@@ -90,9 +94,8 @@ int main(int argc, char **argv) {
     if (rc != ANCF_OK)
       fprintf(stderr, "run: %s\n", err.message);
     printf("%-22s %8ld %8ld %8ld %14.6e %10.3f\n",
-           with_events ? "rootfinding on onset" : "step control only",
-           st.steps, st.newton_iterations, st.error_test_failures, R.worst,
-           secs);
+           with_events ? "rootfinding on onset" : "step control only", st.steps,
+           st.newton_iterations, st.error_test_failures, R.worst, secs);
     if (with_events)
       printf("  (the event function: %ld calls, gap from %.3e to %.3e m)\n",
              R.calls, R.lo, R.hi);

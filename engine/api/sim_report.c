@@ -15,8 +15,8 @@ static int report_index(const ancf_sim *sim, const char *fn, int i, int n,
     return ANCF_OK;
   char msg[256];
   snprintf(msg, sizeof msg,
-           "%s: %d is not one of the case's %d %s (0 .. ancf_sim_size - 1)",
-           fn, i, n, what);
+           "%s: %d is not one of the case's %d %s (0 .. ancf_sim_size - 1)", fn,
+           i, n, what);
   return ancf_sim_record_error(sim, ANCF_ERR_INPUT, msg);
 }
 
@@ -30,8 +30,7 @@ int ancf_sim_get_force_element(const ancf_sim *sim, int i,
                                ancf_force_element_info *out) {
   const char *fn = "ancf_sim_get_force_element";
   ANCF_CALL(ancf_sim_check_state(sim, fn, out));
-  ANCF_CALL(report_index(sim, fn, i, sim->c->scene->nforces,
-                         "force elements"));
+  ANCF_CALL(report_index(sim, fn, i, sim->c->scene->nforces, "force elements"));
   ancf_force_report r;
   int statics = !(sim->c->solver->flags & ANCF_SOLVER_DYNAMIC);
   if (ancf_probe_force_element(sim->c, i, sim->q, statics ? NULL : sim->v,

@@ -109,8 +109,8 @@ static void force_gather(const ancf_scene *m, const ancf_force_element *fe,
 }
 
 /* values[map] -= B (an ncoord x ncoord block of fe). */
-static void force_scatter_matrix(const ancf_assembly *a, int f,
-                                 const double *B, double *values) {
+static void force_scatter_matrix(const ancf_assembly *a, int f, const double *B,
+                                 double *values) {
   const int64_t *map = a->force_map + a->force_map_start[f];
   int n = ancf_scene_force_at(a->scene, f)->ncoord;
   for (int k = 0; k < n * n; k++)
@@ -119,13 +119,12 @@ static void force_scatter_matrix(const ancf_assembly *a, int f,
 }
 
 static int force_assemble_all(ancf_assembly *a, const double *v, double t,
-                              double *R, double *vals, double *damp,
-                              double *x, double *xv, double *Q, double *K,
-                              double *C, ancf_error *err);
+                              double *R, double *vals, double *damp, double *x,
+                              double *xv, double *Q, double *K, double *C,
+                              ancf_error *err);
 
-int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
-                        double *R, double *vals, double *damp,
-                        ancf_error *err) {
+int ancf_force_assemble(ancf_assembly *a, const double *v, double t, double *R,
+                        double *vals, double *damp, ancf_error *err) {
   const ancf_scene *m = a->scene;
   const size_t nc = ANCF_FORCE_MAX_COORDS;
   double *x = a->force_scratch, *xv = x + nc, *Q = xv + nc;
@@ -140,9 +139,9 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
 
 /* The loop of ancf_force_assemble (timed there). */
 static int force_assemble_all(ancf_assembly *a, const double *v, double t,
-                              double *R, double *vals, double *damp,
-                              double *x, double *xv, double *Q, double *K,
-                              double *C, ancf_error *err) {
+                              double *R, double *vals, double *damp, double *x,
+                              double *xv, double *Q, double *K, double *C,
+                              ancf_error *err) {
   const ancf_scene *m = a->scene;
   for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
     const ancf_force_element *fe = ancf_scene_force_at(m, f);
@@ -155,8 +154,9 @@ static int force_assemble_all(ancf_assembly *a, const double *v, double t,
     if (damp)
       memset(C, 0, (size_t)n * (size_t)n * sizeof *C);
     char why[200] = "";
-    ancf_force_eval ev = {x, xv, t, v == NULL, Q, vals ? K : NULL,
-                          damp ? C : NULL, why, sizeof why};
+    ancf_force_eval ev = {
+        x,   xv,        t, v == NULL, Q, vals ? K : NULL, damp ? C : NULL,
+        why, sizeof why};
     if (fe->type->eval(fe, &ev) != 0)
       return ancf_fail(err, ANCF_ERR_SOLVE,
                        "at t = %.6g: force element '%s' (%s) cannot be "
@@ -178,15 +178,16 @@ static int force_assemble_all(ancf_assembly *a, const double *v, double t,
   for (int p = 0; p < m->ncontacts; p++)
     if (m->contacts[p].beams)
       ANCF_CALL(ancf_beam_contact_assemble(m, &m->contacts[p], a->q, v,
-                                           a->colptr, a->rowind, R, vals,
-                                           damp, err));
+                                           a->colptr, a->rowind, R, vals, damp,
+                                           err));
   return ANCF_OK;
 }
 
 int ancf_assembly_velocity_dependent(const ancf_assembly *a) {
   const ancf_scene *m = a->scene;
   for (int f = 0; f < ancf_scene_nforce_all(m); f++)
-    if (ancf_scene_force_at(m, f)->type->velocity_dependent(ancf_scene_force_at(m, f)))
+    if (ancf_scene_force_at(m, f)->type->velocity_dependent(
+            ancf_scene_force_at(m, f)))
       return 1;
   return 0;
 }
@@ -218,7 +219,8 @@ int ancf_assembly_force_energy(ancf_assembly *a, const double *u, double t,
   return ANCF_OK;
 }
 
-/* ---- state and commit (contact friction; docs/contact.md) ------------------ */
+/* ---- state and commit (contact friction; docs/contact.md) ------------------
+ */
 
 /* dissipated, last_power, last_t, have_last, worst_penetration, worst_t */
 #define PAIR_STATE 6

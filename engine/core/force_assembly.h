@@ -27,8 +27,7 @@ const double *ancf_force_velocities(ancf_assembly *a, const double *w);
 /* R -= Q, vals -= dQ/dq, damp -= dQ/dv (each skipped when NULL) at the
  * full coordinates a->q and velocities v [ncoord] (NULL: statics, v = 0).
  * On a state an element cannot evaluate: ANCF_ERR_SOLVE naming it. */
-int ancf_force_assemble(ancf_assembly *a, const double *v, double t,
-                        double *R, double *vals, double *damp,
-                        ancf_error *err);
+int ancf_force_assemble(ancf_assembly *a, const double *v, double t, double *R,
+                        double *vals, double *damp, ancf_error *err);
 
 #endif

@@ -43,13 +43,13 @@ typedef struct ancf_force_element {
 
 /* What an evaluation sees and fills. */
 typedef struct ancf_force_eval {
-  const double *x;  /* [ncoord] coordinates of the element's nodes         */
-  const double *v;  /* [ncoord] their velocities (zeros in statics)         */
-  double t;         /* the time, or the load factor in statics             */
-  int statics;      /* 1 in statics: damping and rates act as zero          */
-  double *Q;        /* out [ncoord]: the generalized force                   */
-  double *K;        /* out [ncoord^2] dQ/dx, column-major, or NULL           */
-  double *C;        /* out [ncoord^2] dQ/dv, column-major, or NULL           */
+  const double *x; /* [ncoord] coordinates of the element's nodes         */
+  const double *v; /* [ncoord] their velocities (zeros in statics)         */
+  double t;        /* the time, or the load factor in statics             */
+  int statics;     /* 1 in statics: damping and rates act as zero          */
+  double *Q;       /* out [ncoord]: the generalized force                   */
+  double *K;       /* out [ncoord^2] dQ/dx, column-major, or NULL           */
+  double *C;       /* out [ncoord^2] dQ/dv, column-major, or NULL           */
   /* out: when eval fails, why (a kind may fill it, why_size bytes; the
    * caller zeroes it); NULL: no room for a reason */
   char *why;
@@ -58,23 +58,22 @@ typedef struct ancf_force_eval {
 
 /* What summary.json and the `force_element` probe report of an element. */
 typedef struct ancf_force_report {
-  double force;       /* the scalar force (or torque) it transmits          */
-  double elongation;  /* elongation (or relative angle) of its law          */
-  double rate;        /* d elongation / dt                                  */
-  double power;       /* the power it delivers to the bodies, Q . v         */
-  double energy;      /* its stored (potential) energy                      */
+  double force;      /* the scalar force (or torque) it transmits          */
+  double elongation; /* elongation (or relative angle) of its law          */
+  double rate;       /* d elongation / dt                                  */
+  double power;      /* the power it delivers to the bodies, Q . v         */
+  double energy;     /* its stored (potential) energy                      */
 } ancf_force_report;
 
 typedef struct ancf_force_type {
-  const char *name;          /* force_elements[].type in the case file     */
-  const ancf_param *params;  /* its keys, ends with a NULL key             */
+  const char *name;         /* force_elements[].type in the case file     */
+  const ancf_param *params; /* its keys, ends with a NULL key             */
   /* Fills fe's nodes (ancf_force_add_point and friends) and fe->data from
    * the resolved parameters. On a mistake returns ANCF_ERR_INPUT with a
    * message without position and *bad_param the index of the parameter it
    * is about (-1: the element as a whole). */
   int (*build)(ancf_force_element *fe, const struct ancf_scene *s,
-               const ancf_param_value *values, int *bad_param,
-               ancf_error *err);
+               const ancf_param_value *values, int *bad_param, ancf_error *err);
   void (*free_data)(void *data);
   /* Q, and K and C where not NULL (both zeroed by the caller). Returns
    * non-zero on a state it cannot evaluate (coincident points of a spring

@@ -139,3 +139,24 @@ void ancf_scene_free(ancf_scene *s) {
   free(s->v_init);
   free(s);
 }
+
+/* The unknown of saddle column col, for a singular-matrix message: a
+ * coordinate of a node, or a row of a joint. */
+void ancf_scene_describe_unknown(const ancf_scene *m, long col, char *buf,
+                                 size_t size) {
+  buf[0] = '\0';
+  if (col < 0)
+    return;
+  if (col < m->ndof) {
+    char what[200];
+    ancf_scene_describe_coordinate(m, m->coord_of_dof[col], what, sizeof what);
+    snprintf(buf, size, " (the column of %s)", what);
+    return;
+  }
+  int local, c = ancf_scene_constraint_of_row(m, col - m->ndof, &local);
+  if (c < m->nconstraints)
+    snprintf(buf, size,
+             " (the column of row %d of joint '%s' (%s): redundant with "
+             "another joint or a fixed coordinate?)",
+             local, m->constraints[c].name, m->constraints[c].type->name);
+}

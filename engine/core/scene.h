@@ -154,6 +154,12 @@ int ancf_scene_body_of_element(const ancf_scene *s, int k);
 /* For messages: " (x of node 12 of body 'beam')" for a coordinate. */
 void ancf_scene_describe_coordinate(const ancf_scene *s, int coord, char *buf,
                                     size_t size);
+/* " (the column of x of node 3 ...)" or " (the column of row 2 of joint
+ * 'j' ...)" for column col of a saddle-point matrix over the free
+ * coordinates then the multiplier rows; "" for col < 0. For singular-matrix
+ * messages. */
+void ancf_scene_describe_unknown(const ancf_scene *m, long col, char *buf,
+                                 size_t size);
 /* The constraint that holds multiplier row `row` (0 .. nmultipliers), and
  * the row within it (*local, may be NULL). */
 int ancf_scene_constraint_of_row(const ancf_scene *s, long row, int *local);

@@ -86,7 +86,8 @@ static int read_direction(loader *L, cnode *map, const char *key,
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: %s of a %s must be a non-zero finite vector",
                      case_where(L, v), key, what);
-  double a = d[0] / s, b = d[1] / s, c = d[2] / s, len = sqrt(a * a + b * b + c * c);
+  double a = d[0] / s, b = d[1] / s, c = d[2] / s,
+         len = sqrt(a * a + b * b + c * c);
   d[0] = a / len, d[1] = b / len, d[2] = c / len;
   return ANCF_OK;
 }
@@ -113,8 +114,8 @@ static int primitive_shape(loader *L, cnode *with, ancf_primitive *P) {
     ANCF_CALL(read_direction(L, shape, "normal", what, P->n));
     return cn_check_unused(shape, "a plane", "point, normal", L->err);
   }
-  ANCF_CALL(case_need(L, shape, P->kind == ANCF_PRIMITIVE_SPHERE ? "center"
-                                                                 : "point",
+  ANCF_CALL(case_need(L, shape,
+                      P->kind == ANCF_PRIMITIVE_SPHERE ? "center" : "point",
                       what, &v));
   ANCF_CALL(case_read_vec3(L, v, "a point", P->p));
   ANCF_CALL(case_need(L, shape, "radius", what, &v));
@@ -138,8 +139,8 @@ static int contact_primitive(loader *L, cnode *with, ancf_contact_pair *P) {
   ANCF_CALL(primitive_shape(L, with, &P->primitive));
   P->body_node = -1;
   cnode *bn = cn_get(with, "body");
-  ANCF_CALL(cn_check_unused(with, "with", "plane, sphere, cylinder, body",
-                            L->err));
+  ANCF_CALL(
+      cn_check_unused(with, "with", "plane, sphere, cylinder, body", L->err));
   if (!bn)
     return ANCF_OK;
   int b;
@@ -261,23 +262,21 @@ static int contact_law(loader *L, cnode *e, ancf_contact_pair *P) {
                        case_where(L, v), P->law.onset, P->radius);
   }
   if ((v = cn_get(e, "friction")))
-    ANCF_CALL(contact_friction(L, v, (L->c->solver->flags &
-                                      ANCF_SOLVER_DYNAMIC) != 0,
-                               &P->law));
+    ANCF_CALL(contact_friction(
+        L, v, (L->c->solver->flags & ANCF_SOLVER_DYNAMIC) != 0, &P->law));
   return ANCF_OK;
 }
 
-static int contact_numerics(loader *L, cnode *e, int dim,
-                            ancf_contact_pair *P, int *allow_initial) {
+static int contact_numerics(loader *L, cnode *e, int dim, ancf_contact_pair *P,
+                            int *allow_initial) {
   cnode *v;
   P->points = dim == 1 ? 4 : 3;
   if ((v = cn_get(e, "points")))
-    ANCF_CALL(case_read_int(L, v, "points", 1, ANCF_CONTACT_MAX_POINTS,
-                            &P->points));
+    ANCF_CALL(
+        case_read_int(L, v, "points", 1, ANCF_CONTACT_MAX_POINTS, &P->points));
   P->max_penetration = 0.5;
   if ((v = cn_get(e, "max_penetration"))) {
-    ANCF_CALL(case_read_positive(L, v, "max_penetration",
-                                 &P->max_penetration));
+    ANCF_CALL(case_read_positive(L, v, "max_penetration", &P->max_penetration));
     if (P->max_penetration > 1.0)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: max_penetration is a fraction of the contact "
@@ -397,8 +396,7 @@ static int contact_beams(loader *L, cnode *e, int index, pair_bodies *B,
                      case_where(L, cn_get(e, "friction")));
   P->point_stiffness = P->law.stiffness * (Ra + Rb);
   if ((v = cn_get(e, "point_stiffness")))
-    ANCF_CALL(case_read_positive(L, v, "point_stiffness",
-                                 &P->point_stiffness));
+    ANCF_CALL(case_read_positive(L, v, "point_stiffness", &P->point_stiffness));
   double exclusion = 6.0 * Ra;
   if ((v = cn_get(e, "self_exclusion"))) {
     if (!B->self)
@@ -449,8 +447,10 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
     ANCF_CALL(case_read_name(L, v, "contact name", P->name));
   for (int k = 0; k < index; k++)
     if (strcmp(m->contacts[k].name, P->name) == 0)
-      return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: a second contact named "
-                       "'%s'", case_where(L, v ? v : e), P->name);
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: a second contact named "
+                       "'%s'",
+                       case_where(L, v ? v : e), P->name);
   ANCF_CALL(case_need(L, e, "bodies", "a contact", &v));
   cnode *bodies_node = v;
   pair_bodies *B = &all[index];
@@ -475,8 +475,7 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: this pair repeats contact '%s' (the same "
                          "bodies against each other)",
-                         case_where(L, with ? with : sn),
-                         m->contacts[k].name);
+                         case_where(L, with ? with : sn), m->contacts[k].name);
     return ANCF_OK;
   }
   ANCF_CALL(contact_primitive(L, with, P));
@@ -490,8 +489,8 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
   ANCF_CALL(contact_radius(L, e, bodies_node, B->b, B->n, &P->radius));
   ANCF_CALL(contact_law(L, e, P));
   int allow_initial;
-  ANCF_CALL(contact_numerics(L, e, m->bodies[B->b[0]].type->dim, P,
-                             &allow_initial));
+  ANCF_CALL(
+      contact_numerics(L, e, m->bodies[B->b[0]].type->dim, P, &allow_initial));
   ANCF_CALL(cn_check_unused(e, "a contact",
                             "name, bodies, with, radius, offset, stiffness, "
                             "damping, onset, friction, points, "

@@ -202,6 +202,64 @@ void ancf_output_unlock(int fd) {
     close(fd); /* releases the lock */
 }
 
+/* A restart's outputs: probes.csv (and the PVD series) cut back to the
+ * checkpoint's length after both were checked, and the state of the
+ * outputs at the checkpoint. */
+static int output_resume(ancf_output *out, const ancf_case *cs,
+                         const ancf_checkpoint *c, const char *path,
+                         int monitors, ancf_error *err) {
+  const ancf_scene *m = cs->scene;
+  char *head = NULL;
+  size_t head_size = 0;
+  FILE *hs = open_memstream(&head, &head_size);
+  if (!hs)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  probes_header(hs, cs, monitors);
+  fclose(hs);
+  /* every file a restart continues is checked before any is cut: a
+   * refused restart changes nothing */
+  FILE *f;
+  char pvd[1200];
+  snprintf(pvd, sizeof pvd, "%s/vtk/%s.pvd", out->directory, cs->name);
+  int rc = check_cut(path, c->probes_bytes, head, "r", &f, err);
+  if (rc == ANCF_OK) {
+    fclose(f);
+    if (cs->output.vtk && c->pvd_bytes >= 0) {
+      rc = check_cut(pvd, c->pvd_bytes, pvd_head, "r", &f, err);
+      if (rc == ANCF_OK)
+        fclose(f);
+    }
+  }
+  if (rc != ANCF_OK) {
+    free(head);
+    return rc;
+  }
+  out->probes = reopen_cut(path, c->probes_bytes, head, err);
+  free(head);
+  if (!out->probes)
+    return err->code;
+  out->probes_good = c->probes_bytes;
+  memcpy(out->last_q, c->last_q, (size_t)m->ncoord * sizeof(double));
+  out->last_t = c->last_t;
+  out->last_checkpoint_t = c->t;
+  out->steps_written = c->steps_written;
+  out->steps_before = c->stats.steps;
+  out->vtk_files = c->vtk_files;
+  out->vtk_grid_files = c->vtk_files;
+  out->pvd_grid_bytes = c->pvd_bytes;
+  out->vtk_next_step = c->vtk_next_step;
+  memcpy(&out->extreme_min.kinetic, c->extreme_min, sizeof c->extreme_min);
+  memcpy(&out->extreme_max.kinetic, c->extreme_max, sizeof c->extreme_max);
+  memcpy(&out->first.kinetic, c->first, sizeof c->first);
+  out->nonfinite_steps = c->nonfinite_steps;
+  out->nonfinite_t = c->nonfinite_t;
+  if (out->checkpoint_every > 0.0)
+    out->next_checkpoint =
+        (floor(c->t / out->checkpoint_every * (1.0 + 1e-12)) + 1.0) *
+        out->checkpoint_every;
+  return ANCF_OK;
+}
+
 static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
                        int progress, int monitors, double t_end,
                        const ancf_checkpoint *c, ancf_error *err) {
@@ -229,54 +287,7 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
       !out->probe_scratch)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   if (c) {
-    char *head = NULL;
-    size_t head_size = 0;
-    FILE *hs = open_memstream(&head, &head_size);
-    if (!hs)
-      return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-    probes_header(hs, cs, monitors);
-    fclose(hs);
-    /* every file a restart continues is checked before any is cut: a
-     * refused restart changes nothing */
-    FILE *f;
-    char pvd[1200];
-    snprintf(pvd, sizeof pvd, "%s/vtk/%s.pvd", out->directory, cs->name);
-    int rc = check_cut(path, c->probes_bytes, head, "r", &f, err);
-    if (rc == ANCF_OK) {
-      fclose(f);
-      if (cs->output.vtk && c->pvd_bytes >= 0) {
-        rc = check_cut(pvd, c->pvd_bytes, pvd_head, "r", &f, err);
-        if (rc == ANCF_OK)
-          fclose(f);
-      }
-    }
-    if (rc != ANCF_OK) {
-      free(head);
-      return rc;
-    }
-    out->probes = reopen_cut(path, c->probes_bytes, head, err);
-    free(head);
-    if (!out->probes)
-      return err->code;
-    out->probes_good = c->probes_bytes;
-    memcpy(out->last_q, c->last_q, (size_t)m->ncoord * sizeof(double));
-    out->last_t = c->last_t;
-    out->last_checkpoint_t = c->t;
-    out->steps_written = c->steps_written;
-    out->steps_before = c->stats.steps;
-    out->vtk_files = c->vtk_files;
-    out->vtk_grid_files = c->vtk_files;
-    out->pvd_grid_bytes = c->pvd_bytes;
-    out->vtk_next_step = c->vtk_next_step;
-    memcpy(&out->extreme_min.kinetic, c->extreme_min, sizeof c->extreme_min);
-    memcpy(&out->extreme_max.kinetic, c->extreme_max, sizeof c->extreme_max);
-    memcpy(&out->first.kinetic, c->first, sizeof c->first);
-    out->nonfinite_steps = c->nonfinite_steps;
-    out->nonfinite_t = c->nonfinite_t;
-    if (out->checkpoint_every > 0.0)
-      out->next_checkpoint =
-          (floor(c->t / out->checkpoint_every * (1.0 + 1e-12)) + 1.0) *
-          out->checkpoint_every;
+    ANCF_CALL(output_resume(out, cs, c, path, monitors, err));
   } else {
     /* a fresh run replaces the outputs of an older one in dir: its
      * checkpoints no longer match them */

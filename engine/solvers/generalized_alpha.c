@@ -250,27 +250,6 @@ static void ga_track_factor(ga_run_data *G) {
     memcpy(G->values_full, G->S->values, bytes);
 }
 
-/* The unknown of saddle column col, for a singular-matrix message: a
- * coordinate of a node, or a row of a joint. */
-static void ga_describe_column(const ancf_scene *m, long col, char *buf,
-                               size_t size) {
-  buf[0] = '\0';
-  if (col < 0)
-    return;
-  if (col < m->ndof) {
-    char what[200];
-    ancf_scene_describe_coordinate(m, m->coord_of_dof[col], what, sizeof what);
-    snprintf(buf, size, " (the column of %s)", what);
-    return;
-  }
-  int local, c = ancf_scene_constraint_of_row(m, col - m->ndof, &local);
-  if (c < m->nconstraints)
-    snprintf(buf, size,
-             " (the column of row %d of joint '%s' (%s): redundant with "
-             "another joint or a fixed coordinate?)",
-             local, m->constraints[c].name, m->constraints[c].type->name);
-}
-
 /* Where Newton was worst in the last iteration of a failed step: the
  * coordinate with the largest scaled correction and the joint with the
  * largest violation, for the failure message. */
@@ -378,8 +357,8 @@ static int ga_initial(void *method, double t0, ancf_error *err) {
                                  G->cur.acc, G->cur.lambda, err);
   if (rc != ANCF_OK) {
     char which[300];
-    ga_describe_column(G->m, ancf_lu_singular_column(G->S->lu), which,
-                       sizeof which);
+    ancf_scene_describe_unknown(G->m, ancf_lu_singular_column(G->S->lu), which,
+                                sizeof which);
     ancf_error e = *err;
     return ancf_fail(err, rc, "generalized-alpha stopped at t = %.9g: %s%s",
                      t0, e.message, which);
@@ -466,8 +445,8 @@ static int ga_iteration_matrix(ga_run_data *G, double t1, double he,
   G->st->factorizations++;
   if (rc != ANCF_OK) {
     char which[300];
-    ga_describe_column(G->m, ancf_lu_singular_column(G->S->lu), which,
-                       sizeof which);
+    ancf_scene_describe_unknown(G->m, ancf_lu_singular_column(G->S->lu), which,
+                                sizeof which);
     size_t len = strlen(err->message);
     snprintf(err->message + len, sizeof err->message - len, "%s", which);
     return rc;

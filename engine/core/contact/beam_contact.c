@@ -36,15 +36,15 @@
 
 struct ancf_beam_set {
   int n, self, nb, ngauss;
-  int *element, *group;   /* [n] scene element, side (0 or 1)          */
-  int *ends;              /* [n] 1: first of its body, 2: last, 3: both */
-  int *body;              /* [n]                                        */
-  double *arc0, *arc1;    /* [n] arc-length interval along its body     */
-  double *S4;             /* [n x 4 nb] shape weights at 0, 1/3, 2/3, 1 */
-  double *len;            /* [n] reference length                       */
+  int *element, *group; /* [n] scene element, side (0 or 1)          */
+  int *ends;            /* [n] 1: first of its body, 2: last, 3: both */
+  int *body;            /* [n]                                        */
+  double *arc0, *arc1;  /* [n] arc-length interval along its body     */
+  double *S4;           /* [n x 4 nb] shape weights at 0, 1/3, 2/3, 1 */
+  double *len;          /* [n] reference length                       */
   double gxi[ANCF_CONTACT_MAX_POINTS], gw[ANCF_CONTACT_MAX_POINTS];
   double exclusion, radius_sum;
-  double *q_commit;       /* [ncoord] the last accepted state            */
+  double *q_commit; /* [ncoord] the last accepted state            */
   int ncoord;
   /* scratch of one evaluation */
   double *box, *e, *ev, *ec;
@@ -154,8 +154,8 @@ int ancf_beam_contact_build(ancf_contact_pair *P, const ancf_scene *s,
   B->ev = malloc((size_t)n * 3 * B->nb * sizeof *B->ev);
   B->ec = malloc((size_t)n * 3 * B->nb * sizeof *B->ec);
   B->q_commit = malloc(((size_t)s->ncoord + 1) * sizeof *B->q_commit);
-  if (!B->element || !B->ends || !B->group || !B->body || !B->arc0 || !B->arc1 ||
-      !B->len || !B->S4 || !B->box || !B->e || !B->ev || !B->ec ||
+  if (!B->element || !B->ends || !B->group || !B->body || !B->arc0 ||
+      !B->arc1 || !B->len || !B->S4 || !B->box || !B->e || !B->ev || !B->ec ||
       !B->q_commit)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   memcpy(B->q_commit, s->q_init ? s->q_init : s->q_ref,
@@ -177,8 +177,7 @@ int ancf_beam_contact_build(ancf_contact_pair *P, const ancf_scene *s,
 }
 
 /* The scene's free index of local coordinate c of set item i, or -1. */
-static int item_dof(const ancf_scene *s, const ancf_beam_set *B, int i,
-                    int c) {
+static int item_dof(const ancf_scene *s, const ancf_beam_set *B, int i, int c) {
   int k = B->element[i], pos = c;
   for (int a = s->element_node_start[k]; a < s->element_node_start[k + 1];
        a++) {
@@ -190,7 +189,8 @@ static int item_dof(const ancf_scene *s, const ancf_beam_set *B, int i,
   return -1;
 }
 
-long ancf_beam_contact_entries(const ancf_scene *s, const ancf_contact_pair *P) {
+long ancf_beam_contact_entries(const ancf_scene *s,
+                               const ancf_contact_pair *P) {
   (void)s;
   const ancf_beam_set *B = P->beams;
   long pairs = 0, nc = 3L * B->nb;
@@ -232,7 +232,8 @@ static void item_boxes(ancf_beam_set *B) {
   const int nb = B->nb;
   for (int i = 0; i < B->n; i++) {
     double *bx = B->box + 6 * i, p[4][3];
-    const double *S4 = B->S4 + (size_t)i * 4 * nb, *e = B->e + (size_t)i * 3 * nb;
+    const double *S4 = B->S4 + (size_t)i * 4 * nb,
+                 *e = B->e + (size_t)i * 3 * nb;
     for (int s = 0; s < 4; s++)
       for (int k = 0; k < 3; k++) {
         p[s][k] = 0.0;
@@ -276,7 +277,7 @@ typedef struct pair_sink {
   const ancf_beam_set *B;
   const int64_t *colptr, *rowind;
   double *R, *vals, *damp;
-  ancf_contact_totals *T;   /* or NULL */
+  ancf_contact_totals *T; /* or NULL */
   const double *q;
 } pair_sink;
 
@@ -347,8 +348,8 @@ static ancf_contact_law point_law(const ancf_contact_pair *P) {
 
 /* Pair (i, j): point contact, or both elements' Gauss points against the
  * other's axis (line contact, half weight each). */
-static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i,
-                         int j, int statics, int point) {
+static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i, int j,
+                         int statics, int point) {
   ancf_beam_set *B = (ancf_beam_set *)P->beams;
   const int nb = B->nb, nc = 3 * nb;
   for (int pass = 0; pass < (point ? 1 : 2); pass++) {
@@ -365,8 +366,8 @@ static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i,
       double xa = point ? 0.5 : B->gxi[g], xb = 0.5;
       int mode = point ? 2 : 1, found;
       found = ancf_beam_pair_project(&A, &C, point, &xa, &xb);
-      if (found == 1 && !point && ((xb < 0.0 && (B->ends[b] & 1)) ||
-                                   (xb >= 1.0 && (B->ends[b] & 2)))) {
+      if (found == 1 && !point &&
+          ((xb < 0.0 && (B->ends[b] & 1)) || (xb >= 1.0 && (B->ends[b] & 2)))) {
         /* beyond the end of b's body: the end itself is the closest */
         xb = xb < 0.0 ? 0.0 : 1.0;
         mode = 0;
@@ -375,8 +376,8 @@ static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i,
       }
       ancf_contact_law L = point ? point_law(P) : P->law;
       double w = point ? 1.0 : 0.5 * B->gw[g] * B->len[a];
-      int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L,
-                                    w, vp, statics, &B->out);
+      int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L, w,
+                                    vp, statics, &B->out);
       if (rc < 0)
         return -1;
       if (rc == 0)
@@ -406,16 +407,16 @@ static int pair_ends(const ancf_contact_pair *P, pair_sink *k, int a, int b,
       continue;
     double xa = end, xb = 0.5;
     int mode = 1, found = ancf_beam_pair_project(&A, &C, 0, &xa, &xb);
-    if (found == 1 && ((xb < 0.0 && (B->ends[b] & 1)) ||
-                       (xb >= 1.0 && (B->ends[b] & 2)))) {
+    if (found == 1 &&
+        ((xb < 0.0 && (B->ends[b] & 1)) || (xb >= 1.0 && (B->ends[b] & 2)))) {
       xb = xb < 0.0 ? 0.0 : 1.0; /* end against end */
       mode = 0;
     } else if (found != 0) {
       continue;
     }
     ancf_contact_law L = point_law(P);
-    int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L,
-                                  1.0, vp, statics, &B->out);
+    int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L, 1.0,
+                                  vp, statics, &B->out);
     if (rc < 0)
       return -1;
     if (rc == 0)
@@ -425,8 +426,8 @@ static int pair_ends(const ancf_contact_pair *P, pair_sink *k, int a, int b,
 }
 
 /* Every candidate pair of the broad phase through sink k. */
-static int evaluate_all(const ancf_scene *s, ancf_contact_pair *P,
-                        pair_sink *k, const double *q, const double *v) {
+static int evaluate_all(const ancf_scene *s, ancf_contact_pair *P, pair_sink *k,
+                        const double *q, const double *v) {
   ancf_beam_set *B = P->beams;
   gather_items(s, B, q, B->e);
   if (v)

@@ -33,8 +33,8 @@ int ancf_beam_pair_project(const ancf_beam_curve *A, const ancf_beam_curve *B,
                            int point, double *xa, double *xb);
 
 typedef struct ancf_beam_pair_out {
-  double g, normal, energy;           /* gap, weighted normal force, energy */
-  double Q[ANCF_BEAM_NC];             /* on [e_A, e_B]                      */
+  double g, normal, energy; /* gap, weighted normal force, energy */
+  double Q[ANCF_BEAM_NC];   /* on [e_A, e_B]                      */
   double K[ANCF_BEAM_NC * ANCF_BEAM_NC], C[ANCF_BEAM_NC * ANCF_BEAM_NC];
   double H[ANCF_BEAM_NC * ANCF_BEAM_NC]; /* scratch: the gap's Hessian     */
 } ancf_beam_pair_out;
@@ -47,10 +47,10 @@ typedef struct ancf_beam_pair_out {
 int ancf_beam_pair_force(const ancf_beam_curve *A, const ancf_beam_curve *B,
                          int mode, double xa, double xb, double radius_sum,
                          const ancf_contact_law *law, double weight,
-                         const double *v, int statics,
-                         ancf_beam_pair_out *out);
+                         const double *v, int statics, ancf_beam_pair_out *out);
 
-/* ---- broad phase (broad_phase.c) ------------------------------------------ */
+/* ---- broad phase (broad_phase.c) ------------------------------------------
+ */
 /* Its work space, grown as needed and kept between calls (no allocation
  * once it has reached the scene's size). */
 typedef struct ancf_broad_key {
@@ -62,7 +62,7 @@ typedef struct ancf_broad_phase_work {
   long keys_cap;
   int64_t *unique;
   long unique_cap;
-  int *pairs;           /* [2 x count] the result                          */
+  int *pairs; /* [2 x count] the result                          */
   long pairs_cap;
 } ancf_broad_phase_work;
 /* Boxes [n x 6] (min x, y, z, max x, y, z) of n items, each in group
@@ -74,7 +74,8 @@ long ancf_broad_phase(const double *box, const int *group, int n, int cross,
                       ancf_broad_phase_work *W);
 void ancf_broad_phase_free(ancf_broad_phase_work *W);
 
-/* ---- the set of a beam-beam pair (beam_contact.c) --------------------------- */
+/* ---- the set of a beam-beam pair (beam_contact.c) ---------------------------
+ */
 struct ancf_scene;
 struct ancf_assembly;
 /* Builds pair P's set over the elements of bodies A (and B, or A itself
@@ -94,11 +95,11 @@ int64_t ancf_beam_contact_pairs(const struct ancf_scene *s,
                                 int64_t *rows, int64_t *cols);
 /* R -= Q, vals -= dQ/dq, damp -= dQ/dv (NULL: skipped) at the full q and v
  * (NULL: statics); colptr/rowind: the pattern. */
-int ancf_beam_contact_assemble(const struct ancf_scene *s,
-                               ancf_contact_pair *P, const double *q,
-                               const double *v, const int64_t *colptr,
-                               const int64_t *rowind, double *R, double *vals,
-                               double *damp, ancf_error *err);
+int ancf_beam_contact_assemble(const struct ancf_scene *s, ancf_contact_pair *P,
+                               const double *q, const double *v,
+                               const int64_t *colptr, const int64_t *rowind,
+                               double *R, double *vals, double *damp,
+                               ancf_error *err);
 void ancf_beam_contact_totals(const struct ancf_scene *s,
                               const ancf_contact_pair *P, const double *q,
                               const double *v, ancf_contact_totals *out);

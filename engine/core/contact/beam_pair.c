@@ -51,8 +51,8 @@ static void lagrange4(double xi, double l[4], double dl[4], double d2l[4]) {
 }
 
 void ancf_beam_curve_eval(const ancf_beam_curve *c, double xi, double *S,
-                          double *dS, double *d2S, double r[3],
-                          double dr[3], double d2r[3]) {
+                          double *dS, double *d2S, double r[3], double dr[3],
+                          double d2r[3]) {
   double l[4], dl[4], d2l[4];
   lagrange4(xi, l, dl, d2l);
   for (int b = 0; b < c->nb; b++) {
@@ -142,9 +142,9 @@ int ancf_beam_pair_project(const ancf_beam_curve *A, const ancf_beam_curve *B,
  * (line: xi_A fixed) or 2 (point), or m = 0: both points fixed (a point
  * against the end of a body's axis, where the closest point is the end
  * itself, not a stationary point). N = 3 (nbA + nbB). */
-static int pair_gap(const ancf_beam_curve *A, const ancf_beam_curve *B,
-                    int m, double xa, double xb, double radius_sum,
-                    double *g, double *gx, double *H) {
+static int pair_gap(const ancf_beam_curve *A, const ancf_beam_curve *B, int m,
+                    double xa, double xb, double radius_sum, double *g,
+                    double *gx, double *H) {
   pair_geom G;
   pair_eval(A, B, xa, xb, &G);
   const int na = A->nb, nb = B->nb, N = 3 * (na + nb);

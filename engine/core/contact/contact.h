@@ -29,10 +29,10 @@
 
 /* ---- primitives (primitive.c) -------------------------------------------- */
 enum ancf_primitive_kind {
-  ANCF_PRIMITIVE_PLANE,    /* half-space n . (y - p) >= 0                  */
-  ANCF_PRIMITIVE_SPHERE,   /* |y - p| >= radius                             */
-  ANCF_PRIMITIVE_CYLINDER  /* |(I - n n^T)(y - p)| >= radius, optional
-                              finite length along n                       */
+  ANCF_PRIMITIVE_PLANE,   /* half-space n . (y - p) >= 0                  */
+  ANCF_PRIMITIVE_SPHERE,  /* |y - p| >= radius                             */
+  ANCF_PRIMITIVE_CYLINDER /* |(I - n n^T)(y - p)| >= radius, optional
+                             finite length along n                       */
 };
 
 typedef struct ancf_primitive {
@@ -53,14 +53,15 @@ typedef struct ancf_primitive {
 int ancf_primitive_gap(const ancf_primitive *P, const double y[3],
                        double offset, double *g, double n[3], double N[9]);
 
-/* ---- the laws at one point (contact_law.c, friction_*.c) ------------------ */
+/* ---- the laws at one point (contact_law.c, friction_*.c) ------------------
+ */
 struct ancf_friction_type;
 
 typedef struct ancf_contact_law {
-  double stiffness;  /* k, normal force per unit length (area) and depth   */
-  double damping;    /* c, per unit length (area) and penetration rate     */
-  double onset;      /* delta: the depth over which the stiffness ramps
-                        from 0 to k (the force is C1 in the depth)         */
+  double stiffness; /* k, normal force per unit length (area) and depth   */
+  double damping;   /* c, per unit length (area) and penetration rate     */
+  double onset;     /* delta: the depth over which the stiffness ramps
+                       from 0 to k (the force is C1 in the depth)         */
   const struct ancf_friction_type *friction; /* its kind, NULL: none       */
   double mu;         /* Coulomb coefficient                                */
   double slip_speed; /* eps of the regularized law                         */
@@ -69,10 +70,10 @@ typedef struct ancf_contact_law {
 
 /* One point's contact state in the primitive's frame. */
 typedef struct ancf_contact_point {
-  double g, n[3], N[9];  /* gap, normal, its Hessian (primitive_gap)      */
-  const double *y, *yd;  /* position and velocity [3]                      */
-  const double *anchor;  /* bristle: the anchor [3] (NULL otherwise)       */
-  int statics;           /* velocities are zero: no damping                */
+  double g, n[3], N[9]; /* gap, normal, its Hessian (primitive_gap)      */
+  const double *y, *yd; /* position and velocity [3]                      */
+  const double *anchor; /* bristle: the anchor [3] (NULL otherwise)       */
+  int statics;          /* velocities are zero: no damping                */
 } ancf_contact_point;
 
 /* What the law gives at a point: the force F on the body's point (per unit
@@ -82,7 +83,7 @@ typedef struct ancf_contact_point {
 typedef struct ancf_contact_force {
   double F[3], Fy[9], Fv[9];
   double normal, tangential[3], energy, dissipation;
-  int stick;             /* bristle: 1 while sticking                       */
+  int stick; /* bristle: 1 while sticking                       */
 } ancf_contact_force;
 
 /* The normal law alone at depth p and depth rate pd: f_N = max(f_n(p) +
@@ -91,9 +92,8 @@ typedef struct ancf_contact_force {
 typedef struct ancf_contact_normal {
   double force, dp, dpdot, energy;
 } ancf_contact_normal;
-void ancf_contact_normal_force(const ancf_contact_law *law, double p,
-                               double pd, int statics,
-                               ancf_contact_normal *out);
+void ancf_contact_normal_force(const ancf_contact_law *law, double p, double pd,
+                               int statics, ancf_contact_normal *out);
 
 /* The normal force at a point and its gradients (rows) in y and y', the
  * penalty energy: what a friction law builds on. */
@@ -108,13 +108,13 @@ void ancf_contact_normal_state_at(const ancf_contact_law *law,
  * friction_registry.c (docs/architecture.md). Its keys besides `law` are
  * its parameter table; build fills the law's numbers it uses. */
 typedef struct ancf_friction_type {
-  const char *name;           /* friction: {law: NAME}                      */
-  const ancf_param *params;   /* its keys (mu, ...)                         */
+  const char *name;         /* friction: {law: NAME}                      */
+  const ancf_param *params; /* its keys (mu, ...)                         */
   int (*build)(ancf_contact_law *law, const ancf_param_value *values,
                int *bad_param, ancf_error *err);
-  int needs_velocities;       /* 1: a static solve refuses it               */
-  int anchored;               /* 1: a tangential anchor per contact point,
-                                 state carried between steps                */
+  int needs_velocities; /* 1: a static solve refuses it               */
+  int anchored;         /* 1: a tangential anchor per contact point,
+                           state carried between steps                */
   /* adds its force to out (F, Fy, Fv, tangential, energy, dissipation,
    * stick) at a point in contact with the normal state S */
   void (*eval)(const ancf_contact_law *law, const ancf_contact_point *pt,
@@ -140,17 +140,18 @@ void ancf_contact_law_eval(const ancf_contact_law *law,
 void ancf_contact_law_commit(const ancf_contact_law *law,
                              const ancf_contact_point *pt, double *anchor);
 
-/* ---- pairs and their elements (contact_element.c) -------------------------- */
+/* ---- pairs and their elements (contact_element.c) --------------------------
+ */
 #define ANCF_CONTACT_MAX_POINTS 10 /* Gauss points per element direction */
 
 /* Totals of a pair at a state (summary.json, the contact probe). */
 typedef struct ancf_contact_totals {
-  int active_points;     /* points with g < 0                               */
-  double max_penetration;/* largest -g                                      */
-  double normal[3];      /* total normal force on the bodies (world frame)  */
-  double tangential[3];  /* total friction force on them (world frame)      */
-  double energy;         /* penalty and bristle energy                      */
-  double dissipation;    /* friction power                                  */
+  int active_points;      /* points with g < 0                               */
+  double max_penetration; /* largest -g                                      */
+  double normal[3];       /* total normal force on the bodies (world frame)  */
+  double tangential[3];   /* total friction force on them (world frame)      */
+  double energy;          /* penalty and bristle energy                      */
+  double dissipation;     /* friction power                                  */
 } ancf_contact_totals;
 
 typedef struct ancf_beam_set ancf_beam_set; /* beam_contact.c */
@@ -160,14 +161,14 @@ typedef struct ancf_contact_pair {
   /* beam against beam (or a beam with itself): the set, else NULL (a
    * primitive: the fields below up to `radius` describe it) */
   ancf_beam_set *beams;
-  double point_stiffness;    /* beams crossing: force per unit depth        */
-  ancf_primitive primitive;  /* in the frame of `body_node` (or world)      */
-  int body_node;             /* the rigid body's node carrying it, or -1    */
+  double point_stiffness;   /* beams crossing: force per unit depth        */
+  ancf_primitive primitive; /* in the frame of `body_node` (or world)      */
+  int body_node;            /* the rigid body's node carrying it, or -1    */
   ancf_contact_law law;
-  double radius;             /* contact radius (beams) or offset (shells)   */
-  int points;                /* Gauss points per element direction          */
-  double max_penetration;    /* a penetration beyond this fraction of the
-                                radius stops the run                        */
+  double radius;          /* contact radius (beams) or offset (shells)   */
+  int points;             /* Gauss points per element direction          */
+  double max_penetration; /* a penetration beyond this fraction of the
+                             radius stops the run                        */
   int first_element, nelements; /* its contact elements in the scene's list */
   /* the friction work since the start (summed at accepted steps) and the
    * last accepted step's friction power and time, for the trapezoid rule */
@@ -182,8 +183,7 @@ typedef struct ancf_contact_pair {
 struct ancf_scene;
 int ancf_contact_element_build(ancf_force_element *fe,
                                const struct ancf_scene *s,
-                               ancf_contact_pair *pair, int k,
-                               ancf_error *err);
+                               ancf_contact_pair *pair, int k, ancf_error *err);
 extern const ancf_force_type ancf_contact_element_type;
 
 /* The contact at the material point xi of scene element k (all pairs of

@@ -38,12 +38,12 @@
 
 typedef struct ce_data {
   ancf_contact_pair *pair;
-  int element;        /* the scene element it covers                      */
+  int element; /* the scene element it covers                      */
   int npts, nblocks, dim;
-  int rigid;          /* x offset of the rigid body's coordinates, or -1  */
-  double *S;          /* [npts x nblocks] shape weights                   */
-  double *w;          /* [npts] weight x reference measure                */
-  double *anchor;     /* [npts x 3] bristle anchors, or NULL              */
+  int rigid;      /* x offset of the rigid body's coordinates, or -1  */
+  double *S;      /* [npts x nblocks] shape weights                   */
+  double *w;      /* [npts] weight x reference measure                */
+  double *anchor; /* [npts x 3] bristle anchors, or NULL              */
 } ce_data;
 
 static void ce_free(void *data) {
@@ -103,12 +103,16 @@ static int ce_points(ce_data *D, const ancf_scene *s, int k, ancf_error *err) {
     double wt = gw[i % n] * (T->dim > 1 ? gw[i / n] : 1.0), measure;
     if (T->material_point(data, xi, D->S + (size_t)i * D->nblocks) != 0 ||
         ce_reference_tangent(T, data, e0, xi, 0, t1) != 0)
-      return ancf_fail(err, ANCF_ERR_INPUT, "contact: element %d has no "
-                       "material points", k);
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "contact: element %d has no "
+                       "material points",
+                       k);
     if (T->dim > 1) {
       if (ce_reference_tangent(T, data, e0, xi, 1, t2) != 0)
-        return ancf_fail(err, ANCF_ERR_INPUT, "contact: element %d has no "
-                         "material points", k);
+        return ancf_fail(err, ANCF_ERR_INPUT,
+                         "contact: element %d has no "
+                         "material points",
+                         k);
       double c[3] = {t1[1] * t2[2] - t1[2] * t2[1],
                      t1[2] * t2[0] - t1[0] * t2[2],
                      t1[0] * t2[1] - t1[1] * t2[0]};
@@ -142,8 +146,7 @@ int ancf_contact_element_build(ancf_force_element *fe, const ancf_scene *s,
                      "contact is for beams and shells, not for element type "
                      "'%s'",
                      T->name);
-  for (int a = s->element_node_start[k]; a < s->element_node_start[k + 1];
-       a++)
+  for (int a = s->element_node_start[k]; a < s->element_node_start[k + 1]; a++)
     if (ancf_force_add_node(fe, s, s->element_nodes[a]) < 0)
       return ancf_fail(err, ANCF_ERR_INPUT, "contact: too many nodes");
   D->rigid = -1;
@@ -267,8 +270,8 @@ static void ce_rigid_terms(const ce_data *D, int i, int nc, const double *x,
     if (G[0] == 0.0 && G[1] == 0.0 && G[2] == 0.0)
       continue;
     for (int r = 0; r < nc; r++)
-      K[r + nc * c] += w * (J[3 * r] * G[0] + J[3 * r + 1] * G[1] +
-                            J[3 * r + 2] * G[2]);
+      K[r + nc * c] +=
+          w * (J[3 * r] * G[0] + J[3 * r + 1] * G[1] + J[3 * r + 2] * G[2]);
   }
 }
 
@@ -278,8 +281,8 @@ static void ce_add_jtmj(int nc, const double *J, const double *M, double w,
   double MJ[3 * ANCF_FORCE_MAX_COORDS];
   for (int c = 0; c < nc; c++)
     for (int r = 0; r < 3; r++)
-      MJ[r + 3 * c] = M[r] * J[3 * c] + M[r + 3] * J[3 * c + 1] +
-                      M[r + 6] * J[3 * c + 2];
+      MJ[r + 3 * c] =
+          M[r] * J[3 * c] + M[r + 3] * J[3 * c + 1] + M[r + 6] * J[3 * c + 2];
   for (int c = 0; c < nc; c++) {
     const double *m = MJ + 3 * c;
     if (m[0] == 0.0 && m[1] == 0.0 && m[2] == 0.0)
@@ -429,8 +432,7 @@ static void ce_state_reset(const ancf_force_element *fe, const double *x) {
  * penalty energy: a symmetric tangent that depends on positions only. */
 static int ce_unsymmetric(const ancf_force_element *fe) {
   const ce_data *D = fe->data;
-  return D->pair->law.friction != NULL ||
-         D->pair->law.damping != 0.0;
+  return D->pair->law.friction != NULL || D->pair->law.damping != 0.0;
 }
 
 /* The contact element of pair P on scene element k (the pair's elements
@@ -488,8 +490,8 @@ void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
     ce_kinematics(&one, 0, fe->ncoord, x, xv, y, yd, NULL);
     ancf_contact_point pt;
     pt.y = y, pt.yd = yd, pt.statics = v == NULL, pt.anchor = NULL;
-    if (ancf_primitive_gap(&D->pair->primitive, y, D->pair->radius, &pt.g,
-                           pt.n, pt.N) ||
+    if (ancf_primitive_gap(&D->pair->primitive, y, D->pair->radius, &pt.g, pt.n,
+                           pt.N) ||
         pt.g >= 0.0)
       continue;
     ancf_contact_law law = D->pair->law;
@@ -511,8 +513,8 @@ double ancf_contact_min_gap(const ancf_scene *s, int pair, const double *q) {
   const ancf_contact_pair *P = &s->contacts[pair];
   double x[ANCF_FORCE_MAX_COORDS], zero[ANCF_FORCE_MAX_COORDS] = {0};
   double best = INFINITY;
-  for (int e = P->first_element; !P->beams && e < P->first_element + P->nelements;
-       e++) {
+  for (int e = P->first_element;
+       !P->beams && e < P->first_element + P->nelements; e++) {
     const ancf_force_element *fe = &s->contact_elements[e];
     const ce_data *D = fe->data;
     int pos = 0;

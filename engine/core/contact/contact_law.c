@@ -33,10 +33,8 @@
 #include "engine/core/contact/contact.h"
 #include "engine/core/contact/contact_math.h"
 
-
-void ancf_contact_normal_force(const ancf_contact_law *L, double p,
-                               double pd, int statics,
-                               ancf_contact_normal *out) {
+void ancf_contact_normal_force(const ancf_contact_law *L, double p, double pd,
+                               int statics, ancf_contact_normal *out) {
   const double k = L->stiffness, delta = L->onset, c = L->damping;
   double fn, dfn, s, ds;
   memset(out, 0, sizeof *out);
@@ -114,4 +112,3 @@ void ancf_contact_law_commit(const ancf_contact_law *law,
   if (law->friction && law->friction->commit)
     law->friction->commit(law, pt, &S, anchor);
 }
-

@@ -8,13 +8,15 @@ static inline double ancf_c_dot3(const double *a, const double *b) {
 }
 
 /* y = N x (N symmetric 3 x 3). */
-static inline void ancf_c_sym_times(const double *N, const double *x, double *y) {
+static inline void ancf_c_sym_times(const double *N, const double *x,
+                                    double *y) {
   for (int i = 0; i < 3; i++)
     y[i] = N[i] * x[0] + N[i + 3] * x[1] + N[i + 6] * x[2];
 }
 
 /* M += s a b^T (column-major 3 x 3). */
-static inline void ancf_c_add_outer(double *M, double s, const double *a, const double *b) {
+static inline void ancf_c_add_outer(double *M, double s, const double *a,
+                                    const double *b) {
   for (int j = 0; j < 3; j++)
     for (int i = 0; i < 3; i++)
       M[i + 3 * j] += s * a[i] * b[j];

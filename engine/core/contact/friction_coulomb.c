@@ -13,9 +13,10 @@
 #include "engine/core/contact/contact_math.h"
 
 enum { CF_MU, CF_EPS };
-static const ancf_param coulomb_params[] = {{"mu", ANCF_PARAM_NUMBER, 1},
-                                            {"slip_speed", ANCF_PARAM_NUMBER, 1},
-                                            {NULL, 0, 0}};
+static const ancf_param coulomb_params[] = {
+    {"mu", ANCF_PARAM_NUMBER, 1},
+    {"slip_speed", ANCF_PARAM_NUMBER, 1},
+    {NULL, 0, 0}};
 
 static int coulomb_build(ancf_contact_law *law, const ancf_param_value *v,
                          int *bad, ancf_error *err) {
@@ -49,7 +50,8 @@ static void coulomb_eval(const ancf_contact_law *L,
   double w = sqrt(ancf_c_dot3(vt, vt) + L->slip_speed * L->slip_speed), phi[3];
   for (int k = 0; k < 3; k++)
     phi[k] = vt[k] / w;
-  /* Phi = (I - phi phi^T) / w; dvt/dy = -(n . yd) N - n (N yd)^T; dvt/dyd = P */
+  /* Phi = (I - phi phi^T) / w; dvt/dy = -(n . yd) N - n (N yd)^T; dvt/dyd = P
+   */
   double Phi[9], dvy[9], P[9];
   for (int j = 0; j < 3; j++)
     for (int i = 0; i < 3; i++) {

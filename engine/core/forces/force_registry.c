@@ -14,11 +14,8 @@ extern const ancf_force_type ancf_torque_motor_force;
 extern const ancf_force_type ancf_bushing_force;
 
 static const ancf_force_type *const ancf_force_types[] = {
-    &ancf_spring_damper_force,
-    &ancf_rotational_spring_damper_force,
-    &ancf_torque_motor_force,
-    &ancf_bushing_force,
-    NULL};
+    &ancf_spring_damper_force, &ancf_rotational_spring_damper_force,
+    &ancf_torque_motor_force, &ancf_bushing_force, NULL};
 
 const ancf_force_type *ancf_force_type_find(const char *name) {
   for (int i = 0; ancf_force_types[i]; i++)
@@ -35,8 +32,7 @@ void ancf_force_type_list(char *buf, int size) {
                      ancf_force_types[i]->name);
 }
 
-int ancf_force_add_node(ancf_force_element *fe, const ancf_scene *s,
-                        int node) {
+int ancf_force_add_node(ancf_force_element *fe, const ancf_scene *s, int node) {
   int off = 0;
   for (int i = 0; i < fe->nnodes; i++) {
     if (fe->node[i] == node)
@@ -51,8 +47,7 @@ int ancf_force_add_node(ancf_force_element *fe, const ancf_scene *s,
 }
 
 /* The x offset of q coordinate `coord` (its node added to fe), or -1. */
-static int local_coord(ancf_force_element *fe, const ancf_scene *s,
-                       int coord) {
+static int local_coord(ancf_force_element *fe, const ancf_scene *s, int coord) {
   int node = s->coord_node[coord];
   int off = ancf_force_add_node(fe, s, node);
   return off < 0 ? -1 : off + coord - s->node_offset[node];

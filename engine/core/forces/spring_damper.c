@@ -36,7 +36,7 @@
 extern const ancf_force_type ancf_spring_damper_force; /* below */
 
 typedef struct sd_data {
-  ancf_point_ref at, to;  /* blocks as offsets into x; to.nblocks 0: anchor */
+  ancf_point_ref at, to; /* blocks as offsets into x; to.nblocks 0: anchor */
   double anchor[3];
   double k, c, L0, actuator;
   int has_force_table, has_damping_table, has_ramp;
@@ -44,8 +44,17 @@ typedef struct sd_data {
 } sd_data;
 
 enum {
-  SD_AT, SD_TO, SD_ANCHOR, SD_K, SD_C, SD_L0, SD_FTAB, SD_CTAB, SD_ACT,
-  SD_RAMP, SD_NEG
+  SD_AT,
+  SD_TO,
+  SD_ANCHOR,
+  SD_K,
+  SD_C,
+  SD_L0,
+  SD_FTAB,
+  SD_CTAB,
+  SD_ACT,
+  SD_RAMP,
+  SD_NEG
 };
 static const ancf_param sd_params[] = {{"at", ANCF_PARAM_POINT, 1},
                                        {"to", ANCF_PARAM_POINT_OR_GROUND, 1},
@@ -174,16 +183,16 @@ static int sd_build(ancf_force_element *fe, const ancf_scene *s,
   D->L0 = v[SD_L0].present ? v[SD_L0].numbers[0] : L;
   if (!(D->L0 > 0.0) || !isfinite(D->L0)) {
     *bad = SD_L0;
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "the rest length must be > 0, got %g", D->L0);
+    return ancf_fail(err, ANCF_ERR_INPUT, "the rest length must be > 0, got %g",
+                     D->L0);
   }
   *bad = SD_FTAB;
   int neg = v[SD_NEG].present && v[SD_NEG].flag;
-  ANCF_CALL(sd_table(&v[SD_FTAB], neg, &D->has_force_table, &D->force_table,
-                     err));
+  ANCF_CALL(
+      sd_table(&v[SD_FTAB], neg, &D->has_force_table, &D->force_table, err));
   *bad = SD_CTAB;
-  ANCF_CALL(sd_table(&v[SD_CTAB], neg, &D->has_damping_table,
-                     &D->damping_table, err));
+  ANCF_CALL(sd_table(&v[SD_CTAB], neg, &D->has_damping_table, &D->damping_table,
+                     err));
   *bad = SD_RAMP;
   if (v[SD_RAMP].present && !v[SD_ACT].present)
     return ancf_fail(err, ANCF_ERR_INPUT,
@@ -236,8 +245,7 @@ static int sd_law(const sd_data *D, const ancf_force_eval *ev, sd_state *S) {
 }
 
 /* Row vector a^T D (a[3]) into out[ncoord] (D = S_to - S_at). */
-static void sd_row(const sd_data *D, const double *a, int ncoord,
-                   double *out) {
+static void sd_row(const sd_data *D, const double *a, int ncoord, double *out) {
   memset(out, 0, (size_t)ncoord * sizeof *out);
   for (int j = 0; j < D->at.nblocks; j++)
     for (int k = 0; k < 3; k++)
@@ -302,8 +310,8 @@ static double sd_energy(const sd_data *D, double delta) {
   for (int i = 0; i <= T->npoints; i++) {
     double x1 = i < T->npoints ? fmin(fmax(T->t[i], a), b) : b;
     if (x1 > x0)
-      sum += 0.5 * (x1 - x0) *
-             (ancf_ramp_value(T, x0) + ancf_ramp_value(T, x1));
+      sum +=
+          0.5 * (x1 - x0) * (ancf_ramp_value(T, x0) + ancf_ramp_value(T, x1));
     x0 = fmax(x0, x1);
   }
   return delta >= 0.0 ? sum : -sum;
