@@ -33,6 +33,11 @@ capstan (cases/contact/capstan.yaml, static, bristle friction), for mu in
      T1 exp(mu phi) / R (R the rope axis' radius; per reference length,
      which differs by the rope strain, < 0.5 %) within 2 % at every VTU
      sample point farther than theta / 10 from the ends of the wrap.
+bodies through each other:
+  7. the incline with a penalty 1e4 times too soft for the rod's weight
+     and no damper (the rod would sink 1 radius): the run stops with exit 1 at the first
+     step beyond max_penetration, with a message that names the contact
+     and says to raise the stiffness, and summary.json says failed.
 restart mid-slip (the incline with bristle friction at alpha = 30 deg, the
 rod sliding, generalized-alpha):
   6. a run to 0.4 s and a run stopped at 0.2 s (its checkpoint holds the
@@ -186,5 +191,22 @@ else:
     if not same or slid < 0.05:
         fail.append("restart mid-slip: probes.csv differs from the "
                     "uninterrupted run")
+
+# ---- 7: through each other ----------------------------------------------------
+d7 = os.path.join(out, "through")
+r = subprocess.run([ancf, "run", os.path.join(cases, "incline_slide.yaml"),
+                    "-o", d7, "--quiet", "--set", "parameters.k=1e3",
+                    "--set", "contacts.0.damping=0"],
+                   capture_output=True, text=True)
+status = None
+if os.path.exists(os.path.join(d7, "summary.json")):
+    import json
+    status = json.load(open(os.path.join(d7, "summary.json")))["status"]
+print(f"through each other: exit {r.returncode}, status {status}: "
+      f"{r.stderr.strip().splitlines()[0] if r.stderr.strip() else ''}")
+if (r.returncode != 1 or "contact 'ground'" not in r.stderr or
+        "raise the contact stiffness" not in r.stderr or status != "failed"):
+    fail.append(f"bodies through each other: exit {r.returncode}, status "
+                f"{status}, message {r.stderr.strip()!r}")
 
 finish(fail)

@@ -346,43 +346,59 @@ static ancf_contact_law point_law(const ancf_contact_pair *P) {
   return L;
 }
 
+/* The axes of items a and b and their velocities [e_a', e_b'] (vp). */
+static void pair_setup(const ancf_beam_set *B, int a, int b,
+                       ancf_beam_curve *A, ancf_beam_curve *C, double *vp) {
+  const int nb = B->nb, nc = 3 * nb;
+  ancf_beam_curve ca = {nb, B->S4 + (size_t)a * 4 * nb,
+                        B->e + (size_t)a * 3 * nb};
+  ancf_beam_curve cb = {nb, B->S4 + (size_t)b * 4 * nb,
+                        B->e + (size_t)b * 3 * nb};
+  *A = ca, *C = cb;
+  memcpy(vp, B->ev + (size_t)a * nc, (size_t)nc * sizeof *vp);
+  memcpy(vp + nc, B->ev + (size_t)b * nc, (size_t)nc * sizeof *vp);
+}
+
+/* The contact of the point xa of a (point: the closest points of both)
+ * against b's axis: projected, beyond a body's end its end, then the law
+ * L times weight into the sink. 0, or -1 on coincident axes. */
+static int contact_at(const ancf_contact_pair *P, pair_sink *k, int a, int b,
+                      const ancf_beam_curve *A, const ancf_beam_curve *C,
+                      const double *vp, int point, double xa,
+                      const ancf_contact_law *L, double weight, int statics) {
+  ancf_beam_set *B = (ancf_beam_set *)P->beams;
+  double xb = 0.5;
+  int mode = point ? 2 : 1, found = ancf_beam_pair_project(A, C, point, &xa, &xb);
+  if (found == 1 && !point &&
+      ((xb < 0.0 && (B->ends[b] & 1)) || (xb >= 1.0 && (B->ends[b] & 2)))) {
+    xb = xb < 0.0 ? 0.0 : 1.0; /* beyond b's body end: the end itself */
+    mode = 0;
+  } else if (found != 0) {
+    return 0;
+  }
+  int rc = ancf_beam_pair_force(A, C, mode, xa, xb, B->radius_sum, L, weight,
+                                vp, statics, &B->out);
+  if (rc == 0)
+    sink_add(k, a, b, &B->out, vp);
+  return rc < 0 ? -1 : 0;
+}
+
 /* Pair (i, j): point contact, or both elements' Gauss points against the
  * other's axis (line contact, half weight each). */
-static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i, int j,
-                         int statics, int point) {
-  ancf_beam_set *B = (ancf_beam_set *)P->beams;
-  const int nb = B->nb, nc = 3 * nb;
+static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i,
+                         int j, int statics, int point) {
+  const ancf_beam_set *B = P->beams;
+  const ancf_contact_law Lp = point_law(P);
   for (int pass = 0; pass < (point ? 1 : 2); pass++) {
     int a = pass ? j : i, b = pass ? i : j;
-    ancf_beam_curve A = {nb, B->S4 + (size_t)a * 4 * nb,
-                         B->e + (size_t)a * 3 * nb};
-    ancf_beam_curve C = {nb, B->S4 + (size_t)b * 4 * nb,
-                         B->e + (size_t)b * 3 * nb};
+    ancf_beam_curve A, C;
     double vp[ANCF_BEAM_NC];
-    memcpy(vp, B->ev + (size_t)a * nc, (size_t)nc * sizeof *vp);
-    memcpy(vp + nc, B->ev + (size_t)b * nc, (size_t)nc * sizeof *vp);
-    int npts = point ? 1 : B->ngauss;
-    for (int g = 0; g < npts; g++) {
-      double xa = point ? 0.5 : B->gxi[g], xb = 0.5;
-      int mode = point ? 2 : 1, found;
-      found = ancf_beam_pair_project(&A, &C, point, &xa, &xb);
-      if (found == 1 && !point &&
-          ((xb < 0.0 && (B->ends[b] & 1)) || (xb >= 1.0 && (B->ends[b] & 2)))) {
-        /* beyond the end of b's body: the end itself is the closest */
-        xb = xb < 0.0 ? 0.0 : 1.0;
-        mode = 0;
-      } else if (found != 0) {
-        continue;
-      }
-      ancf_contact_law L = point ? point_law(P) : P->law;
-      double w = point ? 1.0 : 0.5 * B->gw[g] * B->len[a];
-      int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L, w,
-                                    vp, statics, &B->out);
-      if (rc < 0)
+    pair_setup(B, a, b, &A, &C, vp);
+    for (int g = 0; g < (point ? 1 : B->ngauss); g++)
+      if (contact_at(P, k, a, b, &A, &C, vp, point, point ? 0.5 : B->gxi[g],
+                     point ? &Lp : &P->law,
+                     point ? 1.0 : 0.5 * B->gw[g] * B->len[a], statics) != 0)
         return -1;
-      if (rc == 0)
-        sink_add(k, a, b, &B->out, vp);
-    }
   }
   return 0;
 }
@@ -393,35 +409,15 @@ static int pair_evaluate(const ancf_contact_pair *P, pair_sink *k, int i, int j,
  * point happens to be. */
 static int pair_ends(const ancf_contact_pair *P, pair_sink *k, int a, int b,
                      int statics) {
-  ancf_beam_set *B = (ancf_beam_set *)P->beams;
-  const int nb = B->nb, nc = 3 * nb;
-  ancf_beam_curve A = {nb, B->S4 + (size_t)a * 4 * nb,
-                       B->e + (size_t)a * 3 * nb};
-  ancf_beam_curve C = {nb, B->S4 + (size_t)b * 4 * nb,
-                       B->e + (size_t)b * 3 * nb};
+  const ancf_beam_set *B = P->beams;
+  const ancf_contact_law Lp = point_law(P);
+  ancf_beam_curve A, C;
   double vp[ANCF_BEAM_NC];
-  memcpy(vp, B->ev + (size_t)a * nc, (size_t)nc * sizeof *vp);
-  memcpy(vp + nc, B->ev + (size_t)b * nc, (size_t)nc * sizeof *vp);
-  for (int end = 0; end < 2; end++) {
-    if (!(B->ends[a] & (1 << end)))
-      continue;
-    double xa = end, xb = 0.5;
-    int mode = 1, found = ancf_beam_pair_project(&A, &C, 0, &xa, &xb);
-    if (found == 1 &&
-        ((xb < 0.0 && (B->ends[b] & 1)) || (xb >= 1.0 && (B->ends[b] & 2)))) {
-      xb = xb < 0.0 ? 0.0 : 1.0; /* end against end */
-      mode = 0;
-    } else if (found != 0) {
-      continue;
-    }
-    ancf_contact_law L = point_law(P);
-    int rc = ancf_beam_pair_force(&A, &C, mode, xa, xb, B->radius_sum, &L, 1.0,
-                                  vp, statics, &B->out);
-    if (rc < 0)
+  pair_setup(B, a, b, &A, &C, vp);
+  for (int end = 0; end < 2; end++)
+    if ((B->ends[a] & (1 << end)) &&
+        contact_at(P, k, a, b, &A, &C, vp, 0, end, &Lp, 1.0, statics) != 0)
       return -1;
-    if (rc == 0)
-      sink_add(k, a, b, &B->out, vp);
-  }
   return 0;
 }
 

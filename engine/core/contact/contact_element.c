@@ -131,7 +131,10 @@ int ancf_contact_element_build(ancf_force_element *fe, const ancf_scene *s,
   const ancf_element_type *T = s->element_type[k];
   memset(fe, 0, sizeof *fe);
   fe->type = &ancf_contact_element_type;
-  snprintf(fe->name, sizeof fe->name, "%.40s.%d", pair->name, k);
+  /* for messages: the element's index within its body, and the body */
+  const ancf_body *bd = &s->bodies[ancf_scene_body_of_element(s, k)];
+  snprintf(fe->name, sizeof fe->name, "%d of body '%.40s'",
+           k - bd->first_element, bd->name);
   ce_data *D = calloc(1, sizeof *D);
   if (!D)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
