@@ -202,23 +202,40 @@ void ancf_constraint_set_add_quadratic(const ancf_constraint_set *cs,
     y[cs->h_row[e]] += cs->h_val[e] * w[cs->h_i[e]] * w[cs->h_j[e]];
 }
 
-int ancf_constraint_set_redundant_row(const ancf_constraint_set *cs,
-                                      long *row, ancf_error *err) {
-  *row = -1;
-  if (cs->m == 0)
-    return ANCF_OK;
-  int64_t n = cs->n, np = n + 2 * (int64_t)cs->nphi;
+/* The rank probe: [I Phi_u^T; Phi_u D] on one pattern, with the rows out
+ * of the tested set decoupled (their Phi_u entries 0, D_rr = 1) and D_rr = 0
+ * for the rows in it. Singular exactly when the tested rows of Phi_u are
+ * linearly dependent (the Schur complement -Phi_u Phi_u^T of those rows). */
+struct ancf_rank_probe {
+  const ancf_constraint_set *cs;
+  ancf_csc A;
+  int64_t *pos;
+  double *v;
+};
+
+void ancf_rank_probe_free(ancf_rank_probe *p) {
+  if (!p)
+    return;
+  ancf_csc_free(&p->A);
+  free(p->pos);
+  free(p->v);
+  free(p);
+}
+
+int ancf_rank_probe_create(const ancf_constraint_set *cs,
+                           ancf_rank_probe **out, ancf_error *err) {
+  *out = NULL;
+  int64_t n = cs->n, np = n + 2 * (int64_t)cs->nphi + cs->m;
+  ancf_rank_probe *p = calloc(1, sizeof *p);
   int64_t *rows = malloc((size_t)(np + 1) * sizeof *rows);
   int64_t *cols = malloc((size_t)(np + 1) * sizeof *cols);
-  int64_t *pos = malloc((size_t)(np + 1) * sizeof *pos);
-  double *vals = malloc((size_t)(np + 1) * sizeof *vals);
-  ancf_csc A;
-  memset(&A, 0, sizeof A);
-  ancf_lu *lu = NULL;
-  int rc = rows && cols && pos && vals
+  if (p)
+    p->pos = malloc((size_t)(np + 1) * sizeof *p->pos);
+  int rc = p && rows && cols && p->pos
                ? ANCF_OK
                : ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   if (rc == ANCF_OK) {
+    p->cs = cs;
     int64_t k = 0;
     for (int64_t i = 0; i < n; i++, k++)
       rows[k] = cols[k] = i;
@@ -226,33 +243,88 @@ int ancf_constraint_set_redundant_row(const ancf_constraint_set *cs,
       rows[k] = n + cs->phi_row[e], cols[k++] = cs->phi_col[e];
       rows[k] = cs->phi_col[e], cols[k++] = n + cs->phi_row[e];
     }
-    rc = ancf_csc_build(n + cs->m, np, rows, cols, &A, pos, err);
+    for (int64_t r = 0; r < cs->m; r++, k++)
+      rows[k] = cols[k] = n + r;
+    rc = ancf_csc_build(n + cs->m, np, rows, cols, &p->A, p->pos, err);
   }
-  if (rc == ANCF_OK) {
-    double *v = calloc((size_t)A.nnz + 1, sizeof *v);
-    rc = v ? ancf_lu_create(&A, ANCF_LINEAR_KLU, NULL, &lu, err)
-           : ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-    if (rc == ANCF_OK) {
-      for (int64_t i = 0; i < n; i++)
-        v[pos[i]] += 1.0;
-      for (int e = 0; e < cs->nphi; e++) {
-        v[pos[n + 2 * e]] += cs->phi_val[e];
-        v[pos[n + 2 * e + 1]] += cs->phi_val[e];
-      }
-      ancf_error why;
-      if (ancf_lu_factor(lu, v, &why) != ANCF_OK) {
-        long col = ancf_lu_singular_column(lu);
-        /* the multiplier column without a pivot is the dependent row */
-        *row = col >= n ? col - n : cs->m - 1;
-      }
-    }
-    free(v);
-  }
-  ancf_lu_free(lu);
-  ancf_csc_free(&A);
+  if (rc == ANCF_OK && !(p->v = malloc((size_t)(p->A.nnz + 1) * sizeof *p->v)))
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   free(rows);
   free(cols);
-  free(pos);
-  free(vals);
+  if (rc != ANCF_OK)
+    ancf_rank_probe_free(p);
+  else
+    *out = p;
+  return rc;
+}
+
+int ancf_rank_probe_dependent(ancf_rank_probe *p, const unsigned char *use,
+                              int *dependent, ancf_error *err) {
+  const ancf_constraint_set *cs = p->cs;
+  int64_t n = cs->n;
+  *dependent = 0;
+  memset(p->v, 0, (size_t)p->A.nnz * sizeof *p->v);
+  for (int64_t i = 0; i < n; i++)
+    p->v[p->pos[i]] += 1.0;
+  for (int e = 0; e < cs->nphi; e++)
+    if (!use || use[cs->phi_row[e]]) {
+      p->v[p->pos[n + 2 * e]] += cs->phi_val[e];
+      p->v[p->pos[n + 2 * e + 1]] += cs->phi_val[e];
+    }
+  for (int r = 0; r < cs->m; r++)
+    if (use && !use[r])
+      p->v[p->pos[n + 2 * (int64_t)cs->nphi + r]] += 1.0;
+  /* a fresh factorization each time: its own pivots, singular only on a
+   * pivotless column (no refactor with the pivots of another row set) */
+  ancf_lu *lu = NULL;
+  int rc = ancf_lu_create(&p->A, ANCF_LINEAR_KLU, NULL, &lu, err);
+  if (rc == ANCF_OK) {
+    ancf_error why;
+    if (ancf_lu_factor(lu, p->v, &why) != ANCF_OK) {
+      if (ancf_lu_singular_column(lu) < 0) /* not singular: out of memory */
+        rc = ancf_fail(err, why.code, "%s", why.message);
+      else
+        *dependent = 1;
+    }
+  }
+  ancf_lu_free(lu);
+  return rc;
+}
+
+/* Rows [0, k) in the tested set. */
+static int prefix_dependent(ancf_rank_probe *p, unsigned char *use, long k,
+                            int *dependent, ancf_error *err) {
+  for (long r = 0; r < p->cs->m; r++)
+    use[r] = r < k;
+  return ancf_rank_probe_dependent(p, use, dependent, err);
+}
+
+int ancf_constraint_set_redundant_row(const ancf_constraint_set *cs,
+                                      long *row, ancf_error *err) {
+  *row = -1;
+  if (cs->m == 0)
+    return ANCF_OK;
+  ancf_rank_probe *p;
+  ANCF_CALL(ancf_rank_probe_create(cs, &p, err));
+  int dep = 0;
+  int rc = ancf_rank_probe_dependent(p, NULL, &dep, err);
+  unsigned char *use = rc == ANCF_OK && dep ? malloc((size_t)cs->m) : NULL;
+  if (rc == ANCF_OK && dep && !use)
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  /* the shortest dependent prefix of rows [0, hi): a redundant scene only,
+   * log2(m) more factorizations; rows [0, lo) are independent */
+  long lo = 0, hi = cs->m;
+  while (use && rc == ANCF_OK && hi - lo > 1) {
+    long mid = lo + (hi - lo) / 2;
+    rc = prefix_dependent(p, use, mid, &dep, err);
+    if (dep)
+      hi = mid;
+    else
+      lo = mid;
+  }
+  if (use && rc == ANCF_OK)
+    *row = hi - 1;
+  free(use);
+  ancf_rank_probe_free(p);
   return rc;
 }

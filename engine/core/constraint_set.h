@@ -66,9 +66,24 @@ void ancf_constraint_set_times(const ancf_constraint_set *cs, const double *x,
  * it at the state of the last update (a redundant joint, or one that holds
  * only what other joints hold), or -1 if Phi_u has full row rank: from a
  * sparse LU of [I Phi_u^T; Phi_u 0], whose Schur complement -Phi_u Phi_u^T
- * is singular exactly when Phi_u is rank deficient. */
+ * is singular exactly when Phi_u is rank deficient. Rows are in joint order,
+ * so the row is in the later of two joints that repeat each other, never
+ * in the earlier one (whatever the LU's ordering). Cost: one factorization
+ * when Phi_u has full rank; 1 + ceil(log2 m) when not (a bisection on the
+ * number of leading rows: the shortest dependent prefix ends at the row). */
 int ancf_constraint_set_redundant_row(const ancf_constraint_set *cs,
                                       long *row, ancf_error *err);
+
+/* A rank test of any subset of Phi_u's rows (at the last update), for the
+ * messages that name the joints a redundant one repeats. */
+typedef struct ancf_rank_probe ancf_rank_probe;
+int ancf_rank_probe_create(const ancf_constraint_set *cs,
+                           ancf_rank_probe **out, ancf_error *err);
+/* *dependent = 1 if the rows r with use[r] (all rows: use NULL) are
+ * linearly dependent; one sparse LU. */
+int ancf_rank_probe_dependent(ancf_rank_probe *p, const unsigned char *use,
+                              int *dependent, ancf_error *err);
+void ancf_rank_probe_free(ancf_rank_probe *p);
 /* y[m] += (Phi_u w)_u w (0 for a linear set) */
 void ancf_constraint_set_add_quadratic(const ancf_constraint_set *cs,
                                        const double *w, double *y);

@@ -115,31 +115,158 @@ static int load_joint(loader *L, cnode *j, int index, int *cap) {
   return rc;
 }
 
+/* Tests the loader's own rows [0, r0 of `first`), the rows of the joints
+ * in [s, k) not dropped, and rows [r0 of k, row] of joint k. */
+static int probe_joints(const ancf_scene *m, ancf_rank_probe *p,
+                        unsigned char *use, int first, int s, int k,
+                        const unsigned char *drop, long row, int *dep,
+                        ancf_error *err) {
+  long r = 0;
+  for (int c = 0; c < m->nconstraints; c++)
+    for (int i = 0; i < m->constraints[c].nrows; i++, r++)
+      use[r] = c < first || (c >= s && c < k && !drop[c]) ||
+               (c == k && r <= row);
+  return ancf_rank_probe_dependent(p, use, dep, err);
+}
+
+/* The joints that joint k's dependent row repeats: the latest joint *s
+ * before k whose rows (with the loader's own and the joints after it)
+ * already make the row dependent (a bisection; *s = k: only the bodies'
+ * frame rows and k's own), then, for up to 8 joints between the two, those
+ * not needed (drop[c] = 1). */
+static int repeated_joints(const ancf_scene *m, ancf_rank_probe *p,
+                           unsigned char *use, unsigned char *drop, int first,
+                           int k, long row, int *s, ancf_error *err) {
+  int lo = first, hi = k + 1, dep = 0;
+  while (hi - lo > 1) {
+    int mid = lo + (hi - lo) / 2;
+    ANCF_CALL(probe_joints(m, p, use, first, mid, k, drop, row, &dep, err));
+    if (dep)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  *s = lo;
+  for (int c = lo + 1; c < k && k - lo <= 9; c++) {
+    drop[c] = 1;
+    ANCF_CALL(probe_joints(m, p, use, first, lo, k, drop, row, &dep, err));
+    drop[c] = (unsigned char)dep;
+  }
+  return ANCF_OK;
+}
+
+/* "joint 'a' (revolute)", "joints 'a' and 'b'", "joints 'a', 'b' and 'c'"
+ * or "joint 'a' and some of the N joints after it" into buf. */
+static void name_joints(const ancf_scene *m, const unsigned char *drop,
+                        int s, int k, char *buf, size_t size) {
+  int nkept = 0, nmid = k - s - 1;
+  for (int c = s; c < k; c++)
+    nkept += !drop[c];
+  if (nmid > 8) {
+    snprintf(buf, size, "joint '%s' (%s) and some of the %d joints after it",
+             m->constraints[s].name, m->constraints[s].type->name, nmid);
+    return;
+  }
+  size_t len = (size_t)snprintf(buf, size, "joint%s", nkept > 1 ? "s" : "");
+  for (int c = s, i = 0; c < k && len < size; c++) {
+    if (drop[c])
+      continue;
+    i++;
+    const char *sep = i == 1 ? " " : i == nkept ? " and " : ", ";
+    len += (size_t)snprintf(buf + len, size - len, "%s'%s' (%s)", sep,
+                            m->constraints[c].name,
+                            m->constraints[c].type->name);
+  }
+}
+
+/* What joint k's dependent row `row` repeats, for the message. */
+static int describe_repeat(const ancf_scene *m, ancf_rank_probe *p, int first,
+                           int k, long row, char *buf, size_t size,
+                           ancf_error *err) {
+  unsigned char *use = malloc((size_t)m->nmultipliers + 1);
+  unsigned char *drop = calloc((size_t)m->nconstraints + 1, 1);
+  int rc = use && drop ? ANCF_OK
+                       : ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  int s = k, own = 0;
+  if (rc == ANCF_OK)
+    rc = repeated_joints(m, p, use, drop, first, k, row, &s, err);
+  if (rc == ANCF_OK && s == k && first > 0) /* without the frame rows? */
+    rc = probe_joints(m, p, use, 0, k, k, drop, row, &own, err);
+  if (rc == ANCF_OK && s < k)
+    name_joints(m, drop, s, k, buf, size);
+  else if (rc == ANCF_OK)
+    snprintf(buf, size, "%s",
+             own || first == 0
+                 ? "its own other rows"
+                 : "the frame constraints of the rigid bodies it acts on "
+                   "(their direction vectors a, b, c keep unit length and "
+                   "right angles)");
+  free(use);
+  free(drop);
+  return rc;
+}
+
+/* The body whose node constraint c is (one the loader adds). */
+static int constraint_body(const ancf_scene *m, const ancf_constraint *c) {
+  int nnz = c->type->jacobian_nnz(c), b = 0;
+  int *rows = malloc(((size_t)nnz + 1) * sizeof(int));
+  int *coords = malloc(((size_t)nnz + 1) * sizeof(int));
+  if (rows && coords && nnz > 0) {
+    c->type->jacobian_pattern(c, rows, coords);
+    b = m->node_body[m->coord_node[coords[0]]];
+  }
+  free(rows);
+  free(coords);
+  return b;
+}
+
+/* A body's own frame rows that its boundary conditions make dependent. */
+static int frame_redundant(loader *L, const ancf_constraint *c, int local) {
+  int b = constraint_body(L->m, c);
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: body '%s': row %d of its frame constraints (%s) is "
+                   "redundant: the body's boundary conditions fix part "
+                   "of a direction vector (a, b or c), which leaves these "
+                   "rows dependent; fix all three components of a "
+                   "direction or none (hold the rotation by a joint)",
+                   case_where(L, L->body_info[b].where), L->m->bodies[b].name,
+                   local, c->type->name);
+}
+
 /* The joints together must have independent rows at the reference state
  * (else the saddle-point matrices of every solver are singular): the first
- * dependent row is reported at its joint, with the joints it repeats. */
+ * row that depends on the rows before it (in the order of the file, after
+ * the bodies' own frame rows) is reported at its joint, with the earlier
+ * joints it repeats. */
 static int check_independent(loader *L, cnode *joints, int first) {
   ancf_constraint_set *cs;
+  ancf_rank_probe *p = NULL;
   long row = -1;
+  char repeats[600];
   ANCF_CALL(ancf_constraint_set_create(L->m, &cs, L->err));
   int rc = ancf_constraint_set_redundant_row(cs, &row, L->err);
+  int local = 0, k = row >= 0 ? ancf_scene_constraint_of_row(L->m, row, &local)
+                              : 0;
+  if (rc == ANCF_OK && row >= 0 && k >= first)
+    rc = ancf_rank_probe_create(cs, &p, L->err);
+  if (rc == ANCF_OK && p)
+    rc = describe_repeat(L->m, p, first, k, row, repeats, sizeof repeats,
+                         L->err);
+  ancf_rank_probe_free(p);
   ancf_constraint_set_free(cs);
   if (rc != ANCF_OK || row < 0)
     return rc;
-  int local, k = ancf_scene_constraint_of_row(L->m, row, &local);
   const ancf_constraint *c = &L->m->constraints[k];
-  /* a body's own constraint (before `first`) is dependent when the body's
-   * boundary conditions leave its frame in a state its rows cannot hold */
-  const cnode *where = k >= first && joints ? joints->items[k - first]
-                                            : L->root;
+  if (k < first || !joints)
+    return frame_redundant(L, c, local);
   return ancf_fail(L->err, ANCF_ERR_INPUT,
                    "%s: joint '%s' (%s, row %d) is redundant: its constraint "
                    "is already imposed by %s (the rows are linearly "
                    "dependent at the reference state, so no solver could "
                    "find its multipliers); remove it, or hold the "
                    "coordinate by one joint or boundary condition only",
-                   case_where(L, where), c->name, c->type->name, local,
-                   k ? "the joints before it" : "its own other rows");
+                   case_where(L, joints->items[k - first]), c->name,
+                   c->type->name, local, repeats);
 }
 
 /* The constraints a body's nodes carry by their body type (a rigid body's
