@@ -164,6 +164,10 @@ void ancf_lvec_carried(ancf_lvec *v, const ancf_point_ref *P, int k);
 /* v = a - b; ANCF_ERR_INPUT if the blocks do not fit. */
 int ancf_lvec_difference(ancf_lvec *v, const ancf_lvec *a,
                          const ancf_lvec *b);
+/* u = n/|n|, scaled by n's largest component first (no overflow or
+ * underflow for any finite n); ANCF_ERR_INPUT ("the axis must not be zero"
+ * or "... finite") otherwise. */
+int ancf_unit_axis(const double n[3], double u[3], ancf_error *err);
 /* Two unit vectors t1, t2 with (t1, t2, n/|n|) right-handed orthonormal. */
 void ancf_perpendiculars(const double n[3], double t1[3], double t2[3]);
 

@@ -65,10 +65,33 @@ int ancf_lvec_difference(ancf_lvec *v, const ancf_lvec *a,
   return ANCF_OK;
 }
 
-void ancf_perpendiculars(const double n[3], double t1[3], double t2[3]) {
-  double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), u[3];
+int ancf_unit_axis(const double n[3], double u[3], ancf_error *err) {
+  double s = 0.0;
+  for (int k = 0; k < 3; k++) {
+    if (!isfinite(n[k]))
+      return ancf_fail(err, ANCF_ERR_INPUT, "the axis must be finite");
+    s = fmax(s, fabs(n[k]));
+  }
+  if (!(s > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT, "the axis must not be zero");
+  /* by the largest component first: |n|^2 of [0, 1e300, 0] overflows, that
+   * of [0, 1e-300, 0] underflows */
+  double len = 0.0;
+  for (int k = 0; k < 3; k++) {
+    u[k] = n[k] / s;
+    len += u[k] * u[k];
+  }
+  len = sqrt(len);
   for (int k = 0; k < 3; k++)
-    u[k] = n[k] / len;
+    u[k] /= len;
+  return ANCF_OK;
+}
+
+void ancf_perpendiculars(const double n[3], double t1[3], double t2[3]) {
+  double u[3];
+  ancf_error why;
+  if (ancf_unit_axis(n, u, &why) != ANCF_OK)
+    u[0] = 0.0, u[1] = 0.0, u[2] = 1.0; /* the builds refuse such an axis */
   /* start from the world axis least aligned with n */
   int m = fabs(u[0]) <= fabs(u[1]) && fabs(u[0]) <= fabs(u[2]) ? 0
           : fabs(u[1]) <= fabs(u[2])                          ? 1

@@ -49,10 +49,11 @@ static int prismatic_build(ancf_constraint *c, const ancf_constraint_args *a,
   const ancf_param_value *v = a->values;
   const ancf_point_ref *at = &v[PRI_AT].point;
   const ancf_point_ref *to = v[PRI_TO].npoints ? &v[PRI_TO].point : NULL;
-  const double *n = v[PRI_AXIS].numbers;
-  if (!(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) > 0.0)) {
+  double n[3];
+  int axis_rc = ancf_unit_axis(v[PRI_AXIS].numbers, n, err);
+  if (axis_rc != ANCF_OK) {
     *bad = PRI_AXIS;
-    return ancf_fail(err, ANCF_ERR_INPUT, "the axis must not be zero");
+    return axis_rc;
   }
   if (at->nframe != 3 || (to && to->nframe != 3)) {
     *bad = at->nframe != 3 ? PRI_AT : PRI_TO;

@@ -139,11 +139,12 @@ static int revolute_build(ancf_constraint *c, const ancf_constraint_args *a,
   const ancf_param_value *v = a->values;
   const ancf_point_ref *at = &v[REV_AT].point;
   const ancf_point_ref *to = v[REV_TO].npoints ? &v[REV_TO].point : NULL;
-  const double *n = v[REV_AXIS].numbers;
+  double n[3];
   int pairing = REV_FRAMES;
-  if (!(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) > 0.0)) {
+  int axis_rc = ancf_unit_axis(v[REV_AXIS].numbers, n, err);
+  if (axis_rc != ANCF_OK) {
     *bad = REV_AXIS;
-    return ancf_fail(err, ANCF_ERR_INPUT, "the axis must not be zero");
+    return axis_rc;
   }
   if (to && to->body == at->body) {
     *bad = REV_TO;
