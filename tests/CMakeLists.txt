@@ -491,6 +491,14 @@ add_test(NAME welds_static
                  ${PROJECT_SOURCE_DIR} ${OUT}/welds)
 set_tests_properties(welds_static PROPERTIES LABELS "unit;reference")
 
+# Joint axes at any finite scale (revolute, motor, prismatic: [0, 1e300, 0]
+# runs as [0, 1, 0]), and a static solve of a rigid mechanism explains the
+# free rotation, not a beam's torsion (tests/check_joint_axes_rigid_static.py)
+add_test(NAME joint_axes_and_rigid_static_hint
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_joint_axes_rigid_static.py
+                 ${ANCF} ${OUT}/joint_axes)
+set_tests_properties(joint_axes_and_rigid_static_hint PROPERTIES LABELS "unit")
+
 # Dynamic runs that start from a static solve (initial_state: static): a
 # sagged cable released stays at rest, a pre-bent cantilever swings at its
 # first bending frequency; initial velocities the joints do not allow are

@@ -175,7 +175,25 @@ static int static_linear_solver(static_system *sys, int linear_solver,
                                timed, ctx, LS, err);
 }
 
-static const char *kinsol_reason(int flag) {
+/* 1 if a body of s deforms (a beam, cable or shell: its type has strains);
+ * 0 for rigid bodies only. */
+static int scene_has_flexible_body(const ancf_scene *s) {
+  for (int b = 0; b < s->nbodies; b++)
+    if (s->bodies[b].type && s->bodies[b].type->nstrains > 0)
+      return 1;
+  return 0;
+}
+
+static const char *kinsol_reason(int flag, const ancf_scene *s) {
+  if (flag == KIN_LSETUP_FAIL && !scene_has_flexible_body(s))
+    return "the Jacobian could not be factored (singular tangent: a "
+           "zero-stiffness mode. The scene has rigid bodies only, and a "
+           "rigid body's rotation that its joints leave free (about a "
+           "revolute's axis, or any rotation at a spherical joint) has no "
+           "stiffness: a mechanism has no static equilibrium to solve for. "
+           "Hold each free rotation (a motor, a rotational spring, a "
+           "boundary condition), or let it move: a dynamic solver from the "
+           "reference state, without initial_state: static)";
   switch (flag) {
   case KIN_LINESEARCH_NONCONV:
     return "the line search could not reduce the residual";
@@ -303,7 +321,8 @@ static int static_solve(static_kinsol *K, const static_config *c, int use_ls,
 static int static_fail(static_kinsol *K, const static_config *c,
                        double lambda, double target, int flag, double fnorm,
                        ancf_error *err) {
-  const char *why = K->S.failed ? K->cb_err.message : kinsol_reason(flag);
+  const char *why = K->S.failed ? K->cb_err.message
+                                   : kinsol_reason(flag, K->S.sys.scene);
   char lin_why[ANCF_ERROR_MESSAGE_SIZE + 32];
   if (!K->S.failed && (flag == KIN_LSETUP_FAIL || flag == KIN_LSOLVE_FAIL) &&
       ancf_sunlinsol_message(K->LS)[0]) {
@@ -315,8 +334,10 @@ static int static_fail(static_kinsol *K, const static_config *c,
    * a round-off floor of an ill-conditioned tangent, not a limit point:
    * measured on the semicircular shell at t/R = 1e-4, which stalls at
    * 3.2e-6 with tolerance 1e-10 and converges with 1e-7
-   * (cases/extreme/thin_shell_roll_up.yaml). */
-  int stalled = !K->S.failed && fnorm < 1e-3;
+   * (cases/extreme/thin_shell_roll_up.yaml). A tangent that could not be
+   * factored at all is explained by kinsol_reason (a zero-stiffness mode),
+   * not by this. */
+  int stalled = !K->S.failed && fnorm < 1e-3 && flag != KIN_LSETUP_FAIL;
   return ancf_fail(err, ANCF_ERR_SOLVE,
                    "static solve stopped at load factor %.6g (last "
                    "converged; trying %.6g): %s (KINSOL flag %d, scaled "
