@@ -13,6 +13,12 @@
  * distance between two probes' current positions. Probes are interpolated
  * linearly in the abscissa.
  *
+ * A table is refused (ANCF_ERR_INPUT, at its file:line) when it has no
+ * data rows or no quantity column, when a scale is not a finite number
+ * > 0, when a tolerance (any of the three kinds) is not a finite number
+ * >= 0, or when a quantity has no tolerance: a refusal, never a PASS
+ * that checked nothing. A UTF-8 byte order mark is skipped.
+ *
  * The abscissa may be negated (`# abscissa: -C.uz`), so that a path is
  * compared against a displacement that grows along it (an arc-length run,
  * whose load factor t goes down past a limit point: then `t` is a
@@ -37,6 +43,9 @@ void csv_free(csv_table *t) {
   for (int i = 0; i < t->ncols; i++)
     free(t->names[i]);
   free(t->data);
+  free(t->row_line);
+  t->data = NULL;
+  t->row_line = NULL;
 }
 
 static char *trim(char *s) {
@@ -48,9 +57,32 @@ static char *trim(char *s) {
   return s;
 }
 
-/* Reads a CSV with one header line; '#' lines go to meta (if not NULL). */
-int csv_read(const char *path, csv_table *t, char meta[][512],
-                    int *nmeta, int maxmeta, ancf_error *err) {
+/* Room for one more data row (data and row_line grow together). */
+static int csv_grow(csv_table *t, ancf_error *err) {
+  if (t->nrows < t->caprows)
+    return ANCF_OK;
+  int cap = t->caprows ? 2 * t->caprows : 64;
+  double *d = realloc(t->data, (size_t)cap * (size_t)t->ncols * sizeof *d);
+  if (d)
+    t->data = d;
+  int *l = d ? realloc(t->row_line, (size_t)cap * sizeof *l) : NULL;
+  if (l)
+    t->row_line = l;
+  if (!d || !l)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  t->caprows = cap;
+  return ANCF_OK;
+}
+
+int csv_read(const char *path, csv_table *t, char meta[][512], int *nmeta,
+             int maxmeta, ancf_error *err) {
+  return csv_read_lines(path, t, meta, NULL, nmeta, maxmeta, err);
+}
+
+/* Reads a CSV with one header line; '#' lines go to meta (if not NULL),
+ * their line numbers to meta_line (if not NULL). */
+int csv_read_lines(const char *path, csv_table *t, char meta[][512],
+                   int *meta_line, int *nmeta, int maxmeta, ancf_error *err) {
   memset(t, 0, sizeof *t);
   char why[200];
   long long bytes;
@@ -67,15 +99,23 @@ int csv_read(const char *path, csv_table *t, char meta[][512],
     *nmeta = 0;
   while (fgets(line, CMP_LINE, f)) {
     lineno++;
-    char *s = trim(line);
+    /* a UTF-8 byte order mark (an editor's on Windows), as libyaml skips
+     * one in a case file */
+    char *s = trim(lineno == 1 && strncmp(line, "\xEF\xBB\xBF", 3) == 0
+                       ? line + 3
+                       : line);
     if (*s == '\0')
       continue;
     if (*s == '#') {
-      if (meta && *nmeta < maxmeta)
+      if (meta && *nmeta < maxmeta) {
+        if (meta_line)
+          meta_line[*nmeta] = lineno;
         snprintf(meta[(*nmeta)++], 512, "%s", trim(s + 1));
+      }
       continue;
     }
     if (t->ncols == 0) {
+      t->header_line = lineno;
       char *save, *tok = strtok_r(s, ",", &save);
       while (tok && t->ncols < CMP_MAX_COLS) {
         t->names[t->ncols] = malloc(strlen(tok) + 1);
@@ -88,16 +128,9 @@ int csv_read(const char *path, csv_table *t, char meta[][512],
       }
       continue;
     }
-    if (t->nrows == t->caprows) {
-      t->caprows = t->caprows ? 2 * t->caprows : 64;
-      double *d = realloc(t->data, (size_t)t->caprows * (size_t)t->ncols *
-                                       sizeof(double));
-      if (!d) {
-        rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-        break;
-      }
-      t->data = d;
-    }
+    if ((rc = csv_grow(t, err)) != ANCF_OK)
+      break;
+    t->row_line[t->nrows] = lineno;
     char *save, *tok = strtok_r(s, ",", &save);
     int c = 0;
     for (; tok && c < t->ncols; c++, tok = strtok_r(NULL, ",", &save)) {
@@ -212,73 +245,188 @@ int ancf_compare(const char *probes_csv, const char *reference_csv,
   return ancf_compare_worst(probes_csv, reference_csv, report, &worst, err);
 }
 
-/* The '#' header of a reference table (docs/reference-tables.md). */
+/* The '#' header of a reference table (docs/reference-tables.md), with the
+ * file's line of each setting (0: not given). */
+#define CMP_MAX_QTOL 16
 typedef struct cmp_meta {
   char abscissa[128];
   double scale, tol;
-  char tol_name[16][128];
-  double tol_value[16];
+  int abscissa_line, scale_line, tol_line;
+  char tol_name[CMP_MAX_QTOL][128];
+  double tol_value[CMP_MAX_QTOL];
+  int tol_at[CMP_MAX_QTOL];
   int ntol;
 } cmp_meta;
 
-/* Reads the reference table and its header lines into M. */
-/* A reference value must be a number (strtod reads nan and inf): 1 (with
- * the message) if one is not. */
-static int reference_not_finite(const char *path, const csv_table *ref,
-                                ancf_error *err) {
+/* The number after "# KEY:" in TEXT: strict (a whole number, nothing
+ * after it), else the message names the line. */
+static int meta_number(const char *path, int line, const char *key,
+                       const char *text, double *v, ancf_error *err) {
+  char *end;
+  const char *s = text;
+  while (isspace((unsigned char)*s))
+    s++;
+  *v = strtod(s, &end);
+  while (isspace((unsigned char)*end))
+    end++;
+  if (end == s || *end != '\0')
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s:%d: '# %s: %s': '%s' is not a number: give one, as "
+                     "in '# %s: 0.01'",
+                     path, line, key, s, s, key);
+  return ANCF_OK;
+}
+
+/* A tolerance V (of KEY, at LINE) must be finite and not negative: an
+ * infinite one passes any value, a NaN or negative one fails any. */
+static int check_tolerance(const char *path, int line, const char *key,
+                           double v, ancf_error *err) {
+  if (isfinite(v) && v >= 0.0)
+    return ANCF_OK;
+  return ancf_fail(err, ANCF_ERR_INPUT,
+                   "%s:%d: %s %g is not allowed: a tolerance must be a "
+                   "finite number >= 0 (%s); give the allowed error",
+                   path, line, key, v,
+                   !isfinite(v) ? "an infinite one would pass any value, a "
+                                  "NaN one none"
+                                : "a negative one fails every value");
+}
+
+/* One '#' line S (at LINE) into M; other lines are citation text. */
+static int meta_line(const char *path, int line, char *s, cmp_meta *M,
+                     ancf_error *err) {
+  if (strncmp(s, "abscissa:", 9) == 0) {
+    snprintf(M->abscissa, sizeof M->abscissa, "%s", trim(s + 9));
+    M->abscissa_line = line;
+  } else if (strncmp(s, "scale:", 6) == 0) {
+    ANCF_CALL(meta_number(path, line, "scale", s + 6, &M->scale, err));
+    M->scale_line = line;
+    if (!isfinite(M->scale) || M->scale <= 0.0)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "%s:%d: scale %g is not allowed: the scale must be a "
+                       "finite number > 0 (errors are |computed - "
+                       "reference| / scale); delete the line for errors "
+                       "relative to |reference|",
+                       path, line, M->scale);
+  } else if (strncmp(s, "tolerance:", 10) == 0) {
+    ANCF_CALL(meta_number(path, line, "tolerance", s + 10, &M->tol, err));
+    M->tol_line = line;
+    ANCF_CALL(check_tolerance(path, line, "tolerance", M->tol, err));
+  } else if (strncmp(s, "tolerance ", 10) == 0 && strchr(s, ':')) {
+    char *colon = strrchr(s, ':'), key[160];
+    *colon = '\0';
+    snprintf(key, sizeof key, "tolerance %s", trim(s + 10));
+    if (M->ntol == CMP_MAX_QTOL)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "%s:%d: more than %d '# tolerance QUANTITY:' lines: "
+                       "use a tolerance column instead",
+                       path, line, CMP_MAX_QTOL);
+    double *v = &M->tol_value[M->ntol];
+    ANCF_CALL(meta_number(path, line, key, colon + 1, v, err));
+    ANCF_CALL(check_tolerance(path, line, key, *v, err));
+    snprintf(M->tol_name[M->ntol], 128, "%s", trim(s + 10));
+    M->tol_at[M->ntol++] = line;
+  }
+  return ANCF_OK;
+}
+
+/* A reference value must be a number (strtod reads nan and inf), a value
+ * of the tolerance column (TCOL, -1: none) a tolerance. */
+static int check_values(const char *path, const csv_table *ref, int tcol,
+                        ancf_error *err) {
   for (int r = 0; r < ref->nrows; r++)
     for (int k = 0; k < ref->ncols; k++) {
       double v = ref->data[(size_t)r * ref->ncols + k];
-      if (!isfinite(v)) {
-        ancf_fail(err, ANCF_ERR_INPUT,
-                  "%s: data row %d, column '%s': %g is not a finite "
-                  "reference value",
-                  path, r + 1, ref->names[k], v);
-        return 1;
-      }
+      if (k == tcol)
+        ANCF_CALL(check_tolerance(path, ref->row_line[r], "tolerance", v, err));
+      else if (!isfinite(v))
+        return ancf_fail(err, ANCF_ERR_INPUT,
+                         "%s:%d: column '%s': %g is not a finite reference "
+                         "value: give a number",
+                         path, ref->row_line[r], ref->names[k], v);
     }
-  return 0;
+  return ANCF_OK;
 }
 
+/* The tolerance that applies to column C: -1 if none does. */
+static double column_tolerance(const cmp_meta *M, const csv_table *ref,
+                               int c) {
+  double allowed = M->tol;
+  for (int k = 0; k < M->ntol; k++)
+    if (strcmp(M->tol_name[k], ref->names[c]) == 0)
+      allowed = M->tol_value[k];
+  return allowed;
+}
+
+/* The table's shape: rows, quantities, and a tolerance for each one. */
+static int check_table(const char *path, const csv_table *ref,
+                       const cmp_meta *M, ancf_error *err) {
+  int h = ref->header_line, tcol = csv_column(ref, "tolerance");
+  if (tcol == 0)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s:%d: the first column is the abscissa, not "
+                     "'tolerance': put the abscissa first",
+                     path, h);
+  if (ref->ncols - 1 - (tcol > 0) < 1)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s:%d: no quantity columns: the header names only the "
+                     "abscissa '%s'%s; add the compared quantities after it "
+                     "(PROBE.COMPONENT or dist(P:Q))",
+                     path, h, ref->names[0],
+                     tcol > 0 ? " and a tolerance column" : "");
+  if (ref->nrows == 0)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s:%d: the table has no data rows: add the reference "
+                     "values under the header, one row per abscissa value",
+                     path, h);
+  ANCF_CALL(check_values(path, ref, tcol, err));
+  for (int k = 0; k < M->ntol; k++)
+    if (csv_column(ref, M->tol_name[k]) <= 0 ||
+        strcmp(M->tol_name[k], "tolerance") == 0)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "%s:%d: '# tolerance %s:' names no quantity column "
+                       "of the table (header at line %d): correct the name",
+                       path, M->tol_at[k], M->tol_name[k], h);
+  for (int c = 1; tcol < 0 && c < ref->ncols; c++)
+    if (column_tolerance(M, ref, c) < 0.0)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "%s:%d: quantity '%s' has no tolerance: add a "
+                       "'# tolerance: VALUE' line (every quantity), a "
+                       "'# tolerance %s: VALUE' line or a tolerance column; "
+                       "see docs/reference-tables.md",
+                       path, h, ref->names[c], ref->names[c]);
+  return ANCF_OK;
+}
+
+/* Reads the reference table and its header lines into M, and checks
+ * both. */
 static int read_reference(const char *reference_csv, csv_table *ref,
                           cmp_meta *M, ancf_error *err) {
   static const int max_meta = 256;
   char (*meta)[512] = malloc((size_t)(max_meta + 1) * sizeof *meta);
-  int nmeta = 0;
-  if (!meta)
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  int *line = malloc((size_t)(max_meta + 1) * sizeof *line);
+  int nmeta = 0, rc = ANCF_OK;
   memset(M, 0, sizeof *M);
   snprintf(M->abscissa, sizeof M->abscissa, "t");
   M->tol = -1.0;
-  int rc = csv_read(reference_csv, ref, meta, &nmeta, max_meta + 1, err);
-  if (rc == ANCF_OK && reference_not_finite(reference_csv, ref, err)) {
-    csv_free(ref);
-    rc = ANCF_ERR_INPUT;
-  }
-  if (rc == ANCF_OK && nmeta > max_meta) {
-    csv_free(ref);
+  if (!meta || !line)
+    rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  else
+    rc = csv_read_lines(reference_csv, ref, meta, line, &nmeta, max_meta + 1,
+                        err);
+  int have_table = rc == ANCF_OK;
+  if (rc == ANCF_OK && nmeta > max_meta)
     rc = ancf_fail(err, ANCF_ERR_INPUT,
-                   "%s: more than %d comment lines: shorten the header",
-                   reference_csv, max_meta);
-  }
-  for (int i = 0; rc == ANCF_OK && i < nmeta; i++) {
-    char *s = meta[i];
-    if (strncmp(s, "abscissa:", 9) == 0)
-      snprintf(M->abscissa, sizeof M->abscissa, "%s", trim(s + 9));
-    else if (strncmp(s, "scale:", 6) == 0)
-      M->scale = strtod(s + 6, NULL);
-    else if (strncmp(s, "tolerance:", 10) == 0)
-      M->tol = strtod(s + 10, NULL);
-    else if (strncmp(s, "tolerance ", 10) == 0 && M->ntol < 16) {
-      char *colon = strrchr(s, ':');
-      if (colon) {
-        *colon = '\0';
-        snprintf(M->tol_name[M->ntol], 128, "%s", trim(s + 10));
-        M->tol_value[M->ntol++] = strtod(colon + 1, NULL);
-      }
-    }
-  }
+                   "%s:%d: more than %d comment lines: shorten the header",
+                   reference_csv, line[max_meta], max_meta);
+  for (int i = 0; rc == ANCF_OK && i < nmeta; i++)
+    rc = meta_line(reference_csv, line[i], meta[i], M, err);
+  if (rc == ANCF_OK)
+    rc = check_table(reference_csv, ref, M, err);
+  if (rc != ANCF_OK && have_table)
+    csv_free(ref);
   free(meta);
+  free(line);
   return rc;
 }
 
@@ -353,10 +501,7 @@ static int compare_rows(const csv_table *ref, const csv_table *pr, int ax_pr,
                                    (M->scale > 0.0 ? M->scale : fabs(want));
       if (!isfinite(got))
         e = INFINITY;
-      double allowed = M->tol;
-      for (int k = 0; k < M->ntol; k++)
-        if (strcmp(M->tol_name[k], ref->names[c]) == 0)
-          allowed = M->tol_value[k];
+      double allowed = column_tolerance(M, ref, c);
       if (tcol >= 0)
         allowed = ref->data[(size_t)r * ref->ncols + tcol];
       int pass = e <= allowed;
@@ -375,14 +520,7 @@ int ancf_compare_check_reference(const char *reference_csv,
   csv_table ref;
   cmp_meta M;
   ANCF_CALL(read_reference(reference_csv, &ref, &M, err));
-  int tcol = csv_column(&ref, "tolerance");
-  int ok = M.tol >= 0 || tcol >= 0 || M.ntol > 0;
   csv_free(&ref);
-  if (!ok)
-    return ancf_fail(err, ANCF_ERR_INPUT,
-                     "%s: needs a '# tolerance: VALUE' line (or a tolerance "
-                     "column); see docs/reference-tables.md",
-                     reference_csv);
   return ANCF_OK;
 }
 
@@ -402,12 +540,16 @@ int ancf_compare_worst(const char *probes_csv, const char *reference_csv,
     ax_pr = negated_column(&pr, M.abscissa, err, &rc);
   if (rc == ANCF_OK && ax_pr >= 0)
     report_turns(&pr, ax_pr, M.abscissa, report);
-  int tcol = csv_column(&ref, "tolerance");
-  if (rc == ANCF_OK && (ax_pr < 0 || (M.tol < 0 && tcol < 0 && M.ntol == 0)))
+  if (rc == ANCF_OK && ax_pr < 0 && M.abscissa_line > 0)
     rc = ancf_fail(err, ANCF_ERR_INPUT,
-                   "%s: needs '# abscissa: COLUMN' naming a column of "
-                   "probes.csv and a '# tolerance: VALUE' line",
-                   reference_csv);
+                   "%s:%d: abscissa '%s' is not a column of %s: name one of "
+                   "its columns (or -COLUMN)",
+                   reference_csv, M.abscissa_line, M.abscissa, probes_csv);
+  else if (rc == ANCF_OK && ax_pr < 0)
+    rc = ancf_fail(err, ANCF_ERR_INPUT,
+                   "%s: needs a '# abscissa: COLUMN' line naming a column of "
+                   "%s (it has no column t)",
+                   reference_csv, probes_csv);
   int failures = 0;
   double worst = 0.0;
   if (rc == ANCF_OK) {
