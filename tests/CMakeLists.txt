@@ -67,6 +67,15 @@ add_test(NAME reference_semicircle_perturbed_E_fails
                  ${REF}/semicircle_beam_extensible.csv -o ${OUT}/semicircle_perturbed
                  --set bodies.0.elements=40 --set materials.steel.E=1.01*E)
 set_tests_properties(reference_semicircle_perturbed_E_fails PROPERTIES LABELS reference)
+# Malformed reference tables: exit 2 at their file:line, never a PASS that
+# compared nothing (no rows, no quantity, an infinite tolerance, a zero
+# scale...); a byte order mark is read (tests/compare/NN_*.csv state the
+# expected exit, line and message).
+add_test(NAME compare_reference_tables
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/compare/run.sh ${ANCF}
+                 ${PROJECT_SOURCE_DIR}/tests/compare
+                 ${CASES}/benchmarks/cantilever_tip_load.yaml ${OUT}/compare_tables)
+set_tests_properties(compare_reference_tables PROPERTIES LABELS input)
 
 add_test(NAME convergence_semicircle_beam
          COMMAND ${PROJECT_SOURCE_DIR}/tests/convergence_semicircle.sh ${ANCF}
