@@ -7,6 +7,7 @@
 #   fuzz_checkpoint   --restart checkpoint files    (seeds: checkpoints of
 #                     generalized-alpha and IDA runs of the flexible pendulum)
 #   fuzz_compare      ancf compare's CSV tables     (seeds: tests/reference/,
+#                     tests/compare/ (malformed tables),
 #                     a probes.csv of the cantilever)
 # Usage: tests/fuzz/run.sh [RUNS]. Needs clang and libclang-rt-14-dev
 # (Debian 12) and a built `ancf` (ANCF, default build/ancf) for the seeds.
@@ -65,6 +66,12 @@ export FUZZ_PROBES="$PWD/$d/probes.csv"
 export FUZZ_REFERENCE="$PWD/tests/reference/cantilever_tip_load_closed_form.csv"
 for f in tests/reference/*.csv; do
   { printf '\x01'; cat "$f"; } >"$out/corpus_compare/ref_$(basename "$f")"
+done
+# the malformed tables of tests/compare/ (no rows, non-finite tolerances, a
+# byte order mark...): each is a refusal path; also as probes.csv
+for f in tests/compare/*.csv; do
+  { printf '\x01'; cat "$f"; } >"$out/corpus_compare/bad_$(basename "$f")"
+  { printf '\x00'; cat "$f"; } >"$out/corpus_compare/bad_probes_$(basename "$f")"
 done
 { printf '\x00'; cat "$d/probes.csv"; } >"$out/corpus_compare/probes"
 
