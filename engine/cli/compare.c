@@ -155,7 +155,10 @@ int csv_read_lines(const char *path, csv_table *t, char meta[][512],
   free(line);
   fclose(f);
   if (rc == ANCF_OK && t->ncols == 0)
-    rc = ancf_fail(err, ANCF_ERR_INPUT, "%s: no header line", path);
+    rc = ancf_fail(err, ANCF_ERR_INPUT,
+                   "%s:%d: no header line: the file needs a line of column "
+                   "names before its rows",
+                   path, lineno > 0 ? lineno : 1);
   if (rc != ANCF_OK)
     csv_free(t);
   return rc;
