@@ -60,9 +60,17 @@ int ancf_run_solver(const ancf_case *c, const ancf_scene *m,
 int ancf_run_initial_static(const ancf_case *c, const char *dir, int progress,
                             const volatile sig_atomic_t *interrupt,
                             double **q, ancf_error *err);
+/* The outputs in dir of c's run that failed (status, message) before its
+ * solver started (the static solve of initial_state): probes.csv without
+ * rows and a summary.json of status "failed" ("interrupted" if
+ * interrupted), so that dir/summary.json says why. Best effort: a file
+ * that cannot be written is left out. */
+void ancf_run_failed_summary(const ancf_case *c, const char *dir,
+                             int interrupted, int status,
+                             const char *message);
 /* Opens the outputs of c's run in dir (monitor columns for a dynamic
  * solver), continuing checkpoint restart (NULL: a fresh run); on failure
- * nothing stays open. */
+ * nothing stays open (a fresh run's summary.json says why, output.c). */
 int ancf_run_open_output(ancf_output *out, const ancf_case *c,
                          const char *dir, int progress,
                          const ancf_checkpoint *restart, ancf_error *err);

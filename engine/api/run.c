@@ -1,5 +1,6 @@
 /* run.c - one run of a case: the output files (engine/io/output.h) around
  * the case's solver, which sees them through its ancf_solver_io. */
+#include <math.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -180,6 +181,23 @@ static int run_locked(const ancf_case *c, const char *dir, int progress,
                       const volatile sig_atomic_t *interrupt, int restart,
                       ancf_run_stats *stats, ancf_error *err);
 
+void ancf_run_failed_summary(const ancf_case *c, const char *dir,
+                             int interrupted, int status,
+                             const char *message) {
+  ancf_output out;
+  ancf_error e;
+  /* a failed open writes its own failed summary.json (output.c) */
+  if (ancf_run_open_output(&out, c, dir, 0, NULL, &e) != ANCF_OK)
+    return;
+  ancf_run_stats st;
+  memset(&st, 0, sizeof st);
+  st.t_reached = NAN;
+  st.mass_matrix = (c->solver->flags & ANCF_SOLVER_NEEDS_MASS) != 0;
+  out.last_t = NAN; /* no step of the run */
+  out.interrupted = interrupted;
+  ancf_output_close(&out, &st, status, message, &e);
+}
+
 /* A fresh dynamic run from the static state of initial_state: the scene
  * as a view that starts at it. */
 static int run_from_static(const ancf_case *c, const char *dir, int progress,
@@ -188,7 +206,12 @@ static int run_from_static(const ancf_case *c, const char *dir, int progress,
   double *q = NULL;
   if (!dir)
     dir = c->output.directory;
-  ANCF_CALL(ancf_run_initial_static(c, dir, progress, interrupt, &q, err));
+  int rc0 = ancf_run_initial_static(c, dir, progress, interrupt, &q, err);
+  if (rc0 != ANCF_OK) {
+    ancf_run_failed_summary(c, dir, interrupt && *interrupt, rc0,
+                            err->message);
+    return rc0;
+  }
   ancf_scene start = *c->scene;
   ancf_case view = *c;
   start.q_init = q;

@@ -286,6 +286,7 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
   if (!out->last_q || !out->last_lambda || !out->last_v ||
       !out->probe_scratch)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  memcpy(out->last_q, m->q_ref, (size_t)m->ncoord * sizeof(double));
   if (c) {
     ANCF_CALL(output_resume(out, cs, c, path, monitors, err));
   } else {
@@ -306,7 +307,6 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
     probes_header(out->probes, cs, monitors);
     ANCF_CALL(ancf_file_flush(out->probes, path, 0, err));
     out->probes_good = ftell(out->probes);
-    memcpy(out->last_q, m->q_ref, (size_t)m->ncoord * sizeof(double));
     out->next_checkpoint = out->checkpoint_every;
   }
   if (cs->output.vtk) {
@@ -348,12 +348,33 @@ static void output_discard(ancf_output *out) {
   out->mode_hz = NULL;
 }
 
+/* A fresh run's outputs that could not be opened (probes.csv cannot be
+ * written, ...) once the directory exists: its summary.json still says
+ * that the run failed and why (a script reads DIR/summary.json), if it can
+ * be written (else the run's message alone). Nothing was computed: no
+ * steps, t null. */
+static void output_failed_summary(ancf_output *out, int status,
+                                  const char *message) {
+  if (!out->last_q || !out->last_lambda || !out->last_v ||
+      !out->probe_scratch)
+    return; /* not even the directory, or out of memory */
+  ancf_run_stats st;
+  memset(&st, 0, sizeof st);
+  st.t_reached = NAN;
+  out->last_t = NAN;
+  out->interrupted = 0;
+  ancf_error ignored;
+  ancf_output_write_summary(out, &st, status, message, &ignored);
+}
+
 int ancf_output_open(ancf_output *out, const ancf_case *cs, const char *dir,
                      int progress, int monitors, double t_end,
                      ancf_error *err) {
   int rc = output_open(out, cs, dir, progress, monitors, t_end, NULL, err);
-  if (rc != ANCF_OK)
+  if (rc != ANCF_OK) {
+    output_failed_summary(out, rc, err->message);
     output_discard(out);
+  }
   return rc;
 }
 

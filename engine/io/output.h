@@ -81,7 +81,8 @@ typedef struct ancf_output {
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress
- * estimate. On failure nothing stays allocated or open. */
+ * estimate. On failure nothing stays allocated or open; once dir exists,
+ * its summary.json (status "failed", no steps) says why. */
 int ancf_output_open(ancf_output *out, const ancf_case *c, const char *dir,
                      int progress, int monitors, double t_end,
                      ancf_error *err);
