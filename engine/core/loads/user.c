@@ -25,6 +25,7 @@
  * velocity-dependent force is explicit in v (lagged by one step).
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,6 +56,7 @@ struct ancf_user_forces {
   /* the first failure of a callback: the run is to stop */
   int failed, failed_index, failed_code;
   double failed_t;
+  char failed_what[512]; /* what it did (user_result_wrong), and t */
 };
 
 void ancf_user_forces_free(ancf_user_forces *F) {
@@ -128,8 +130,45 @@ int ancf_user_forces_failed(const ancf_user_forces *F, int *index, int *code,
   return F->failed;
 }
 
+const char *ancf_user_forces_failure(const ancf_user_forces *F) {
+  return F->failed ? F->failed_what : "";
+}
+
+/* The first entry of x[0 .. n) that is NaN or Inf, or -1. */
+static long first_nonfinite(const double *x, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(x[i]))
+      return (long)i;
+  return -1;
+}
+
+/* What is wrong with a callback's result: rc non-zero, or a Q (or dQ/dq)
+ * that is not finite; into what[size]. 0 if nothing. */
+static int user_result_wrong(const user_entry *E, int rc, int jacobian,
+                             char *what, size_t size) {
+  const ancf_user_forces *F = E->all;
+  if (rc != 0) {
+    snprintf(what, size, "the callback of user force %d "
+             "(ancf_sim_add_force) returned %d", E->index, rc);
+    return 1;
+  }
+  long i = first_nonfinite(F->Q, (size_t)F->s->ncoord);
+  long k = i < 0 && jacobian ? first_nonfinite(F->dQ, F->dQ_size) : -1;
+  if (i < 0 && k < 0)
+    return 0;
+  if (i >= 0)
+    snprintf(what, size, "user force %d (ancf_sim_add_force) gave a Q that "
+             "is not finite (Q[%ld] = %g)", E->index, i, F->Q[i]);
+  else
+    snprintf(what, size, "user force %d (ancf_sim_add_force) gave a dQ/dq "
+             "block that is not finite (NaN or Inf)", E->index);
+  return 1;
+}
+
 /* Q <- the callback's force at (t, q, F->v), with the node blocks of dQ/dq
- * if blocks (zeroed here) is not NULL. */
+ * if blocks (zeroed here) is not NULL. A non-zero return or a result that
+ * is not finite is a failure of the force: the run is to stop (the
+ * stepping interface names the force, ancf_user_forces_failure). */
 static int user_evaluate(const user_entry *E, double t, const double *q,
                          int jacobian, ancf_error *err) {
   ancf_user_forces *F = E->all;
@@ -137,18 +176,19 @@ static int user_evaluate(const user_entry *E, double t, const double *q,
   if (jacobian)
     memset(F->dQ, 0, F->dQ_size * sizeof *F->dQ);
   int rc = E->f(E->user, t, q, F->v, F->Q, jacobian ? F->blocks : NULL);
-  if (rc == 0)
+  char what[256];
+  if (!user_result_wrong(E, rc, jacobian, what, sizeof what))
     return ANCF_OK;
   if (!F->failed) {
     F->failed = 1;
     F->failed_index = E->index;
     F->failed_code = rc;
     F->failed_t = t;
+    snprintf(F->failed_what, sizeof F->failed_what, "%s at t = %.9g", what,
+             t);
   }
-  return ancf_fail(err, ANCF_ERR_SOLVE,
-                   "user force failed: the callback of user force %d "
-                   "(ancf_sim_add_force) returned %d at t = %.9g",
-                   E->index, rc, t);
+  return ancf_fail(err, ANCF_ERR_SOLVE, "user force failed: %s at t = %.9g",
+                   what, t);
 }
 
 /* 1 if x[0 .. n) has a non-zero entry (zero blocks are not scattered). */

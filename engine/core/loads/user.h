@@ -25,9 +25,14 @@ void ancf_user_forces_velocity(ancf_user_forces *F, const double *v);
 /* Makes ld the load of callback f (ld->user points into F). */
 void ancf_user_forces_add(ancf_user_forces *F, ancf_user_force_fn f,
                           void *user, ancf_load *ld);
-/* 1 if a callback failed: which (index), its code and t. */
+/* 1 if a callback failed (returned non-zero, or a Q or dQ/dq that is
+ * not finite): which (index), its code (0: not finite) and t. */
 int ancf_user_forces_failed(const ancf_user_forces *F, int *index,
                             int *code, double *t);
+/* The first failure as text ("the callback of user force 0
+ * (ancf_sim_add_force) returned 1 at t = 0.5", "user force 0 ... gave a Q
+ * that is not finite ..."), or "" if none. */
+const char *ancf_user_forces_failure(const ancf_user_forces *F);
 /* The load's size (value[0]) from its Q at (q, t), once at the start. */
 int ancf_user_load_measure(ancf_load *ld, const ancf_scene *s,
                            const double *q, double t, ancf_error *err);
