@@ -325,14 +325,14 @@ static int sim_outcome(ancf_sim *sim, int rc, ancf_error *err) {
              "stopped by the step callback at t = %.9g", sim->t);
     return ANCF_OK;
   }
-  if (rc != ANCF_OK && sim->forces &&
-      ancf_user_forces_failed(sim->forces, &index, &code, &t))
-    return ancf_fail(err, ANCF_ERR_SOLVE,
-                     "user force failed: the callback of user force %d "
-                     "(ancf_sim_add_force) returned %d at t = %.9g; the run "
-                     "stopped at the last converged step, t = %.9g",
-                     index, code, t, sim->t);
-  return rc;
+  if (rc == ANCF_OK || !sim->forces ||
+      !ancf_user_forces_failed(sim->forces, &index, &code, &t))
+    return rc;
+  sim->out.interrupted = 0; /* a failure (summary.json: "failed") */
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "user force failed: %s; the run stopped at the last "
+                   "converged step, t = %.9g",
+                   ancf_user_forces_failure(sim->forces), sim->t);
 }
 
 /* The run: the static solve of initial_state, the outputs, the solver. */
@@ -343,7 +343,10 @@ static int sim_run(ancf_sim *sim) {
   if (c->initial_static.present) {
     if (sim->forces) /* a static solve: v = 0 */
       ancf_user_forces_velocity(sim->forces, NULL);
-    ANCF_CALL(ancf_run_initial_static(c, dir, 0, NULL, &sim->q_init, err));
+    int rc0 = ancf_run_initial_static(c, dir, 0, NULL, &sim->q_init, err);
+    if (rc0 != ANCF_OK && dir) /* dir/summary.json says why too */
+      ancf_run_failed_summary(c, dir, 0, rc0, err->message);
+    ANCF_CALL(rc0);
     sim->start = *c->scene;
     sim->start.q_init = sim->q_init;
     sim->view = *c;
@@ -373,6 +376,7 @@ static int sim_run(ancf_sim *sim) {
 
 static void *sim_thread(void *arg) {
   ancf_sim *sim = arg;
+  ancf_sim_enter_callbacks(sim); /* this thread runs sim's callbacks */
   sim->resumed_at = ancf_wall_seconds();
   int rc = sim_run(sim);
   pthread_mutex_lock(&sim->mu);
@@ -422,7 +426,7 @@ static void sim_free_run(ancf_sim *sim) {
 }
 
 void ancf_sim_free(ancf_sim *sim) {
-  if (!sim)
+  if (!sim || ancf_sim_check_reentry(sim, "ancf_sim_free") != ANCF_OK)
     return;
   if (sim->thread_started) {
     pthread_mutex_lock(&sim->mu);
@@ -452,6 +456,7 @@ void ancf_sim_free(ancf_sim *sim) {
 static int sim_check(const ancf_sim *sim, const char *fn, int before_init) {
   if (!sim)
     return ANCF_ERR_INPUT;
+  ANCF_CALL(ancf_sim_check_reentry(sim, fn));
   if (before_init && sim->phase != SIM_LOADED)
     return sim_fail(sim, ANCF_ERR_INPUT,
                     "%s: the run is set up already (ancf_sim_init was "
@@ -533,7 +538,9 @@ static int sim_add_user_loads(ancf_sim *sim, ancf_error *err) {
 int ancf_sim_init(ancf_sim *sim) {
   ANCF_CALL(sim_check(sim, "ancf_sim_init", 1));
   ancf_error err;
+  const ancf_sim *before = ancf_sim_enter_callbacks(sim);
   int rc = sim_add_user_loads(sim, &err);
+  ancf_sim_leave_callbacks(before);
   if (rc == ANCF_OK && sim->write_output)
     rc = ancf_output_lock(sim->out_dir, &sim->lock_fd, &err);
   if (rc == ANCF_OK) {
@@ -548,8 +555,10 @@ int ancf_sim_init(ancf_sim *sim) {
     else
       sim->thread_started = 1;
   }
-  if (rc != ANCF_OK) {
+  if (rc != ANCF_OK) { /* the run's status: every later call returns it */
     sim->phase = SIM_ENDED;
+    sim->rc = rc;
+    sim->run_err = err;
     return sim_fail(sim, rc, "%s", err.message);
   }
   /* to the first step: the start (t0, or load factor 0) */
@@ -569,6 +578,12 @@ static int sim_check_running(const ancf_sim *sim, const char *fn) {
   return ANCF_OK;
 }
 
+/* A call that steps the run: not from sim's own callbacks, set up. */
+static int sim_check_stepping(const ancf_sim *sim, const char *fn) {
+  ANCF_CALL(ancf_sim_check_reentry(sim, fn));
+  return sim_check_running(sim, fn);
+}
+
 /* Runs to the first step with t >= target (one_step: the next step). */
 static int sim_go(ancf_sim *sim, double target, int one_step) {
   if (sim->phase == SIM_ENDED) /* the run's own status, again */
@@ -586,7 +601,7 @@ static int sim_go(ancf_sim *sim, double target, int one_step) {
 }
 
 int ancf_sim_advance(ancf_sim *sim, double t_target) {
-  ANCF_CALL(sim_check_running(sim, "ancf_sim_advance"));
+  ANCF_CALL(sim_check_stepping(sim, "ancf_sim_advance"));
   if (isnan(t_target))
     return sim_fail(sim, ANCF_ERR_INPUT,
                     "ancf_sim_advance: t_target is NaN: give a time (load "
@@ -595,12 +610,12 @@ int ancf_sim_advance(ancf_sim *sim, double t_target) {
 }
 
 int ancf_sim_step(ancf_sim *sim) {
-  ANCF_CALL(sim_check_running(sim, "ancf_sim_step"));
+  ANCF_CALL(sim_check_stepping(sim, "ancf_sim_step"));
   return sim_go(sim, INFINITY, 1);
 }
 
 int ancf_sim_finish(ancf_sim *sim) {
-  ANCF_CALL(sim_check_running(sim, "ancf_sim_finish"));
+  ANCF_CALL(sim_check_stepping(sim, "ancf_sim_finish"));
   return sim_go(sim, INFINITY, 0);
 }
 

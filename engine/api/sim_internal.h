@@ -75,6 +75,15 @@ int ancf_sim_check_state(const ancf_sim *sim, const char *fn,
                          const void *out);
 int ancf_sim_record_error(const ancf_sim *sim, int code, const char *message);
 
+/* sim_guard.c: a callback calling back into its own sim. enter marks
+ * this thread as running sim's callbacks (returns the mark before it, for
+ * leave); check_reentry is ANCF_ERR_INPUT ("called from its own
+ * callback", fn names the call) if this thread runs sim's callbacks. */
+const ancf_sim *ancf_sim_enter_callbacks(const ancf_sim *sim);
+void ancf_sim_leave_callbacks(const ancf_sim *before);
+int ancf_sim_in_own_callback(const ancf_sim *sim);
+int ancf_sim_check_reentry(const ancf_sim *sim, const char *fn);
+
 /* Frees the torques' and point forces' adapters (sim_forces.c). */
 void ancf_sim_vector_forces_free(ancf_sim *sim);
 
