@@ -26,7 +26,13 @@
  *     process; one ancf_sim must not be used by two threads at once.
  *     Callbacks run on a thread of the library (the solver's), while the
  *     caller's call into ancf_sim_advance() waits; they must not call back
- *     into the same ancf_sim.
+ *     into the same ancf_sim to step it: ancf_sim_init, _advance, _step,
+ *     _finish, the set-up calls and ancf_sim_free from a callback of the
+ *     same sim (a step callback, or a user force, also the one call of
+ *     each inside ancf_sim_init) return ANCF_ERR_INPUT, "called from its
+ *     own callback" (ancf_sim_free then frees nothing and records that
+ *     message); the getters (ancf_sim_get_q, _time, ...) may be called.
+ *     A callback may drive a different ancf_sim.
  *   - Coordinates: q has ancf_sim_size(ANCF_SIZE_COORDINATES) entries, node
  *     by node: a beam node r, r_x (6), a shell node r, r_x, r_y (9), a
  *     rigid body's origin and its frame's three axes (12); `ancf check`
@@ -112,7 +118,11 @@ const char *ancf_sim_probe_name(const ancf_sim *sim, int i);
  * `node` (count from ancf_sim_node_offset), zeroed before the call;
  * coupling between nodes is not part of the iteration matrix (the
  * residual stays exact, Newton may need more iterations). Returns 0, or
- * non-zero to stop the run (ANCF_ERR_SOLVE, "user force failed").
+ * non-zero to stop the run (ANCF_ERR_SOLVE, "user force failed: the
+ * callback of user force N ... returned ..."); a Q or dQ_dq block with a
+ * NaN or Inf stops it the same way ("user force N ... gave a Q that is
+ * not finite"), N its index of addition (from 0). With
+ * ancf_sim_set_output the summary.json says "status": "failed".
  * v is that of the last converged step (the force is explicit in v). Q
  * acts at factor 1 (t is given: scale by it for a ramp); it is also
  * called once by ancf_sim_init at the reference configuration (t = 1 in
@@ -172,7 +182,12 @@ int ancf_sim_set_step_callback(ancf_sim *sim, ancf_step_callback f,
 int ancf_sim_set_output(ancf_sim *sim, const char *dir);
 
 /* Sets the run up (initial state, including an initial_state: static
- * solve); t is then the start. Once. */
+ * solve); t is then the start. Once. If it fails (a user force failing at
+ * the reference configuration, the static solve), every later
+ * ancf_sim_advance, _step and _finish returns the same status and
+ * message (ancf_sim_finished() = 1, no state to read); with
+ * ancf_sim_set_output the directory's summary.json says "failed" and
+ * why. */
 int ancf_sim_init(ancf_sim *sim);
 /* Runs until the time (load factor) t_target is reached or passed by a
  * converged step (the solver's own steps: generalized-alpha's fixed h,
