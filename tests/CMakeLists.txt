@@ -532,6 +532,15 @@ add_executable(test_sim_api test_sim_api.c)
 target_link_libraries(test_sim_api PRIVATE ancf Threads::Threads)
 add_test(NAME sim_api COMMAND test_sim_api ${PROJECT_SOURCE_DIR} ${OUT}/sim_api)
 set_tests_properties(sim_api PROPERTIES LABELS unit)
+# The stepping C API used the wrong way (tests/test_sim_misuse.c): a
+# callback calling back into its own sim, stepping after a failed init, a
+# user force that fails or gives NaN, summary.json of a run that failed
+# before its solver started
+add_executable(test_sim_misuse test_sim_misuse.c)
+target_link_libraries(test_sim_misuse PRIVATE ancf)
+add_test(NAME sim_misuse COMMAND test_sim_misuse ${PROJECT_SOURCE_DIR}
+         ${OUT}/sim_misuse)
+set_tests_properties(sim_misuse PROPERTIES LABELS unit TIMEOUT 300)
 
 # The time-stepping driver (engine/solvers/stepper.h, tests/test_stepper.c):
 # generalized-alpha's local error estimate against the true local error of
