@@ -23,6 +23,7 @@
  */
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdatomic.h>
 #include <stdio.h>
@@ -81,6 +82,14 @@ static int check_sets(const char *fn, const char *const *sets, int nsets,
 
 int ancf_run_file(const char *path, const char *const *sets, int nsets,
                   const char *out_dir, char *message, size_t size) {
+  return ancf_run_file_interruptible(path, sets, nsets, out_dir, NULL, message,
+                                     size);
+}
+
+int ancf_run_file_interruptible(const char *path, const char *const *sets,
+                                int nsets, const char *out_dir,
+                                const volatile sig_atomic_t *interrupt,
+                                char *message, size_t size) {
   ancf_error err;
   err.message[0] = '\0';
   int rc = path ? check_sets("ancf_run_file", sets, nsets, &err)
@@ -91,7 +100,7 @@ int ancf_run_file(const char *path, const char *const *sets, int nsets,
   if (rc == ANCF_OK)
     rc = ancf_case_load(path, sets, nsets, &c, &err);
   if (rc == ANCF_OK)
-    rc = ancf_run(c, out_dir, 0, NULL, &err);
+    rc = ancf_run_interruptible(c, out_dir, 0, interrupt, NULL, &err);
   ancf_case_free(c);
   copy_message(message, size, rc == ANCF_OK ? "" : err.message);
   return rc;
@@ -287,7 +296,8 @@ static int sim_io_interrupted(void *ctx) {
   ancf_sim *sim = ctx;
   int index, code;
   double t;
-  int stop = atomic_load(&sim->stop) || sim->stopped_by_callback ||
+  int stop = atomic_load(&sim->stop) || sim->interrupt ||
+             sim->stopped_by_callback ||
              (sim->forces &&
               ancf_user_forces_failed(sim->forces, &index, &code, &t));
   if (stop && sim->write_output)
@@ -298,6 +308,7 @@ static int sim_io_interrupted(void *ctx) {
 static const char *sim_io_interrupt_name(void *ctx) {
   ancf_sim *sim = ctx;
   return atomic_load(&sim->stop) ? "ancf_sim_free"
+         : sim->interrupt           ? "ancf_sim_interrupt"
          : sim->stopped_by_callback ? "the step callback"
                                     : "a user force failed";
 }
@@ -343,7 +354,8 @@ static int sim_run(ancf_sim *sim) {
   if (c->initial_static.present) {
     if (sim->forces) /* a static solve: v = 0 */
       ancf_user_forces_velocity(sim->forces, NULL);
-    ANCF_CALL(ancf_run_initial_static(c, dir, 0, NULL, &sim->q_init, err));
+    ANCF_CALL(ancf_run_initial_static(c, dir, 0, &sim->interrupt,
+                                      &sim->q_init, err));
     sim->start = *c->scene;
     sim->start.q_init = sim->q_init;
     sim->view = *c;
@@ -356,6 +368,7 @@ static int sim_run(ancf_sim *sim) {
     ancf_user_forces_velocity(sim->forces, dynamic ? sim->v : NULL);
   if (sim->write_output) {
     ANCF_CALL(ancf_run_open_output(&sim->out, c, dir, 0, NULL, err));
+    sim->out.interrupt = &sim->interrupt; /* as run.c: it names SIGINT */
     ancf_output_solver_io(&sim->out, &sim->inner);
   }
   sim->run_case = c;
@@ -419,6 +432,11 @@ static void sim_free_run(ancf_sim *sim) {
   sim->q_init = NULL;
   ancf_output_unlock(sim->lock_fd);
   sim->lock_fd = -1;
+}
+
+void ancf_sim_interrupt(ancf_sim *sim) {
+  if (sim)
+    sim->interrupt = SIGINT;
 }
 
 void ancf_sim_free(ancf_sim *sim) {

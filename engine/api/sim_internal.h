@@ -51,6 +51,7 @@ struct ancf_sim {
   double target;           /* pause at the first step with t >= target    */
   int one_step;            /* pause at the next step                      */
   atomic_int stop;         /* ancf_sim_free: end the run                  */
+  volatile sig_atomic_t interrupt; /* ancf_sim_interrupt: SIGINT           */
   /* solver thread only (read by the caller while it is paused) */
   int stopped_by_callback;
   double wall, resumed_at;

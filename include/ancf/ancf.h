@@ -35,6 +35,7 @@
 #ifndef ANCF_PUBLIC_H
 #define ANCF_PUBLIC_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -68,6 +69,15 @@ enum ancf_status {
 int ancf_run_file(const char *path, const char *const *sets, int nsets,
                   const char *out_dir, char *message, size_t size);
 
+/* ancf_run_file that stops at the last converged step once *interrupt
+ * becomes non-zero (a flag a signal handler or another thread sets; NULL:
+ * never), as `ancf run` on SIGINT: the outputs are complete and valid,
+ * summary.json says "interrupted", and the call returns ANCF_ERR_SOLVE. */
+int ancf_run_file_interruptible(const char *path, const char *const *sets,
+                                int nsets, const char *out_dir,
+                                const volatile sig_atomic_t *interrupt,
+                                char *message, size_t size);
+
 /* ---- the stepping interface ------------------------------------------- */
 
 typedef struct ancf_sim ancf_sim;
@@ -80,6 +90,13 @@ int ancf_sim_load_string(const char *name, const char *text, size_t size_text,
                          const char *const *sets, int nsets, ancf_sim **out,
                          char *message, size_t size);
 void ancf_sim_free(ancf_sim *sim);
+/* Asks the run of sim to stop at its last converged step, as SIGINT stops
+ * `ancf run`: the call into ancf_sim_init/advance/step/finish that is
+ * waiting (or the next one) returns ANCF_ERR_SOLVE, the outputs of
+ * ancf_sim_set_output are complete and summary.json says "interrupted".
+ * The one call that may come from another thread while sim runs, or from
+ * a signal handler (it only sets a flag); the run cannot be resumed. */
+void ancf_sim_interrupt(ancf_sim *sim);
 /* The message of the last failed call on sim ("" if none). */
 const char *ancf_sim_error(const ancf_sim *sim);
 
