@@ -1,4 +1,7 @@
 """What run() and Simulation share: the error type, overrides, messages."""
+import os
+import threading
+
 from ._lib import ffi
 
 #: the size of the buffers the library writes its messages into
@@ -49,7 +52,7 @@ class CStrings:
     """A const char *[] of Python strings, kept alive as long as this object."""
 
     def __init__(self, strings):
-        self._buffers = [ffi.new("char[]", s.encode()) for s in strings]
+        self._buffers = [ffi.new("char[]", c_string(s)) for s in strings]
         self.count = len(self._buffers)
         self.array = ffi.new("const char *[]", self._buffers) if self._buffers \
             else ffi.NULL
@@ -60,7 +63,66 @@ def message_text(buffer):
     return ffi.string(buffer).decode(errors="replace")
 
 
+def _no_null(data):
+    """data (bytes), refused with ValueError if C would read it truncated."""
+    if b"\0" in data:
+        raise ValueError("embedded null byte")      # as open() says
+    return data
+
+
+def c_string(text):
+    """A str as the NUL-terminated bytes of a C string; ValueError
+    ("embedded null byte") if it holds one, which C would cut it at."""
+    return _no_null(text.encode())
+
+
 def encode_path(path):
-    """A path (str or os.PathLike) as the bytes the C library expects."""
-    import os
-    return os.fsencode(path)
+    """A path (str or os.PathLike) as the bytes the C library expects;
+    ValueError ("embedded null byte") as open() for a path holding one."""
+    return _no_null(os.fsencode(path))
+
+
+def call_interruptibly(call, interrupt):
+    """call() (a library call that releases the GIL), stoppable by Ctrl-C.
+
+    A Python signal handler runs only in the main thread, and only between
+    bytecodes: not while that thread waits inside a C call. So from the
+    main thread, call() runs on a helper thread while the main thread waits
+    for it; an exception raised there while waiting (KeyboardInterrupt from
+    SIGINT's default handler) calls interrupt(), which makes the library
+    stop at its last converged step, waits for call() to return (further
+    Ctrl-C are ignored meanwhile: the run is already stopping) and is
+    raised again. From other threads (which receive no signals) call() runs
+    directly. Returns call()'s result.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return call()
+    outcome = {}
+    # released by the helper once call() returned. Not Thread.join: in
+    # Python 3.11 a join interrupted by Ctrl-C can mark a running thread
+    # as stopped (the bpo-45274 handling releases its state lock).
+    done = threading.Lock()
+    done.acquire()
+
+    def body():
+        try:
+            outcome["result"] = call()
+        except BaseException as e:          # raised again in the caller
+            outcome["error"] = e
+        finally:
+            done.release()
+    threading.Thread(target=body, name="ancf-call", daemon=True).start()
+    try:
+        done.acquire()
+    except BaseException:
+        interrupt()
+        while True:
+            try:
+                done.acquire()
+                break
+            except KeyboardInterrupt:
+                pass
+        raise
+    if "error" in outcome:
+        raise outcome["error"]
+    return outcome["result"]

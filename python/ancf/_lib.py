@@ -24,6 +24,11 @@ enum ancf_status {
 
 int ancf_run_file(const char *path, const char *const *sets, int nsets,
                   const char *out_dir, char *message, size_t size);
+typedef int sig_atomic_t;     /* glibc's and musl's; cffi has no such type */
+int ancf_run_file_interruptible(const char *path, const char *const *sets,
+                                int nsets, const char *out_dir,
+                                const volatile sig_atomic_t *interrupt,
+                                char *message, size_t size);
 
 typedef struct ancf_sim ancf_sim;
 int ancf_sim_load_file(const char *path, const char *const *sets, int nsets,
@@ -32,6 +37,7 @@ int ancf_sim_load_string(const char *name, const char *text, size_t size_text,
                          const char *const *sets, int nsets, ancf_sim **out,
                          char *message, size_t size);
 void ancf_sim_free(ancf_sim *sim);
+void ancf_sim_interrupt(ancf_sim *sim);
 const char *ancf_sim_error(const ancf_sim *sim);
 
 enum ancf_size {

@@ -6,13 +6,22 @@ finish waits (cffi takes the GIL for them). An exception raised inside a
 callback cannot cross the C frames: it is kept, the callback returns
 non-zero (which stops the run), and the exception is raised again from the
 Python call that was running.
+
+Ctrl-C (SIGINT) during init/advance/step/finish, in the main thread, stops
+the run at its last converged step as it stops `ancf run`
+(ancf_sim_interrupt; with output(), the files are complete and
+summary.json says "interrupted") and raises KeyboardInterrupt from the
+call; the run cannot go on after it. The call runs on a helper thread
+meanwhile (_common.call_interruptibly), since Python handles signals only
+in the main thread, and not while that thread waits inside C.
 """
 import os
 
 import numpy as np
 
-from ._common import (AncfError, CStrings, MESSAGE_SIZE, encode_path,
-                      message_text, override_strings)
+from ._common import (AncfError, CStrings, MESSAGE_SIZE, c_string,
+                      call_interruptibly, encode_path, message_text,
+                      override_strings)
 from ._lib import ffi, lib
 
 _SIZES = {
@@ -91,14 +100,24 @@ class Simulation:
         else:
             data = text.encode()
             status = lib.ancf_sim_load_string(
-                (name or "<string>").encode(), data, len(data),
+                c_string(name or "<string>"), data, len(data),
                 strings.array, strings.count, out, message, MESSAGE_SIZE)
         if status != 0:
             raise AncfError(message_text(message) or "loading failed", status)
         return out[0]
 
     def close(self):
-        """Frees the library's simulation (also on `with` exit and deletion)."""
+        """Frees the library's simulation (also on `with` exit and deletion).
+
+        Inside a callback it raises RuntimeError, as every other call does
+        there (the run is still inside the callback; raising stops it);
+        close the simulation once advance/step/finish returned.
+        """
+        if self._in_callback:
+            raise RuntimeError(
+                "Simulation: a callback must not close its simulation (the "
+                "run is inside the callback); close it after the call "
+                "returns")
         if self._sim is not None:
             lib.ancf_sim_free(self._sim)
             self._sim = None
@@ -170,7 +189,7 @@ class Simulation:
         callback = ffi.callback("ancf_user_vector",
                                 self._vector_trampoline(fn), error=1)
         self._check(lib.ancf_sim_add_torque(
-            self._handle(), body.encode(), self._frame(frame), callback,
+            self._handle(), c_string(body), self._frame(frame), callback,
             ffi.NULL))
         self._callbacks.append(callback)
         return self
@@ -202,7 +221,7 @@ class Simulation:
         callback = ffi.callback("ancf_user_vector",
                                 self._vector_trampoline(fn), error=1)
         self._check(lib.ancf_sim_add_point_force(
-            self._handle(), body.encode(), k, point, self._frame(frame),
+            self._handle(), c_string(body), k, point, self._frame(frame),
             callback, ffi.NULL))
         self._callbacks.append(callback)
         return self
@@ -307,9 +326,18 @@ class Simulation:
 
     # ---- running ------------------------------------------------------------
 
+    def _call(self, function, *args):
+        """function(sim, *args), a stepping call that Ctrl-C interrupts."""
+        sim = self._handle()
+
+        status = call_interruptibly(lambda: function(sim, *args),
+                                    lambda: lib.ancf_sim_interrupt(sim))
+        self._check(status)
+        return self
+
     def init(self):
         """Sets the run up (initial state; an initial static solve if asked)."""
-        self._check(lib.ancf_sim_init(self._handle()))
+        self._call(lib.ancf_sim_init)
         self._initialised = True
         return self
 
@@ -320,19 +348,19 @@ class Simulation:
     def advance(self, t):
         """Steps until time (load factor) t is reached or passed, or the end."""
         self._ensure_initialised()
-        self._check(lib.ancf_sim_advance(self._handle(), float(t)))
+        self._call(lib.ancf_sim_advance, float(t))
         return self
 
     def step(self):
         """One converged step (time step or load increment)."""
         self._ensure_initialised()
-        self._check(lib.ancf_sim_step(self._handle()))
+        self._call(lib.ancf_sim_step)
         return self
 
     def finish(self):
         """Runs to the end (solver.t_end, or load factor 1)."""
         self._ensure_initialised()
-        self._check(lib.ancf_sim_finish(self._handle()))
+        self._call(lib.ancf_sim_finish)
         return self
 
     # ---- state ----------------------------------------------------------------

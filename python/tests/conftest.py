@@ -15,3 +15,9 @@ sys.path.insert(0, os.path.dirname(HERE))
 def case_path(*parts):
     """A file of the repository, by its path from the root."""
     return os.path.join(REPO, *parts)
+
+
+def child_env(**extra):
+    """The environment of a child python3 that imports this tree's ancf."""
+    import os as _os
+    return dict(_os.environ, PYTHONPATH=_os.path.dirname(HERE), **extra)

@@ -2,6 +2,7 @@
 import math
 import os
 import re
+import tempfile
 
 import numpy as np
 import pytest
@@ -89,3 +90,34 @@ def test_missing_file_raises(tmp_path):
         ancf.run(tmp_path / "no_such_case.yaml", out_dir=tmp_path / "out")
     assert caught.value.code != 0
     assert "no_such_case.yaml" in str(caught.value)
+
+
+def test_embedded_null_byte_is_refused(tmp_path):
+    """C would run the path up to its null byte, another file: ValueError,
+    as Python's open() raises; nothing is run or made."""
+    for kwargs in ({"path": SEMICIRCLE + "\0junk"},
+                   {"path": SEMICIRCLE, "set": {"solver.steps": "4\0junk"}},
+                   {"path": SEMICIRCLE, "out_dir": str(tmp_path / "a\0b")}):
+        kwargs.setdefault("out_dir", tmp_path / "out")
+        with pytest.raises(ValueError, match="embedded null byte"):
+            ancf.run(**kwargs)
+    assert not (tmp_path / "out").exists()
+
+
+def test_failed_run_leaves_no_temporary_directory(tmp_path, monkeypatch):
+    """Without out_dir, a run refused before writing anything (a missing
+    file, a directory, a FIFO, '') removes the directory it made."""
+    temp = tmp_path / "temp"
+    temp.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(temp))
+    fifo = tmp_path / "case.yaml"
+    os.mkfifo(fifo)
+    for path in (tmp_path / "missing.yaml", tmp_path, fifo, ""):
+        with pytest.raises(ancf.AncfError) as caught:
+            ancf.run(path)
+        assert caught.value.code == 2 and caught.value.out_dir is None
+    assert os.listdir(temp) == []
+    # a run that wrote its outputs keeps them
+    result = ancf.run(SEMICIRCLE, set={"solver.steps": 4})
+    assert os.path.dirname(result["out_dir"]) == str(temp)
+    assert os.path.exists(os.path.join(result["out_dir"], "summary.json"))

@@ -1,9 +1,12 @@
 """ancf.Simulation: the stepping interface (ancf_sim_*)."""
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
 import ancf
-from conftest import case_path
+from conftest import case_path, child_env
 
 PENDULUM = case_path("cases", "benchmarks", "flexible_pendulum.yaml")
 SEMICIRCLE = case_path("cases", "paper", "semicircle_beam.yaml")
@@ -164,3 +167,53 @@ def test_closed_simulation_refuses_calls():
     sim.close()
     with pytest.raises(ValueError, match="closed"):
         sim.step()
+
+
+CLOSE_IN_CALLBACK = """
+import ancf, sys
+sim = ancf.Simulation(sys.argv[1])
+sim.on_step(lambda step, t, q, v: sim.close())
+for call in (sim.init, lambda: sim.advance(0.1)):
+    try:
+        call()
+        print("returned")
+    except RuntimeError as e:
+        print("RuntimeError", e)
+    except Exception as e:
+        print(type(e).__name__, e)
+sim.close()
+print("closed")
+"""
+
+
+def test_close_inside_a_callback_is_refused():
+    """close() from a step callback would free the simulation while its
+    solver thread is inside the callback (a crash or a hang at exit): it
+    raises RuntimeError like every other call there, the run goes on being
+    usable and closes normally afterwards. In a child process, so that a
+    crash or a hang fails this test only."""
+    done = subprocess.run([sys.executable, "-c", CLOSE_IN_CALLBACK, PENDULUM],
+                          env=child_env(), capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, (done.returncode, done.stdout, done.stderr)
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("RuntimeError") and "close" in lines[0], lines
+    assert lines[-1] == "closed", lines
+    assert "Simulation is closed" not in done.stdout
+
+
+def test_embedded_null_bytes_are_refused():
+    """C would read a string only up to its null byte (another file, another
+    body): ValueError, as Python's open() raises."""
+    with pytest.raises(ValueError, match="embedded null byte"):
+        ancf.Simulation(PENDULUM + "\0junk")
+    with pytest.raises(ValueError, match="embedded null byte"):
+        ancf.Simulation(PENDULUM, set=["solver.t_end=0.1\0junk"])
+    with pytest.raises(ValueError, match="embedded null byte"):
+        ancf.Simulation(text="case: x\n", name="a\0b")
+    with ancf.Simulation(case_path("cases", "mechanisms",
+                                   "flexible_arm.yaml")) as sim:
+        with pytest.raises(ValueError, match="embedded null byte"):
+            sim.add_torque("hub\0x", lambda t, q, v: [0, 0, 0])
+        with pytest.raises(ValueError, match="embedded null byte"):
+            sim.output("out\0x")
