@@ -756,42 +756,6 @@ int ancf_sim_get_multipliers(const ancf_sim *sim, double *out, int n) {
   return ANCF_OK;
 }
 
-int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]) {
-  ANCF_CALL(sim_check_read(sim, "ancf_sim_get_probe", out, 6, 6, "a probe"));
-  if (i < 0 || i >= sim->c->nprobes)
-    return sim_fail(sim, ANCF_ERR_INPUT,
-                    "ancf_sim_get_probe: probe %d is not one of the case's "
-                    "%d probes (0 .. ancf_sim_size(sim, ANCF_SIZE_PROBES) "
-                    "- 1)",
-                    i, sim->c->nprobes);
-  for (int k = 0; k < 6; k++)
-    out[k] = 0.0;
-  ancf_probe_values(sim->c, i, sim->q, sim->v, sim->lambda, sim->t,
-                    sim->probe_scratch, out);
-  return ANCF_OK;
-}
-
-int ancf_sim_get_energies(const ancf_sim *sim, ancf_energies *out) {
-  ANCF_CALL(sim_check_read(sim, "ancf_sim_get_energies", out, 1, 1,
-                           "ancf_energies"));
-  if (!sim->have_mon) {
-    char dynamic[256];
-    ancf_solver_list_with(ANCF_SOLVER_DYNAMIC, dynamic, sizeof dynamic);
-    return sim_fail(sim, ANCF_ERR_INPUT,
-                    "ancf_sim_get_energies: the case's solver (%s) is a "
-                    "static one; energies and constraint monitors are "
-                    "computed in dynamic runs only (solver.type: one of %s)",
-                    sim->c->solver->name, dynamic);
-  }
-  out->kinetic = sim->mon.kinetic;
-  out->strain = sim->mon.strain;
-  out->gravity = sim->mon.gravity;
-  out->total = sim->mon.total;
-  out->constraint_position = sim->mon.position;
-  out->constraint_velocity = sim->mon.velocity;
-  return ANCF_OK;
-}
-
 int ancf_sim_get_timings(const ancf_sim *sim, ancf_sim_timings *out) {
   ANCF_CALL(sim_check_running(sim, "ancf_sim_get_timings"));
   if (!out)

@@ -65,3 +65,35 @@ int ancf_sim_get_contact(const ancf_sim *sim, int i, ancf_contact_info *out) {
   out->dissipated = m->contacts[i].dissipated;
   return ANCF_OK;
 }
+
+int ancf_sim_get_probe(const ancf_sim *sim, int i, double out[6]) {
+  const char *fn = "ancf_sim_get_probe";
+  ANCF_CALL(ancf_sim_check_state(sim, fn, out));
+  ANCF_CALL(report_index(sim, fn, i, sim->c->nprobes, "probes"));
+  for (int k = 0; k < 6; k++)
+    out[k] = 0.0;
+  ancf_probe_values(sim->c, i, sim->q, sim->v, sim->lambda, sim->t,
+                    sim->probe_scratch, out);
+  return ANCF_OK;
+}
+
+int ancf_sim_get_energies(const ancf_sim *sim, ancf_energies *out) {
+  ANCF_CALL(ancf_sim_check_state(sim, "ancf_sim_get_energies", out));
+  if (!sim->have_mon) {
+    char dynamic[256], msg[512];
+    ancf_solver_list_with(ANCF_SOLVER_DYNAMIC, dynamic, sizeof dynamic);
+    snprintf(msg, sizeof msg,
+             "ancf_sim_get_energies: the case's solver (%s) is a static "
+             "one; energies and constraint monitors are computed in "
+             "dynamic runs only (solver.type: one of %s)",
+             sim->c->solver->name, dynamic);
+    return ancf_sim_record_error(sim, ANCF_ERR_INPUT, msg);
+  }
+  out->kinetic = sim->mon.kinetic;
+  out->strain = sim->mon.strain;
+  out->gravity = sim->mon.gravity;
+  out->total = sim->mon.total;
+  out->constraint_position = sim->mon.position;
+  out->constraint_velocity = sim->mon.velocity;
+  return ANCF_OK;
+}
