@@ -229,6 +229,16 @@ for name, text in bad.items():
           "bad input %s: exit 2 (got %d) with file:line:column: %s" %
           (name, p.returncode, p.stderr.strip()[:160]))
 
+# a shift far beyond the spectrum is refused with why (it made ARPACK stop
+# with "28 of 8 modes had converged")
+p = subprocess.run([ANCF, "run", os.path.join(SRC, "cases", "modal", "cantilever.yaml"),
+                    "-o", os.path.join(OUT, "shift_huge"), "--quiet",
+                    "--set", "solver.shift=1e300"], capture_output=True, text=True)
+check(p.returncode == 2 and "solver.shift = 1e+300" in p.stderr and
+      "could not be told apart" in p.stderr,
+      "shift 1e300: exit 2 with the reason (got %d: %s)" %
+      (p.returncode, p.stderr.strip()[:160]))
+
 if failures:
     sys.exit("%d checks failed" % len(failures))
 print("all modal checks passed")

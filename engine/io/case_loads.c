@@ -3,6 +3,7 @@
  * table says which keys it reads (case_params.c resolves them) and its
  * build op makes the scene's loads (one or more). A new load type needs
  * nothing here. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,9 +49,24 @@ static int load_one(loader *L, cnode *ld, int *cap) {
     load_emitter E = {L, cap};
     ancf_error why;
     int bad = -1;
+    int first = L->m->nloads;
     if (T->build(L->m, P.v, emit_load, &E, &bad, &why) != ANCF_OK)
       rc = why.code == ANCF_ERR_INPUT ? case_param_error(L, &P, ld, bad, &why)
                                       : (*L->err = why, why.code);
+    /* a magnitude that overflows (|F| of [0, 1e308, 1e308]) would only show
+     * as a residual scale of inf and a misleading "stalled" hint later */
+    for (int k = first; rc == ANCF_OK && !T->constant_force &&
+                        k < L->m->nloads;
+         k++) {
+      const ancf_load *l = &L->m->loads[k];
+      double size = T->size(l, L->m, 1.0, L->m->length_scale, NULL);
+      if (!isfinite(size))
+        rc = ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: the load's magnitude overflows (it is not a "
+                       "finite number at load factor 1): give components "
+                       "below about 1e150",
+                       case_where(L, ld));
+    }
   }
   case_params_free(&P);
   return rc;

@@ -234,7 +234,18 @@ static int modal_factor(modal_system *S, const modal_config *c,
   ancf_scene_restrict(S->scene, S->q, S->u);
   ANCF_CALL(ancf_assembly_static_jacobian(S->a, S->u, S->t, S->K, NULL, err));
   ancf_assembly_mass(S->a, S->M);
-  S->sigma = isnan(c->shift) ? -1e-8 * modal_stiffness_scale(S) : c->shift;
+  double scale = modal_stiffness_scale(S);
+  /* far beyond the mesh's highest omega^2 every shift-inverted eigenvalue
+   * 1/(omega^2 - sigma) is about -1/sigma: ARPACK cannot separate them */
+  if (!isnan(c->shift) && !(fabs(c->shift) <= 1e3 * scale))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "modal: solver.shift = %g is beyond 1000 times the "
+                     "mesh's highest omega^2 (about %.3g (rad/s)^2): the "
+                     "shifted eigenvalues would all be about -1/shift and "
+                     "could not be told apart; give a shift near the "
+                     "frequencies wanted, (2 pi f)^2, or leave it out",
+                     c->shift, scale);
+  S->sigma = isnan(c->shift) ? -1e-8 * scale : c->shift;
   for (int64_t k = 0; k < S->a->nnz; k++)
     S->A[k] = S->K[k] - S->sigma * S->M[k];
   int rc;
@@ -367,7 +378,8 @@ static int modal_lanczos(modal_system *S, modal_arpack *R,
     return ancf_fail(err, ANCF_ERR_SOLVE,
                      "modal: ARPACK dsaupd stopped (info %d): %s; %d of %d "
                      "modes had converged",
-                     info, arpack_reason(info), R->iparam[4], R->nev);
+                     info, arpack_reason(info),
+                     R->iparam[4] < R->nev ? R->iparam[4] : R->nev, R->nev);
   int rinfo = 0;
   dseupd_c(1, "A", R->select, R->d, R->V, R->n, S->sigma, "G", R->n, "LM",
            R->nev, c->tolerance, R->resid, R->ncv, R->V, R->n, R->iparam,
