@@ -239,6 +239,19 @@ check(p.returncode == 2 and "solver.shift = 1e+300" in p.stderr and
       "shift 1e300: exit 2 with the reason (got %d: %s)" %
       (p.returncode, p.stderr.strip()[:160]))
 
+# a lone rigid-body mode (modes: 1 on the free-free beam) is 0 Hz, not the
+# round-off of K - sigma M (it read -0.000144 Hz: zero was relative to the
+# computed modes only)
+p = subprocess.run([ANCF, "run", os.path.join(SRC, "cases", "modal", "free_free_beam.yaml"),
+                    "-o", os.path.join(OUT, "lone_rigid"), "--quiet",
+                    "--set", "solver.modes=1"], capture_output=True, text=True)
+f1 = None
+if p.returncode == 0:
+    with open(os.path.join(OUT, "lone_rigid", "modes.csv")) as f:
+        f1 = float(f.read().splitlines()[1].split(",")[1])
+check(f1 == 0.0, "free-free beam, modes: 1: the rigid-body mode is 0 Hz "
+      "(got %s)" % f1)
+
 if failures:
     sys.exit("%d checks failed" % len(failures))
 print("all modal checks passed")

@@ -29,7 +29,8 @@
  *     positive semi-definite K (rigid-body modes have omega^2 = 0), and the
  *     eigenvalues nearest sigma are the lowest ones.
  *   - rigid-body modes: |omega^2| <= ANCF_MODAL_ZERO x max_i |omega_i^2|
- *     (over the computed modes) is reported as frequency 0.
+ *     (over the computed modes), or <= 100 eps s (the round-off of K -
+ *     sigma M), is reported as frequency 0.
  *   - mode shapes: ARPACK's M-orthonormal x scaled to a largest nodal
  *     position component of 1 (phi), sign such that that component is
  *     positive. Generalized mass phi^T M phi; participation factor of the
@@ -43,6 +44,7 @@
  * `about: static` linearisation are refused. Damping is ignored.
  */
 #include <arpack/arpack.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -459,11 +461,17 @@ static int modal_report(modal_system *S, const modal_arpack *R,
   double top = 0.0;
   for (int i = 0; i < R->nev; i++)
     top = fmax(top, fabs(R->d[i]));
+  /* the round-off of K - sigma M is of the size eps s (s the estimate of
+   * the highest omega^2): below 100 eps s an omega^2 is a rigid-body mode
+   * even when it is the only one computed (relative to the others alone,
+   * a lone rigid mode of a free-free beam read -0.000144 Hz) */
+  double zero = fmax(ANCF_MODAL_ZERO * top,
+                     100.0 * DBL_EPSILON * modal_stiffness_scale(S));
   double amplitude = ANCF_MODAL_SHAPE_SCALE * modal_model_size(s, S->q);
   int rc = ANCF_OK;
   for (int i = 0; i < R->nev && rc == ANCF_OK; i++) {
     double w2 = R->d[i];
-    double f = fabs(w2) <= ANCF_MODAL_ZERO * top
+    double f = fabs(w2) <= zero
                    ? 0.0
                    : copysign(sqrt(fabs(w2)), w2) / (2.0 * M_PI);
     modal_normalise(s, R->V + (size_t)i * (size_t)R->n, phi);
