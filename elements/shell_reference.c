@@ -194,17 +194,12 @@ int ancf_shell_reference_at(const shell_data *d, double xi, double eta,
                                xi, eta, jac, T, G0, kappa0, NULL);
 }
 
-int ancf_shell_init_reference(void *data, const double *e0,
-                              const ancf_element_params *p, ancf_error *err) {
-  if (!data || !e0 || !p)
-    return ancf_fail(err, ANCF_ERR_INTERNAL,
-                     "shell: init_reference called with a NULL argument");
-  ANCF_CALL(shell_check_params(p, err));
-  for (int i = 0; i < SHELL_NDOF; ++i)
-    if (!isfinite(e0[i]))
-      return ancf_fail(err, ANCF_ERR_INPUT,
-                       "shell: reference nodal coordinate %d is not finite", i);
-  shell_data *d = data;
+/* The element's header: the zeroed data of npoints^2 points, the material
+ * and thickness figures, the reference coordinates and the edge lengths a
+ * and b. */
+static int shell_reference_header(shell_data *d, const double *e0,
+                                  const ancf_element_params *p,
+                                  ancf_error *err) {
   /* zero only what is used: the header and npoints^2 points. The unused
    * points (room for 6x6, ~17 kB of the 26 kB at the default 3x3) are then
    * never touched, so their pages stay out of resident memory (the loader
@@ -221,9 +216,14 @@ int ancf_shell_init_reference(void *data, const double *e0,
   d->nu = p->nu;
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
-  const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
+  return ANCF_OK;
+}
 
-  /* Mass and gravity, 6x6 rule. */
+/* The mass and gravity integrals (mass_coef, gravity_coef), 6x6 rule. */
+static int shell_reference_mass(shell_data *d, const double *e0,
+                                const ancf_element_params *p,
+                                ancf_error *err) {
+  const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
   double x[SHELL_MAX_GAUSS_POINTS], w[SHELL_MAX_GAUSS_POINTS];
   ancf_gauss_legendre(SHELL_MASS_GAUSS_POINTS, x, w);
   const double rho_t = p->rho * p->thickness;
@@ -244,37 +244,46 @@ int ancf_shell_init_reference(void *data, const double *e0,
   for (int c = 0; c < SHELL_NSHAPE; ++c)
     for (int dd = 0; dd < c; ++dd)
       d->mass_coef[c + SHELL_NSHAPE * dd] = d->mass_coef[dd + SHELL_NSHAPE * c];
+  return ANCF_OK;
+}
 
-  /* Edge points for edge loads: edge 0 (eta = 0) and 2 (eta = 1) run along
-   * xi, edges 1 (xi = 1) and 3 (xi = 0) along eta. */
-  {
-    double xe[SHELL_MAX_GAUSS_POINTS], we[SHELL_MAX_GAUSS_POINTS];
-    ancf_gauss_legendre(SHELL_EDGE_LOAD_POINTS, xe, we);
-    for (int edge = 0; edge < 4; ++edge)
-      for (int k = 0; k < SHELL_EDGE_LOAD_POINTS; ++k) {
-        const int along_xi = edge % 2 == 0;
-        const double xi = along_xi ? xe[k] : (edge == 1 ? 1.0 : 0.0);
-        const double eta = along_xi ? (edge == 2 ? 1.0 : 0.0) : xe[k];
-        shell_shape sh;
-        ancf_shell_shape_eval(xi, eta, a, b, &sh);
-        shell_edge_point *ep = &d->edge[edge][k];
-        const double *St = along_xi ? sh.Sx : sh.Sy;
-        double rt[3] = {0, 0, 0};
-        for (int c = 0; c < SHELL_NSHAPE; ++c) {
-          ep->S[c] = sh.S[c];
-          ep->Sn[c] = along_xi ? sh.Sy[c] : sh.Sx[c];
-          for (int q = 0; q < 3; ++q)
-            rt[q] += St[c] * e0[3 * c + q];
-        }
-        ep->w = we[k] * sqrt(ancf_dot3(rt, rt));
+/* The edge points of edge loads: edge 0 (eta = 0) and 2 (eta = 1) run along
+ * xi, edges 1 (xi = 1) and 3 (xi = 0) along eta. */
+static void shell_reference_edge_points(shell_data *d, const double *e0) {
+  const double a = d->a, b = d->b;
+  double xe[SHELL_MAX_GAUSS_POINTS], we[SHELL_MAX_GAUSS_POINTS];
+  ancf_gauss_legendre(SHELL_EDGE_LOAD_POINTS, xe, we);
+  for (int edge = 0; edge < 4; ++edge)
+    for (int k = 0; k < SHELL_EDGE_LOAD_POINTS; ++k) {
+      const int along_xi = edge % 2 == 0;
+      const double xi = along_xi ? xe[k] : (edge == 1 ? 1.0 : 0.0);
+      const double eta = along_xi ? (edge == 2 ? 1.0 : 0.0) : xe[k];
+      shell_shape sh;
+      ancf_shell_shape_eval(xi, eta, a, b, &sh);
+      shell_edge_point *ep = &d->edge[edge][k];
+      const double *St = along_xi ? sh.Sx : sh.Sy;
+      double rt[3] = {0, 0, 0};
+      for (int c = 0; c < SHELL_NSHAPE; ++c) {
+        ep->S[c] = sh.S[c];
+        ep->Sn[c] = along_xi ? sh.Sy[c] : sh.Sx[c];
+        for (int q = 0; q < 3; ++q)
+          rt[q] += St[c] * e0[3 * c + q];
       }
-  }
+      ep->w = we[k] * sqrt(ancf_dot3(rt, rt));
+    }
+}
 
-  /* Stiffness points. */
+/* The stiffness points: per point the shape derivatives, G0, kappa0 and
+ * the weighted membrane matrix Dm. */
+static int shell_reference_stiffness_points(shell_data *d, const double *e0,
+                                            const ancf_element_params *p,
+                                            ancf_error *err) {
+  const double a = d->a, b = d->b, min_area = SHELL_MIN_AREA * a * b;
   const double Dp = d->plane_modulus;
   const double D[9] = {Dp, Dp * p->nu, 0.0, Dp * p->nu, Dp, 0.0,
                        0.0, 0.0, 0.5 * Dp * (1.0 - p->nu)};
   const int n = d->npoints;
+  double x[SHELL_MAX_GAUSS_POINTS], w[SHELL_MAX_GAUSS_POINTS];
   ancf_gauss_legendre(n, x, w);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
@@ -302,6 +311,24 @@ int ancf_shell_init_reference(void *data, const double *e0,
           pt->Dm[3 * r + c] = p->thickness * wj * sum;
         }
     }
+  return ANCF_OK;
+}
+
+int ancf_shell_init_reference(void *data, const double *e0,
+                              const ancf_element_params *p, ancf_error *err) {
+  if (!data || !e0 || !p)
+    return ancf_fail(err, ANCF_ERR_INTERNAL,
+                     "shell: init_reference called with a NULL argument");
+  ANCF_CALL(shell_check_params(p, err));
+  for (int i = 0; i < SHELL_NDOF; ++i)
+    if (!isfinite(e0[i]))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "shell: reference nodal coordinate %d is not finite", i);
+  shell_data *d = data;
+  ANCF_CALL(shell_reference_header(d, e0, p, err));
+  ANCF_CALL(shell_reference_mass(d, e0, p, err));
+  shell_reference_edge_points(d, e0);
+  ANCF_CALL(shell_reference_stiffness_points(d, e0, p, err));
   return ANCF_OK;
 }
 

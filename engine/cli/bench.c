@@ -179,8 +179,8 @@ static void bench_swept_run(bench *B, bench_run *r, const ancf_bench_sweep *w,
   bench_progress(B, r);
 }
 
-static int bench_write(bench *B, const char *title, const char *note,
-                       ancf_error *err) {
+/* bench.csv: one row per run (a failed run's error is NaN). */
+static int bench_write_csv(const bench *B, ancf_error *err) {
   char path[1300];
   snprintf(path, sizeof path, "%s/bench.csv", B->out);
   FILE *f = fopen(path, "w");
@@ -194,9 +194,15 @@ static int bench_write(bench *B, const char *title, const char *note,
             r->setting, r->cpu, r->ok ? r->error : NAN, r->steps, r->newton,
             r->jacobians, r->dofs);
   }
-  ANCF_CALL(ancf_file_close(f, path, 0, err));
+  return ancf_file_close(f, path, 0, err);
+}
+
+/* bench.md: the title, the note and a table of the runs. */
+static int bench_write_md(const bench *B, const char *title, const char *note,
+                          ancf_error *err) {
+  char path[1300];
   snprintf(path, sizeof path, "%s/bench.md", B->out);
-  f = fopen(path, "w");
+  FILE *f = fopen(path, "w");
   if (!f)
     return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", path);
   fprintf(f, "# %s: %s\n\n%s\n\n| solver | setting | CPU s | error | steps | "
@@ -214,13 +220,12 @@ static int bench_write(bench *B, const char *title, const char *note,
               r->series, r->setting, r->cpu, r->steps, r->newton, r->jacobians,
               r->dofs);
   }
-  ANCF_CALL(ancf_file_close(f, path, 0, err));
-  /* gnuplot: one data block per series */
-  snprintf(path, sizeof path, "%s/bench.dat", B->out);
-  f = fopen(path, "w");
-  if (!f)
-    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", path);
-  char series[BENCH_MAX_RUNS][64];
+  return ancf_file_close(f, path, 0, err);
+}
+
+/* The distinct series of the runs, in order of first appearance; returns
+ * how many. */
+static int bench_series_names(const bench *B, char series[][64]) {
   int ns = 0;
   for (int i = 0; i < B->nruns; i++) {
     int k;
@@ -230,15 +235,27 @@ static int bench_write(bench *B, const char *title, const char *note,
     if (k == ns)
       snprintf(series[ns++], 64, "%s", B->runs[i].series);
   }
+  return ns;
+}
+
+/* bench.dat: one gnuplot data block per series, then one of the failed
+ * or exact runs; *nfailed: how many runs that last block holds. */
+static int bench_write_dat(const bench *B, char series[][64], int ns,
+                           int *nfailed, ancf_error *err) {
+  char path[1300];
+  snprintf(path, sizeof path, "%s/bench.dat", B->out);
+  FILE *f = fopen(path, "w");
+  if (!f)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", path);
   /* failed runs (no error figure) are drawn as crosses above the largest
    * error, labelled with their setting, so that they do not vanish */
   double top = 0.0;
-  int nfailed = 0;
+  *nfailed = 0;
   for (int i = 0; i < B->nruns; i++) {
     const bench_run *r = &B->runs[i];
     if (r->ok && isfinite(r->error))
       top = fmax(top, r->error);
-    nfailed += !(r->ok && r->error > 0.0 && isfinite(r->error));
+    *nfailed += !(r->ok && r->error > 0.0 && isfinite(r->error));
   }
   top = top > 0.0 ? 4.0 * top : 1.0;
   for (int k = 0; k <= ns; k++) {
@@ -252,9 +269,17 @@ static int bench_write(bench *B, const char *title, const char *note,
     }
     fprintf(f, "\n\n");
   }
-  ANCF_CALL(ancf_file_close(f, path, 0, err));
+  return ancf_file_close(f, path, 0, err);
+}
+
+/* bench.gp: the gnuplot script drawing bench.dat into bench.svg and
+ * bench.png. */
+static int bench_write_gp(const bench *B, const char *title,
+                          char series[][64], int ns, int nfailed,
+                          ancf_error *err) {
+  char path[1300];
   snprintf(path, sizeof path, "%s/bench.gp", B->out);
-  f = fopen(path, "w");
+  FILE *f = fopen(path, "w");
   if (!f)
     return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", path);
   for (int t = 0; t < 2; t++) {
@@ -283,7 +308,21 @@ static int bench_write(bench *B, const char *title, const char *note,
               B->out, ns, ns);
     fprintf(f, "\n");
   }
-  ANCF_CALL(ancf_file_close(f, path, 0, err));
+  return ancf_file_close(f, path, 0, err);
+}
+
+/* Writes bench.csv, bench.md, bench.dat and bench.gp, then runs gnuplot
+ * (its failure is only reported). */
+static int bench_write(bench *B, const char *title, const char *note,
+                       ancf_error *err) {
+  ANCF_CALL(bench_write_csv(B, err));
+  ANCF_CALL(bench_write_md(B, title, note, err));
+  /* gnuplot: one data block per series */
+  char series[BENCH_MAX_RUNS][64];
+  int ns = bench_series_names(B, series);
+  int nfailed = 0;
+  ANCF_CALL(bench_write_dat(B, series, ns, &nfailed, err));
+  ANCF_CALL(bench_write_gp(B, title, series, ns, nfailed, err));
   char cmd[1400];
   snprintf(cmd, sizeof cmd, "gnuplot '%s/bench.gp' 2>/dev/null", B->out);
   if (system(cmd) != 0)

@@ -105,6 +105,95 @@ typedef struct cn_build {
   int stack[CN_MAX_DEPTH + 2]; /* node indices on the path from the root */
 } cn_build;
 
+static int cn_convert(cn_build *b, int index, int depth, cnode **out);
+
+/* A scalar node as a CN_SCALAR cnode (NUL characters refused). */
+static int cn_convert_scalar(cn_build *b, yaml_node_t *y, int line, int col,
+                             cnode **out) {
+  cnode *n = cn_new(CN_SCALAR, line, col, b->origin);
+  if (!n)
+    return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
+  n->scalar = malloc(y->data.scalar.length + 1);
+  if (!n->scalar) {
+    cn_free(n);
+    return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
+  }
+  memcpy(n->scalar, y->data.scalar.value, y->data.scalar.length);
+  n->scalar[y->data.scalar.length] = '\0';
+  if (strlen(n->scalar) != y->data.scalar.length) {
+    cn_free(n);
+    return ancf_fail(b->err, ANCF_ERR_INPUT,
+                     "%s:%d:%d: a NUL character inside a scalar", b->origin,
+                     line, col);
+  }
+  n->quoted = y->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
+  *out = n;
+  return ANCF_OK;
+}
+
+/* A sequence node as a CN_SEQ cnode, its items converted one level deeper. */
+static int cn_convert_sequence(cn_build *b, yaml_node_t *y, int depth,
+                               int line, int col, cnode **out) {
+  cnode *n = cn_new(CN_SEQ, line, col, b->origin);
+  if (!n)
+    return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
+  for (yaml_node_item_t *it = y->data.sequence.items.start;
+       it < y->data.sequence.items.top; it++) {
+    cnode *c;
+    int rc = cn_convert(b, *it, depth + 1, &c);
+    if (rc == ANCF_OK && cn_push(n, NULL, NULL, c) != ANCF_OK) {
+      cn_free(c);
+      rc = ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
+    }
+    if (rc != ANCF_OK) {
+      cn_free(n);
+      return rc;
+    }
+  }
+  *out = n;
+  return ANCF_OK;
+}
+
+/* A mapping node as a CN_MAP cnode: scalar keys, no duplicates, the values
+ * converted one level deeper. */
+static int cn_convert_mapping(cn_build *b, yaml_node_t *y, int depth,
+                              int line, int col, cnode **out) {
+  cnode *n = cn_new(CN_MAP, line, col, b->origin);
+  if (!n)
+    return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
+  for (yaml_node_pair_t *p = y->data.mapping.pairs.start;
+       p < y->data.mapping.pairs.top; p++) {
+    cnode *k = NULL, *v = NULL;
+    int rc = cn_convert(b, p->key, depth + 1, &k);
+    if (rc == ANCF_OK && k->kind != CN_SCALAR)
+      rc = ancf_fail(b->err, ANCF_ERR_INPUT,
+                     "%s:%d:%d: a mapping key must be a plain word",
+                     b->origin, k->line, k->col);
+    if (rc == ANCF_OK) {
+      int i = ancf_strindex_find(&n->index, n->keys, n->n, k->scalar);
+      if (i >= 0)
+        rc = ancf_fail(b->err, ANCF_ERR_INPUT,
+                       "%s:%d:%d: duplicate key '%s' (first at line %d)",
+                       b->origin, k->line, k->col, k->scalar,
+                       n->keynodes[i]->line);
+    }
+    if (rc == ANCF_OK)
+      rc = cn_convert(b, p->value, depth + 1, &v);
+    if (rc == ANCF_OK && cn_push(n, k->scalar, k, v) != ANCF_OK)
+      rc = ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
+    if (rc != ANCF_OK) {
+      cn_free(k);
+      cn_free(v);
+      cn_free(n);
+      return rc;
+    }
+  }
+  *out = n;
+  return ANCF_OK;
+}
+
+/* Node index of the document as a cnode tree: guards against recursive
+ * aliases, deep nesting and alias expansion bombs, then converts by kind. */
 static int cn_convert(cn_build *b, int index, int depth, cnode **out) {
   yaml_node_t *y = yaml_document_get_node(b->doc, index);
   *out = NULL;
@@ -129,81 +218,12 @@ static int cn_convert(cn_build *b, int index, int depth, cnode **out) {
                      b->origin, (int)top->start_mark.line + 1,
                      (int)top->start_mark.column + 1, CN_MAX_NODES);
   }
-  if (y->type == YAML_SCALAR_NODE) {
-    cnode *n = cn_new(CN_SCALAR, line, col, b->origin);
-    if (!n)
-      return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
-    n->scalar = malloc(y->data.scalar.length + 1);
-    if (!n->scalar) {
-      cn_free(n);
-      return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
-    }
-    memcpy(n->scalar, y->data.scalar.value, y->data.scalar.length);
-    n->scalar[y->data.scalar.length] = '\0';
-    if (strlen(n->scalar) != y->data.scalar.length) {
-      cn_free(n);
-      return ancf_fail(b->err, ANCF_ERR_INPUT,
-                       "%s:%d:%d: a NUL character inside a scalar", b->origin,
-                       line, col);
-    }
-    n->quoted = y->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
-    *out = n;
-    return ANCF_OK;
-  }
-  if (y->type == YAML_SEQUENCE_NODE) {
-    cnode *n = cn_new(CN_SEQ, line, col, b->origin);
-    if (!n)
-      return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
-    for (yaml_node_item_t *it = y->data.sequence.items.start;
-         it < y->data.sequence.items.top; it++) {
-      cnode *c;
-      int rc = cn_convert(b, *it, depth + 1, &c);
-      if (rc == ANCF_OK && cn_push(n, NULL, NULL, c) != ANCF_OK) {
-        cn_free(c);
-        rc = ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
-      }
-      if (rc != ANCF_OK) {
-        cn_free(n);
-        return rc;
-      }
-    }
-    *out = n;
-    return ANCF_OK;
-  }
-  if (y->type == YAML_MAPPING_NODE) {
-    cnode *n = cn_new(CN_MAP, line, col, b->origin);
-    if (!n)
-      return ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
-    for (yaml_node_pair_t *p = y->data.mapping.pairs.start;
-         p < y->data.mapping.pairs.top; p++) {
-      cnode *k = NULL, *v = NULL;
-      int rc = cn_convert(b, p->key, depth + 1, &k);
-      if (rc == ANCF_OK && k->kind != CN_SCALAR)
-        rc = ancf_fail(b->err, ANCF_ERR_INPUT,
-                       "%s:%d:%d: a mapping key must be a plain word",
-                       b->origin, k->line, k->col);
-      if (rc == ANCF_OK) {
-        int i = ancf_strindex_find(&n->index, n->keys, n->n, k->scalar);
-        if (i >= 0)
-          rc = ancf_fail(b->err, ANCF_ERR_INPUT,
-                         "%s:%d:%d: duplicate key '%s' (first at line %d)",
-                         b->origin, k->line, k->col, k->scalar,
-                         n->keynodes[i]->line);
-      }
-      if (rc == ANCF_OK)
-        rc = cn_convert(b, p->value, depth + 1, &v);
-      if (rc == ANCF_OK && cn_push(n, k->scalar, k, v) != ANCF_OK)
-        rc = ancf_fail(b->err, ANCF_ERR_MEMORY, "out of memory");
-      if (rc != ANCF_OK) {
-        cn_free(k);
-        cn_free(v);
-        cn_free(n);
-        return rc;
-      }
-    }
-    *out = n;
-    return ANCF_OK;
-  }
+  if (y->type == YAML_SCALAR_NODE)
+    return cn_convert_scalar(b, y, line, col, out);
+  if (y->type == YAML_SEQUENCE_NODE)
+    return cn_convert_sequence(b, y, depth, line, col, out);
+  if (y->type == YAML_MAPPING_NODE)
+    return cn_convert_mapping(b, y, depth, line, col, out);
   return ancf_fail(b->err, ANCF_ERR_INPUT, "%s:%d:%d: empty YAML node",
                    b->origin, line, col);
 }
