@@ -60,7 +60,8 @@ set_target_properties(ancf_static PROPERTIES OUTPUT_NAME ancf EXPORT_NAME ancf_s
 # Element kernels: let the compiler fuse a*b + c into FMA where the CPU has
 # it (the x86-64-v3 clone of elements/dense.h); ISO C mode turns it off.
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(elements/beam.c elements/shell.c PROPERTIES
+  set_source_files_properties(elements/beam.c elements/beam_exact.c
+                              elements/shell.c PROPERTIES
                               COMPILE_OPTIONS "-ffp-contract=fast")
 endif()
 
