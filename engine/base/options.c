@@ -112,8 +112,7 @@ int ancf_options_check_unused(const ancf_options *o, const char *const *known,
       strncat(list, known[k], sizeof list - strlen(list) - 1);
     }
     return ancf_fail(err, ANCF_ERR_INPUT,
-                     "%s: unknown key '%s' in %s for this solver (expected "
-                     "one of: %s)",
+                     "%s: unknown key '%s' in %s (expected one of: %s)",
                      o->items[i].key_where, o->items[i].key, o->block, list);
   }
   return ANCF_OK;

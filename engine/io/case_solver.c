@@ -574,11 +574,13 @@ static int check_solver_blocks(loader *L, cnode *s) {
 
 int case_load_solver(loader *L, cnode *s) {
   ancf_case *c = L->c;
-  if (s)
-    ANCF_CALL(check_solver_blocks(L, s));
   ANCF_CALL(load_numerics(L, s));
   ANCF_CALL(case_solver_options(L, s, c->solver, &c->solver_options));
-  return c->solver->configure(&c->solver_options, &c->solver_config, L->err);
+  ANCF_CALL(c->solver->configure(&c->solver_options, &c->solver_config,
+                                 L->err));
+  /* the inactive solvers' blocks after the active one: a key no solver
+   * knows is reported with the active solver's keys */
+  return s ? check_solver_blocks(L, s) : ANCF_OK;
 }
 
 /* bench: {length, meshes: [{case, reference}], reference, steps: [...],
