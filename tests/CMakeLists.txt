@@ -178,6 +178,14 @@ target_link_libraries(test_constraints PRIVATE ancf)
 add_test(NAME constraints_fd COMMAND test_constraints)
 set_tests_properties(constraints_fd PROPERTIES LABELS unit)
 
+# Every registry entry (constraints, loads, solvers, elements, force
+# elements) has a name, the ops its kind requires, and a unique name
+# (tests/test_registries.c)
+add_executable(test_registries test_registries.c)
+target_link_libraries(test_registries PRIVATE ancf)
+add_test(NAME registries COMMAND test_registries)
+set_tests_properties(registries PROPERTIES LABELS unit)
+
 # Every force-element kind (engine/core/forces/): K and C against central
 # differences at random states, Q = -dV/dx, rigid-motion invariance, the
 # torques on their joints (tests/test_force_elements.c)

@@ -567,12 +567,13 @@ static int modal_run(const ancf_scene *s, const void *config,
  * the tangent on the pattern besides the factors; ncv + 3 Lanczos vectors
  * per coordinate) */
 const ancf_solver_type ancf_modal_solver = {
-    "modal",
-    ANCF_SOLVER_NEEDS_MASS | ANCF_SOLVER_HANDLES_JOINTS,
-    90.0, 192.0,
-    modal_keys,
-    modal_configure,
-    modal_free_config,
-    modal_run,
-    NULL,
-    NULL};
+    .name = "modal",
+    .flags = ANCF_SOLVER_NEEDS_MASS | ANCF_SOLVER_HANDLES_JOINTS,
+    .memory_per_entry = 90.0,
+    .memory_per_coordinate = 192.0,
+    .option_keys = modal_keys,
+    .configure = modal_configure,
+    .free_config = modal_free_config,
+    .run = modal_run,
+    .bench_sweep = NULL,
+    .bench_reference = NULL};

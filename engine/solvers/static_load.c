@@ -469,13 +469,14 @@ static int static_run_model(const ancf_scene *m, const void *config,
 }
 
 const ancf_solver_type ancf_static_solver = {
-    "static",
-    ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
-        ANCF_SOLVER_HANDLES_CONTACT,
-    60.0, 128.0,
-    static_keys,
-    static_configure,
-    static_free_config,
-    static_run_model,
-    NULL,
-    NULL};
+    .name = "static",
+    .flags = ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
+             ANCF_SOLVER_HANDLES_CONTACT,
+    .memory_per_entry = 60.0,
+    .memory_per_coordinate = 128.0,
+    .option_keys = static_keys,
+    .configure = static_configure,
+    .free_config = static_free_config,
+    .run = static_run_model,
+    .bench_sweep = NULL,
+    .bench_reference = NULL};

@@ -132,9 +132,19 @@ static int edge_follower(const ancf_load *ld) {
 }
 
 const ancf_load_type ancf_edge_force_load = {
-    "edge_force", edge_params, edge_force_build, NULL,
-    edge_apply,   edge_size,   edge_follower};
+    .name = "edge_force",
+    .params = edge_params,
+    .build = edge_force_build,
+    .constant_force = NULL,
+    .apply = edge_apply,
+    .size = edge_size,
+    .follower = edge_follower};
 
 const ancf_load_type ancf_edge_moment_load = {
-    "edge_moment", edge_params, edge_moment_build, NULL,
-    edge_apply,    edge_size,   edge_follower};
+    .name = "edge_moment",
+    .params = edge_params,
+    .build = edge_moment_build,
+    .constant_force = NULL,
+    .apply = edge_apply,
+    .size = edge_size,
+    .follower = edge_follower};

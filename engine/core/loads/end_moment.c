@@ -87,5 +87,10 @@ static int moment_follower(const ancf_load *ld) {
 }
 
 const ancf_load_type ancf_end_moment_load = {
-    "end_moment", moment_params, moment_build, NULL,
-    moment_apply, moment_size,   moment_follower};
+    .name = "end_moment",
+    .params = moment_params,
+    .build = moment_build,
+    .constant_force = NULL,
+    .apply = moment_apply,
+    .size = moment_size,
+    .follower = moment_follower};

@@ -76,5 +76,10 @@ static int gravity_follower(const ancf_load *ld) {
 }
 
 const ancf_load_type ancf_gravity_load = {
-    "gravity", gravity_params, gravity_build, gravity_constant,
-    NULL,      gravity_size,   gravity_follower};
+    .name = "gravity",
+    .params = gravity_params,
+    .build = gravity_build,
+    .constant_force = gravity_constant,
+    .apply = NULL,
+    .size = gravity_size,
+    .follower = gravity_follower};

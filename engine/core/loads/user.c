@@ -266,6 +266,11 @@ static int user_follower(const ancf_load *ld) {
 
 static const ancf_param user_params[] = {{NULL, 0, 0}};
 
-const ancf_load_type ancf_user_load = {"user",     user_params, user_build,
-                                       NULL,       user_apply,  user_size,
-                                       user_follower};
+const ancf_load_type ancf_user_load = {
+    .name = "user",
+    .params = user_params,
+    .build = user_build,
+    .constant_force = NULL,
+    .apply = user_apply,
+    .size = user_size,
+    .follower = user_follower};
