@@ -305,21 +305,7 @@ static int beam_elastic_jacobian(const void *data, const double *e, double *f,
   double Kc[BEAM_NDOF * BEAM_NDOF]; /* component-major rank-one part */
   memset(Kc, 0, sizeof Kc);
   ancf_low_rank_update(BEAM_NDOF, BEAM_NDOF, rows, U[0], W[0], Kc, 1);
-  for (int dd = 0; dd < 4; ++dd)
-    for (int l = 0; l < 3; ++l) {
-      const int j = 3 * dd + l, cj = 4 * l + dd;
-      for (int c = 0; c <= dd; ++c)
-        for (int k = 0; k < 3; ++k) {
-          const int i = 3 * c + k, ci = 4 * k + c;
-          if (i > j) continue;
-          /* upper entry of the symmetric Kc: row min(ci, cj) */
-          double v = ci <= cj ? Kc[ci + BEAM_NDOF * cj]
-                              : Kc[cj + BEAM_NDOF * ci];
-          if (k == l) v += iso[c + 4 * dd];
-          K[i + BEAM_NDOF * j] = v;
-          K[j + BEAM_NDOF * i] = v;
-        }
-    }
+  beam_assemble_symmetric(iso, Kc, K);
   if (f) memcpy(f, force, sizeof force);
   if (!ancf_all_finite(force, BEAM_NDOF) ||
       !ancf_all_finite(K, BEAM_NDOF * BEAM_NDOF))

@@ -152,25 +152,6 @@ int ancf_beam_exact_force(const beam_data *d, const double *e, double *f) {
   return ancf_all_finite(f, BEAM_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
-/* K from the identity coefficients iso[c + 4d] and the component-major
- * symmetric rank-one sum Kc (upper triangle valid): node-major, mirrored. */
-ANCF_INLINE void beam_exact_assemble(const double *iso, const double *Kc,
-                                       double *K) {
-  for (int dd = 0; dd < 4; ++dd)
-    for (int l = 0; l < 3; ++l) {
-      const int j = 3 * dd + l, cj = 4 * l + dd;
-      for (int c = 0; c <= dd; ++c)
-        for (int k = 0; k < 3; ++k) {
-          const int i = 3 * c + k, ci = 4 * k + c;
-          if (i > j) continue;
-          double v = ci <= cj ? Kc[ci + BEAM_NDOF * cj]
-                              : Kc[cj + BEAM_NDOF * ci];
-          if (k == l) v += iso[c + 4 * dd];
-          K[i + BEAM_NDOF * j] = v;
-          K[j + BEAM_NDOF * i] = v;
-        }
-    }
-}
 
 /* The Jacobian of the exact rod (formula above). Per point three rank-one
  * pairs of the low-rank product: X (cXX X + cXY Y)^T, Y (cXY X + cYY Y)^T and
@@ -225,7 +206,7 @@ int ancf_beam_exact_jacobian(const beam_data *d, const double *e, double *f,
   double Kc[BEAM_NDOF * BEAM_NDOF];
   memset(Kc, 0, sizeof Kc);
   ancf_low_rank_update(BEAM_NDOF, BEAM_NDOF, rows, U[0], W[0], Kc, 1);
-  beam_exact_assemble(iso, Kc, K);
+  beam_assemble_symmetric(iso, Kc, K);
   if (f) memcpy(f, force, sizeof force);
   if (!ancf_all_finite(force, BEAM_NDOF) ||
       !ancf_all_finite(K, BEAM_NDOF * BEAM_NDOF))

@@ -97,4 +97,24 @@ int ancf_beam_exact_jacobian(const beam_data *d, const double *e, double *f,
 int ancf_beam_exact_strains(const beam_point *pt, const double *e, double jac,
                             double *out, double *density);
 
+/* K from the identity coefficients iso[c + 4d] and the component-major
+ * symmetric rank-one sum Kc (upper triangle valid): node-major, mirrored. */
+ANCF_INLINE void beam_assemble_symmetric(const double *iso, const double *Kc,
+                                         double *K) {
+  for (int dd = 0; dd < 4; ++dd)
+    for (int l = 0; l < 3; ++l) {
+      const int j = 3 * dd + l, cj = 4 * l + dd;
+      for (int c = 0; c <= dd; ++c)
+        for (int k = 0; k < 3; ++k) {
+          const int i = 3 * c + k, ci = 4 * k + c;
+          if (i > j) continue;
+          double v = ci <= cj ? Kc[ci + BEAM_NDOF * cj]
+                              : Kc[cj + BEAM_NDOF * ci];
+          if (k == l) v += iso[c + 4 * dd];
+          K[i + BEAM_NDOF * j] = v;
+          K[j + BEAM_NDOF * i] = v;
+        }
+    }
+}
+
 #endif
