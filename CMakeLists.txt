@@ -39,7 +39,8 @@ file(GLOB ANCF_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/forces/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/contact/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/solvers/*.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/engine/case/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/engine/output/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/api/*.c)
 # Compiled once, as position-independent code, and packed twice: into
 # libancf.so (the `ancf` target; what the CLI, the tests and a program
@@ -66,7 +67,7 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
 endif()
 
 find_package(Threads REQUIRED)
-# zlib: the compressed binary VTU output (engine/io/vtu_writer.c)
+# zlib: the compressed binary VTU output (engine/output/vtu_writer.c)
 find_package(ZLIB REQUIRED)
 # ARPACK-ng: the Lanczos eigensolver of solver.type: modal
 # (engine/solvers/modal.c, its C interface arpack/arpack.h)

@@ -13,7 +13,7 @@
 #include <time.h>
 
 #include "engine/core/contact/contact.h"
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 #include "engine/solvers/stepper.h"
 
 typedef struct run_ctx {

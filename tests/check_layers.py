@@ -7,12 +7,14 @@ layers (docs/architecture.md):
        engine/linalg                    sparse direct solvers
     2  engine/core                      scene, constraint set, assembly
     3  engine/solvers                   the solvers and their registry
-    4  engine/io                        case loader, outputs, checkpoints
-    5  include/ancf                     the installed header (it includes
+    4  engine/case                      case loader, YAML tree, expressions,
+                                        mesh generators
+    5  engine/output                    probes, summary, VTU/PVD, checkpoints
+    6  include/ancf                     the installed header (it includes
                                         nothing of the engine)
-    6  engine/api                       one run of a case (ancf.h), the
+    7  engine/api                       one run of a case (ancf.h), the
                                         stepping interface (sim.c)
-    7  engine/cli                       the `ancf` command
+    8  engine/cli                       the `ancf` command
 
 A source or header may include ("...") headers of its own folder and of
 lower layers only: an include that goes up a layer, or sideways into
@@ -32,10 +34,11 @@ LAYERS = [
     ("engine/linalg", 1),
     ("engine/core", 2),
     ("engine/solvers", 3),
-    ("engine/io", 4),
-    ("include/ancf", 5),
-    ("engine/api", 6),
-    ("engine/cli", 7),
+    ("engine/case", 4),
+    ("engine/output", 5),
+    ("include/ancf", 6),
+    ("engine/api", 7),
+    ("engine/cli", 8),
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
@@ -120,7 +123,7 @@ def main():
     for f in findings:
         print("FAIL:", f)
     print(f"{len(project_files(src))} files checked against {len(LAYERS)} "
-          f"folders in 7 layers: {len(findings)} finding(s)")
+          f"folders in {len({l for _, l in LAYERS})} layers: {len(findings)} finding(s)")
     ok = not findings
     if "--self-test" in sys.argv:
         # the check must see a back edge: the scene including a solver header

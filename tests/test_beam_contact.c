@@ -55,7 +55,7 @@
 
 #include "engine/core/assembly.h"
 #include "engine/core/contact/beam_contact.h"
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 #include "test_util.h"
 
 #define NB ANCF_BEAM_MAX_BLOCKS

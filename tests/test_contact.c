@@ -36,7 +36,7 @@
 
 #include "elements/quadrature.h"
 #include "engine/core/contact/contact.h"
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 #include "test_util.h"
 
 #define NMAX ANCF_FORCE_MAX_COORDS

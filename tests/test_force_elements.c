@@ -33,7 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 #include "test_util.h"
 
 #define NMAX ANCF_FORCE_MAX_COORDS

@@ -37,7 +37,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 #include "engine/solvers/stepper.h"
 #include "test_util.h"
 

@@ -6,7 +6,7 @@
 set -eu
 # python3-cffi python3-numpy python3-pytest: the Python package python/ancf
 # (cffi ABI mode over libancf.so, docs/python.md) and its tests
-# zlib1g-dev: the compressed binary VTU output (engine/io/vtu_writer.c)
+# zlib1g-dev: the compressed binary VTU output (engine/output/vtu_writer.c)
 # libarpack2-dev: ARPACK-ng, the eigensolver of solver.type: modal
 # libopenblas0-pthread: OpenBLAS, which Debian's alternatives then make the
 # libblas.so.3 under CHOLMOD's and UMFPACK's dense kernels (the engine sets

@@ -2,7 +2,7 @@
  *
  * Data flows case file -> case (scene + how to run it) -> assembly ->
  * solver -> output (docs/architecture.md):
- *   ancf_case_load()   reads and checks a YAML case (engine/io/case.h)
+ *   ancf_case_load()   reads and checks a YAML case (engine/case/case.h)
  *   ancf_run()         runs the case's solver and writes its outputs
  *   ancf_sim_*()       the stepping interface of include/ancf/ancf.h (sim.c):
  *                      the same run on a thread of its own, paused
@@ -19,8 +19,8 @@
 #include "engine/base/status.h"
 #include "engine/core/assembly.h"
 #include "engine/core/scene.h"
-#include "engine/io/case.h"
-#include "engine/io/output.h"
+#include "engine/case/case.h"
+#include "engine/output/output.h"
 #include "engine/solvers/solver.h"
 
 /* the same as include/ancf/ancf.h's ANCF_VERSION_MAJOR.MINOR.PATCH and

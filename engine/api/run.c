@@ -1,4 +1,4 @@
-/* run.c - one run of a case: the output files (engine/io/output.h) around
+/* run.c - one run of a case: the output files (engine/output/output.h) around
  * the case's solver, which sees them through its ancf_solver_io. */
 #include <math.h>
 #include <signal.h>
@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "engine/api/ancf.h"
-#include "engine/io/checkpoint.h"
+#include "engine/output/checkpoint.h"
 #include "engine/linalg/blas.h"
 #include "engine/solvers/capture_io.h"
 

@@ -12,7 +12,7 @@
  * pauses, so a stepped run is bit-identical to one ancf_sim_finish.
  * ancf_sim_free of a paused run makes io->interrupted return 1 (the
  * solvers' way of stopping at the last converged state) and joins.
- * With ancf_sim_set_output the output layer's own io (engine/io/output.h)
+ * With ancf_sim_set_output the output layer's own io (engine/output/output.h)
  * is wrapped, so the files are those of `ancf run` (engine/api/run.c).
  *
  * Known limits: the steps are those the solver reports, its output steps
@@ -32,7 +32,7 @@
 
 #include "engine/api/sim_internal.h"
 #include "engine/core/loads/user.h"
-#include "engine/io/probe.h"
+#include "engine/output/probe.h"
 
 const char *ancf_version(void) { return ANCF_VERSION; }
 

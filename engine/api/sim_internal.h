@@ -60,7 +60,7 @@ struct ancf_sim {
   double t;
   long step;
   double *q, *v, *lambda;  /* [ncoord], [ncoord], [nmultipliers]         */
-  double *probe_scratch;   /* ancf_probe_values' (engine/io/probe.h)       */
+  double *probe_scratch;   /* ancf_probe_values' (engine/output/probe.h)       */
   ancf_monitors mon;
   int have_mon;
   /* the outcome: status, message, counters */

@@ -6,7 +6,7 @@
 
 #include "engine/api/sim_internal.h"
 #include "engine/core/contact/contact.h"
-#include "engine/io/probe.h"
+#include "engine/output/probe.h"
 
 /* ANCF_OK if i is in [0, n), else the failure recorded. */
 static int report_index(const ancf_sim *sim, const char *fn, int i, int n,

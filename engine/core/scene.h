@@ -2,7 +2,7 @@
  * fixed coordinates eliminated, bodies, elements, loads, constraints
  * (joints), initial velocities and damping. The scene knows nothing of how
  * it is solved or written: solver choice and options, outputs, probes,
- * bench and stability settings belong to the case (engine/io/case.h).
+ * bench and stability settings belong to the case (engine/case/case.h).
  *
  * The case loader builds a scene; assembly.c evaluates it; solvers drive
  * assembly. The scene owns all its arrays; ancf_scene_free releases them.

@@ -164,7 +164,7 @@ typedef struct ga_run_data {
   double worst_du, worst_phi;
 } ga_run_data;
 
-/* A checkpoint block (engine/io/checkpoint.h) holds the whole state of the
+/* A checkpoint block (engine/output/checkpoint.h) holds the whole state of the
  * integrator, so that a restart continues bit for bit. The reused
  * factorization enters the iterates, so it also holds the matrix whose full
  * factorization chose the pivots (values_full) and the last matrix factored

@@ -395,7 +395,7 @@ static void ida_fill_stats(void *method, ancf_run_stats *st) {
   st->failed_steps = st->error_test_failures + st->convergence_failures;
 }
 
-/* A checkpoint block of IDA (engine/io/checkpoint.h): y, y' at an output
+/* A checkpoint block of IDA (engine/output/checkpoint.h): y, y' at an output
  * time. A restart begins a new IDA history there (order 1, its own first
  * step), so it agrees with the uninterrupted run within the integration
  * tolerances, not bit for bit. Layout: this header, then y [N], y' [N]. */

@@ -70,7 +70,7 @@ typedef struct ancf_numerics {
   int blas_threads; /* solver.blas_threads: the BLAS's (engine/linalg/blas.h) */
 } ancf_numerics;
 
-/* Where a solver reports to: the output layer (engine/io/output.h) fills
+/* Where a solver reports to: the output layer (engine/output/output.h) fills
  * it, or any other caller. Every function gets ctx. */
 typedef struct ancf_solver_io {
   void *ctx;
@@ -157,7 +157,7 @@ typedef struct ancf_bench_sweep {
 typedef struct ancf_solver_type {
   const char *name;   /* `solver.type` in the case file                        */
   unsigned flags;     /* enum ancf_solver_flags                                */
-  /* the set-up memory estimate (engine/io/case_limits.c): bytes per entry
+  /* the set-up memory estimate (engine/case/case_limits.c): bytes per entry
    * of the element matrices (assembly maps, the matrices the solver keeps,
    * their LU factors) and per coordinate (its vectors), calibrated against
    * peak resident memory (docs/case-format.md, "Limits") */

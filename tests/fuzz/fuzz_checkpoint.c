@@ -18,7 +18,7 @@
 #include <unistd.h>
 
 #include "engine/api/ancf.h"
-#include "engine/io/checkpoint.h"
+#include "engine/output/checkpoint.h"
 
 typedef struct fuzz_state {
   ancf_case *cs;

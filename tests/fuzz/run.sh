@@ -82,7 +82,7 @@ done
 # hooks: with them, comparison hooks in the kernels took 30% of the time
 # (perf).
 cflags="-std=c11 -D_DEFAULT_SOURCE -g -O2 -fsanitize=address,undefined -fno-sanitize-recover=undefined -I. -I/usr/include/suitesparse"
-covered="$(echo engine/io/case*.c) engine/io/yaml_tree.c engine/io/expr.c engine/io/mesh.c engine/io/checkpoint.c engine/core/scene.c engine/base/options.c engine/base/strindex.c engine/cli/compare.c"
+covered="$(echo engine/case/case*.c) engine/case/yaml_tree.c engine/case/expr.c engine/case/mesh.c engine/output/checkpoint.c engine/core/scene.c engine/base/options.c engine/base/strindex.c engine/cli/compare.c"
 objs=""
 for f in $(ls engine/*/*.c engine/*/*/*.c elements/*.c constraints/*.c | grep -v engine/cli/) engine/cli/compare.c; do
   o="$out/$(echo "$f" | tr / _).o"

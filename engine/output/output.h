@@ -12,8 +12,8 @@
 #include <stdio.h>
 
 #include "engine/base/status.h"
-#include "engine/io/case.h"
-#include "engine/io/checkpoint.h"
+#include "engine/case/case.h"
+#include "engine/output/checkpoint.h"
 #include "engine/solvers/solver.h"
 
 /* The progress line: none, one line rewritten in place (a terminal), or

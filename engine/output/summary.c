@@ -12,8 +12,8 @@
 #include "engine/linalg/blas.h"
 #include "engine/base/file.h"
 #include "engine/core/contact/contact.h"
-#include "engine/io/output.h"
-#include "engine/io/probe.h"
+#include "engine/output/output.h"
+#include "engine/output/probe.h"
 #include "engine/linalg/sparse.h"
 
 /* JSON string with escapes. */

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
-#include "engine/io/mesh.h"
+#include "engine/case/case_loader.h"
+#include "engine/case/mesh.h"
 
 /* Body-frame mass properties: m, c, the inertia I about c (row-major). */
 typedef struct rigid_props {

@@ -19,7 +19,7 @@
 
 #include "engine/base/status.h"
 #include "engine/base/strindex.h"
-#include "engine/io/expr.h"
+#include "engine/case/expr.h"
 
 typedef enum { CN_SCALAR, CN_MAP, CN_SEQ } cn_kind;
 

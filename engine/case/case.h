@@ -20,7 +20,7 @@
 #include "engine/core/scene.h"
 #include "engine/solvers/solver.h"
 
-/* A probe (engine/io/probe.h): a material point's position and
+/* A probe (engine/output/probe.h): a material point's position and
  * displacement (a node, a point of a rigid body or inside an element), a
  * direction there, or a joint's force on a body. */
 enum ancf_probe_kind {
@@ -86,7 +86,7 @@ typedef struct ancf_stability_config {
   double constraint_velocity; /* max |Phi_q v + Phi_t|                    */
 } ancf_stability_config;
 
-/* limits: (docs/case-format.md, "Limits"; engine/io/case_limits.c) */
+/* limits: (docs/case-format.md, "Limits"; engine/case/case_limits.c) */
 #define ANCF_DEFAULT_MEMORY_FRACTION 0.75 /* of physical memory */
 typedef struct ancf_limits {
   double max_memory;      /* bytes a run may need (the set-up estimate)    */

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 void case_params_free(case_params *P) {
   for (int i = 0; i < P->n; i++) {

@@ -1,5 +1,5 @@
 /* output.c - probes.csv, summary.json and vtk/ (see output.h). */
-#include "engine/io/output.h"
+#include "engine/output/output.h"
 
 #include <errno.h>
 #include <math.h>
@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "engine/base/file.h"
-#include "engine/io/probe.h"
+#include "engine/output/probe.h"
 #include "engine/linalg/sparse.h"
 
 double ancf_wall_seconds(void) {

@@ -19,7 +19,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 #include "engine/solvers/solver.h"
 #include "engine/base/status.h"
 

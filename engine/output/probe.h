@@ -24,7 +24,7 @@
 #ifndef ANCF_PROBE_H
 #define ANCF_PROBE_H
 
-#include "engine/io/case.h"
+#include "engine/case/case.h"
 
 /* The column suffixes of kind (ncols of them). */
 const char *const *ancf_probe_columns(int kind, int *ncols);

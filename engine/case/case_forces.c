@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 static int force_one(loader *L, cnode *f, int index, int *cap) {
   ancf_scene *m = L->m;

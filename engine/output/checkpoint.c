@@ -5,7 +5,7 @@
  * 64-bit hash of the body as a checksum, so a file cut short by a crash
  * during writing is detected (and the backup used).
  */
-#include "engine/io/checkpoint.h"
+#include "engine/output/checkpoint.h"
 
 #include <errno.h>
 #include <math.h>

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 const char *case_where(loader *L, const cnode *n) {
   return cn_where(n, L->w, sizeof L->w);

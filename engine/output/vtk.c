@@ -28,8 +28,8 @@
 
 #include "engine/base/file.h"
 #include "engine/core/contact/contact.h"
-#include "engine/io/output.h"
-#include "engine/io/vtu_writer.h"
+#include "engine/output/output.h"
+#include "engine/output/vtu_writer.h"
 
 #define VTK_MAX_FIELDS 16 /* distinct strain measure names in one scene */
 #define VTK_LINE 3

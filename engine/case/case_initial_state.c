@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 /* loads: [i, ...]: distinct indices into the scene's loads. */
 static int read_load_list(loader *L, cnode *v) {

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 int case_find_body(loader *L, const cnode *n, int *out) {
   char name[ANCF_NAME_SIZE];

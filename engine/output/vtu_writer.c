@@ -1,7 +1,7 @@
 /* vtu_writer.c - see vtu_writer.h. The layout of the appended,
  * compressed arrays is VTK's (VTK file formats, "XML File Formats":
  * header_type="UInt64", compressor="vtkZLibDataCompressor"). */
-#include "engine/io/vtu_writer.h"
+#include "engine/output/vtu_writer.h"
 
 #include <stdint.h>
 #include <stdlib.h>

@@ -25,7 +25,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 #include "engine/solvers/solver.h"
 
 #define LIMITS_BASE_BYTES (32.0 * 1048576.0)

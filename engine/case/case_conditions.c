@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 /* The boundary-condition types: which coordinates of a selected node
  * they fix (the components list for fix). */

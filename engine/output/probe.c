@@ -1,5 +1,5 @@
 /* probe.c - the values of a probe (see probe.h). */
-#include "engine/io/probe.h"
+#include "engine/output/probe.h"
 
 #include "engine/core/contact/contact.h"
 

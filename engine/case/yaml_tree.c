@@ -1,6 +1,6 @@
 /* yaml_tree.c - libyaml document -> positioned tree, overrides, and
  * numbers (literals or expressions, expr.h). See yaml_tree.h. */
-#include "engine/io/yaml_tree.h"
+#include "engine/case/yaml_tree.h"
 
 #include <ctype.h>
 #include <errno.h>

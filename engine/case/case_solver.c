@@ -8,10 +8,10 @@
 #include <string.h>
 
 #include "engine/core/contact/contact.h"
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 #include "engine/linalg/sparse.h"
 
-/* ---- probes of directions and reactions (engine/io/probe.h) ------------ */
+/* ---- probes of directions and reactions (engine/output/probe.h) ------------ */
 
 /* d r / d xi_dir at xi of element e as weights of its 3-blocks: a one-sided
  * four-point difference of the shape functions, exact for polynomials of

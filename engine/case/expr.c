@@ -2,7 +2,7 @@
  * expr.h): a recursive-descent parser of + - * / ^, parentheses, unary
  * minus, pi and the functions sqrt sin cos tan asin acos atan exp log abs,
  * depth-limited. */
-#include "engine/io/expr.h"
+#include "engine/case/expr.h"
 
 #include <ctype.h>
 #include <errno.h>

@@ -5,7 +5,7 @@
  * length), so neighbouring elements share them and a curved reference
  * configuration e_0 is the exact arc sampled at the nodes (Sect. 2; the
  * element's Hermite interpolation between nodes approximates the arc). */
-#include "engine/io/mesh.h"
+#include "engine/case/mesh.h"
 
 #include <math.h>
 #include <stdlib.h>

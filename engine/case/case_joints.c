@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "engine/core/constraint_set.h"
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 /* Every row must hold a free coordinate, or the saddle matrix is singular
  * (a joint on coordinates a boundary condition fixes). */

@@ -1,5 +1,5 @@
 /* case_loader.h - what the files of the case loader share (private to
- * engine/io/case_*.c). One file per block of docs/case-format.md:
+ * engine/case/case_*.c). One file per block of docs/case-format.md:
  *   case.c             the top level: block table, parameters, the case
  *   case_read.c        typed readers (numbers, vectors, names, time
  *                      functions) that report file:line:column
@@ -19,8 +19,8 @@
 
 #include <stddef.h>
 
-#include "engine/io/case.h"
-#include "engine/io/yaml_tree.h"
+#include "engine/case/case.h"
+#include "engine/case/yaml_tree.h"
 
 #define ANCF_MAX_ELEMENTS_PER_BODY 1000000
 #define ANCF_MAX_NODES 4000000

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 static int load_parameters(loader *L, cnode *n) {
   if (!n)

@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "engine/core/contact/beam_contact.h"
-#include "engine/io/case_loader.h"
+#include "engine/case/case_loader.h"
 
 /* The default contact radius of beam body b: half the diameter of a
  * circular section, half the side of a square one (the inscribed tube); 0
