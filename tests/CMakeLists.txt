@@ -28,6 +28,13 @@ add_test(NAME assembly_jacobian_semicircle
          COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_beam.yaml)
 set_tests_properties(assembly_jacobian_semicircle PROPERTIES LABELS unit)
 
+# The inertia of saddle-point matrices with closed-form answers, by L D L^T
+# (CHOLMOD) and by shift-invert (ARPACK): engine/linalg/inertia.h
+add_executable(test_inertia test_inertia.c)
+target_link_libraries(test_inertia PRIVATE ancf)
+add_test(NAME inertia_known_counts COMMAND test_inertia)
+set_tests_properties(inertia_known_counts PROPERTIES LABELS unit)
+
 add_executable(test_linear_solvers test_linear_solvers.c)
 target_link_libraries(test_linear_solvers PRIVATE ancf)
 add_test(NAME linear_solvers_known_solution COMMAND test_linear_solvers)

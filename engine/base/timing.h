@@ -38,6 +38,10 @@ typedef struct ancf_timings {
   /* the force elements and contacts of residual and Jacobian assemblies
    * (inside residual_assembly and jacobian_assembly); calls = assemblies */
   ancf_timer force_elements;
+  /* the inertia of the static tangent at every converged step (its
+   * equilibration, factorization and solves, engine/linalg/inertia.h);
+   * calls = steps checked */
+  ancf_timer inertia;
 } ancf_timings;
 
 static inline double ancf_clock(void) {
