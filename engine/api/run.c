@@ -300,8 +300,8 @@ int ancf_run_close_output(ancf_output *out, int rc, int restart,
   }
   if (rc == ANCF_OK && out->stability_failed)
     rc = ancf_fail(err, ANCF_ERR_COMPARE,
-                   "the run finished but is not stable by the case's "
-                   "stability: bounds: %s(figures in %s/summary.json)",
+                   "the run finished but fails the case's stability: "
+                   "block: %s(figures in %s/summary.json)",
                    out->stability_message, out->directory);
   return rc;
 }

@@ -275,6 +275,13 @@ static int sim_io_step(void *ctx, long step, double t, const double *q,
   return ANCF_OK;
 }
 
+/* the inertia of a static step, for the outputs' stability columns */
+static void sim_io_inertia(void *ctx, long step, double t,
+                           const ancf_inertia_result *r) {
+  ancf_sim *sim = ctx;
+  sim->inner.inertia(sim->inner.ctx, step, t, r);
+}
+
 static int sim_io_checkpoint_due(void *ctx, double t) {
   ancf_sim *sim = ctx;
   return sim->write_output &&
@@ -324,6 +331,8 @@ static void sim_solver_io(ancf_sim *sim) {
   io->interrupted = sim_io_interrupted;
   io->interrupt_name = sim_io_interrupt_name;
   io->checkpoints = sim->write_output && sim->inner.checkpoints;
+  io->inertia = sim->write_output && sim->inner.inertia ? sim_io_inertia
+                                                        : NULL;
 }
 
 /* The run's status from the solver's rc: a stop by the step callback is

@@ -84,6 +84,10 @@ typedef struct ancf_stability_config {
   double energy_scale;        /* J                                        */
   double constraint_position; /* max |Phi|                                */
   double constraint_velocity; /* max |Phi_q v + Phi_t|                    */
+  /* statics: every converged step must be a stable equilibrium (no
+   * negative eigenvalue of the tangent on the joints' manifold, none
+   * zero), else exit 3 (engine/output/stability.c) */
+  int require_stable;
 } ancf_stability_config;
 
 /* limits: (docs/case-format.md, "Limits"; engine/case/case_limits.c) */

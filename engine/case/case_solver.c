@@ -673,8 +673,25 @@ int case_load_stability(loader *L, cnode *b) {
                      "keep an empty stability: {} to check only for finite "
                      "outputs",
                      case_where(L, b));
+  cnode *v = cn_get(b, "require_stable");
+  if (v) {
+    ANCF_CALL(case_read_choice(L, v, "require_stable", "true", "false",
+                               &c->require_stable));
+    const ancf_solver_type *S = L->c->solver;
+    if (c->require_stable &&
+        !(S->reports_inertia && S->reports_inertia(L->c->solver_config)))
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: require_stable needs the inertia of static "
+                       "equilibria, which only solver.type: static computes "
+                       "(with solver.inertia other than none); this case "
+                       "runs %s%s",
+                       case_where(L, v), S->name,
+                       S->reports_inertia ? " with solver.inertia: none"
+                                          : "");
+  }
   return cn_check_unused(b, "stability",
                          "energy_growth, energy_drift, energy_scale, "
-                         "constraint_position, constraint_velocity",
+                         "constraint_position, constraint_velocity, "
+                         "require_stable",
                          L->err);
 }

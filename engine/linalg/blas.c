@@ -78,3 +78,19 @@ int ancf_blas_set_threads(int n) {
     dlclose(ob);
   return set != NULL;
 }
+
+extern int omp_get_max_active_levels(void) __attribute__((weak));
+extern void omp_set_max_active_levels(int) __attribute__((weak));
+
+int ancf_openmp_serial_begin(void) {
+  if (!omp_get_max_active_levels || !omp_set_max_active_levels)
+    return -1;
+  int old = omp_get_max_active_levels();
+  omp_set_max_active_levels(0);
+  return old;
+}
+
+void ancf_openmp_serial_end(int old) {
+  if (old >= 0)
+    omp_set_max_active_levels(old);
+}

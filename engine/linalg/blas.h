@@ -27,4 +27,17 @@ void ancf_blas_query(ancf_blas_info *info);
  * (OpenBLAS); returns 1 if it was set, 0 if this BLAS has none. */
 int ancf_blas_set_threads(int n);
 
+/* Debian's CHOLMOD runs parts of its supernodal factorization in OpenMP
+ * regions of 4 threads (CHOLMOD_OMP_NUM_THREADS, fixed when it was built).
+ * On the 2-core machine of docs/performance.md that oversubscription
+ * doubled the numeric factorization of the 32x32 plate (2.5 s against
+ * 1.1-1.5 s single-threaded over the run). Every CHOLMOD call
+ * (lu_cholmod.c, inertia_ldlt.c) is therefore bracketed by these two:
+ * max-active-levels 0 (no parallel region is active: each runs on the
+ * calling thread), and the caller's setting restored after (begin returns
+ * it, -1 without OpenMP: weak references, so a CHOLMOD built without
+ * OpenMP brings no libgomp). */
+int ancf_openmp_serial_begin(void);
+void ancf_openmp_serial_end(int old);
+
 #endif

@@ -17,10 +17,16 @@
  * Why a row of B after its coordinates: its diagonal is 0, so eliminated
  * first it would be a zero pivot; after them it is -b^T (A~ + B~^T B~)^-1 b
  * of the block eliminated so far.
- * Known limits: simplicial, so no dense kernels (CHOLMOD's supernodal
- * factorization is L L^T only): on shell meshes a factorization costs
- * several times a supernodal Cholesky (docs/continuation.md,
- * "Stability", measured); no pivoting (inertia.c). Only in builds with
+ * Without rows of B (no joints) a supernodal Cholesky L L^T is tried first
+ * (CHOLMOD's default orderings, stopping at the first non-positive pivot):
+ * it exists if and only if T is positive definite, which is the answer
+ * "0 negative" at the cost of the solver's own factorization, with dense
+ * kernels; the simplicial L D L^T (analysed only when first needed) counts
+ * the rest, and Cholesky is tried again after a count of 0.
+ * Known limits: L D L^T is simplicial, so without dense kernels (CHOLMOD's
+ * supernodal factorization is L L^T only): on shell meshes it costs ~5
+ * supernodal Cholesky factorizations (docs/continuation.md, "Stability",
+ * measured); no pivoting (inertia.c). Only in builds with
  * ANCF_WITH_CHOLMOD; else create fails and inertia.c never calls the rest.
  */
 #include "engine/linalg/inertia_internal.h"
@@ -33,10 +39,16 @@
 
 #include <cholmod.h>
 
+#include "engine/linalg/blas.h"
+
 typedef struct inertia_ldlt {
   cholmod_common cc;
   cholmod_sparse chT;   /* T's arrays (the caller's), stype 1            */
-  cholmod_factor *L;
+  cholmod_factor *L;    /* simplicial L D L^T; analysed when first needed */
+  cholmod_factor *Lc;   /* without rows of B: supernodal L L^T, the test
+                           for a positive definite T                     */
+  int try_ll;           /* try Lc first (the last count was 0)            */
+  cholmod_factor *active; /* the factor of the last success (solves)      */
   cholmod_dense *X, *Y, *E; /* cholmod_l_solve2's reused workspace     */
 } inertia_ldlt;
 
@@ -45,6 +57,7 @@ int ancf_inertia_ldlt_available(void) { return 1; }
 void inertia_ldlt_free(void *state) {
   inertia_ldlt *k = state;
   cholmod_l_free_factor(&k->L, &k->cc);
+  cholmod_l_free_factor(&k->Lc, &k->cc);
   cholmod_l_free_dense(&k->X, &k->cc);
   cholmod_l_free_dense(&k->Y, &k->cc);
   cholmod_l_free_dense(&k->E, &k->cc);
@@ -145,23 +158,55 @@ static int ldlt_order(ancf_inertia *I, inertia_ldlt *k, SuiteSparse_long *perm,
   return rc;
 }
 
+/* The simplicial L D L^T's symbolic analysis, in the order of
+ * ldlt_order. */
+static int ldlt_analyze(ancf_inertia *I, inertia_ldlt *k, ancf_error *err) {
+  SuiteSparse_long *perm = malloc(((size_t)I->N + 1) * sizeof *perm);
+  if (!perm)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  k->cc.supernodal = CHOLMOD_SIMPLICIAL; /* L D L^T: simplicial only */
+  k->cc.nmethods = 1;
+  k->cc.method[0].ordering = CHOLMOD_GIVEN;
+  int rc = ldlt_order(I, k, perm, err);
+  if (rc == ANCF_OK) {
+    int omp = ancf_openmp_serial_begin();
+    k->L = cholmod_l_analyze_p(&k->chT, perm, NULL, 0, &k->cc);
+    ancf_openmp_serial_end(omp);
+    if (!k->L)
+      rc = ancf_fail(err, ANCF_ERR_SOLVE,
+                     "inertia: CHOLMOD symbolic analysis failed (status %d)",
+                     k->cc.status);
+  }
+  free(perm);
+  return rc;
+}
+
+/* Without rows of B: the supernodal L L^T's analysis (CHOLMOD's default
+ * orderings), whose success proves T positive definite. */
+static int ll_analyze(inertia_ldlt *k, ancf_error *err) {
+  k->cc.supernodal = CHOLMOD_SUPERNODAL; /* never L D L^T, which would
+                                            pass negative pivots */
+  k->cc.nmethods = 0;
+  int omp = ancf_openmp_serial_begin();
+  k->Lc = cholmod_l_analyze(&k->chT, &k->cc);
+  ancf_openmp_serial_end(omp);
+  if (!k->Lc)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "inertia: CHOLMOD symbolic analysis failed (status %d)",
+                     k->cc.status);
+  k->try_ll = 1;
+  return ANCF_OK;
+}
+
 int inertia_ldlt_create(ancf_inertia *I, ancf_error *err) {
   inertia_ldlt *k = calloc(1, sizeof *k);
-  SuiteSparse_long *perm = malloc(((size_t)I->N + 1) * sizeof *perm);
-  if (!k || !perm) {
-    free(k);
-    free(perm);
+  if (!k)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
-  }
   cholmod_l_start(&k->cc);
   I->ldlt = k;
   k->cc.print = 0; /* failures are reported through ancf_error */
-  k->cc.supernodal = CHOLMOD_SIMPLICIAL; /* L D L^T: simplicial only */
-  k->cc.final_ll = 0;
-  k->cc.nmethods = 1;
-  k->cc.method[0].ordering = CHOLMOD_GIVEN;
+  k->cc.quick_return_if_not_posdef = 1;
   k->cc.postorder = 1;
-  int rc = ldlt_order(I, k, perm, err);
   cholmod_sparse *S = &k->chT;
   S->nrow = S->ncol = (size_t)I->N;
   S->nzmax = (size_t)I->T.nnz;
@@ -173,15 +218,22 @@ int inertia_ldlt_create(ancf_inertia *I, ancf_error *err) {
   S->dtype = CHOLMOD_DOUBLE;
   S->sorted = 1;
   S->packed = 1;
-  if (rc == ANCF_OK) {
-    k->L = cholmod_l_analyze_p(S, perm, NULL, 0, &k->cc);
-    if (!k->L)
-      rc = ancf_fail(err, ANCF_ERR_SOLVE,
-                     "inertia: CHOLMOD symbolic analysis failed (status %d)",
-                     k->cc.status);
-  }
-  free(perm);
-  return rc;
+  return I->m == 0 ? ll_analyze(k, err) : ldlt_analyze(I, k, err);
+}
+
+/* Cholesky of T: *pd 1 if it is positive definite. */
+static int ll_factor(ancf_inertia *I, inertia_ldlt *k, int *pd,
+                     ancf_error *err) {
+  int omp = ancf_openmp_serial_begin();
+  int done = cholmod_l_factorize(&k->chT, k->Lc, &k->cc);
+  ancf_openmp_serial_end(omp);
+  if (k->cc.status == CHOLMOD_OUT_OF_MEMORY)
+    return ancf_fail(err, ANCF_ERR_MEMORY,
+                     "out of memory (inertia: Cholesky factorization)");
+  *pd = done && k->cc.status == CHOLMOD_OK && k->Lc->minor == k->Lc->n &&
+        k->Lc->is_ll;
+  (void)I;
+  return ANCF_OK;
 }
 
 int inertia_ldlt_factor(ancf_inertia *I, long *neg, long *pos, int *ok,
@@ -191,7 +243,23 @@ int inertia_ldlt_factor(ancf_inertia *I, long *neg, long *pos, int *ok,
   *neg = *pos = 0;
   k->chT.x = I->tv;
   k->chT.xtype = CHOLMOD_REAL;
+  if (k->Lc && k->try_ll) {
+    int pd;
+    ANCF_CALL(ll_factor(I, k, &pd, err));
+    if (pd) { /* all pivots positive: the inertia without L D L^T */
+      *pos = I->N;
+      *ok = 1;
+      k->active = k->Lc;
+      return ANCF_OK;
+    }
+    k->try_ll = 0; /* until a count of 0 again */
+  }
+  if (!k->L)
+    ANCF_CALL(ldlt_analyze(I, k, err));
+  k->cc.final_ll = 0; /* keep L D L^T */
+  int omp = ancf_openmp_serial_begin();
   int done = cholmod_l_factorize(&k->chT, k->L, &k->cc);
+  ancf_openmp_serial_end(omp);
   if (k->cc.status == CHOLMOD_OUT_OF_MEMORY)
     return ancf_fail(err, ANCF_ERR_MEMORY,
                      "out of memory (inertia: L D L^T factorization)");
@@ -211,6 +279,8 @@ int inertia_ldlt_factor(ancf_inertia *I, long *neg, long *pos, int *ok,
     *pos += d > 0.0;
   }
   *ok = 1;
+  k->active = k->L;
+  k->try_ll = k->Lc && *neg == 0;
   return ANCF_OK;
 }
 
@@ -223,8 +293,11 @@ int inertia_ldlt_solve(ancf_inertia *I, double *b, ancf_error *err) {
   B.x = b;
   B.xtype = CHOLMOD_REAL;
   B.dtype = CHOLMOD_DOUBLE;
-  if (!cholmod_l_solve2(CHOLMOD_A, k->L, &B, NULL, &k->X, NULL, &k->Y, &k->E,
-                        &k->cc))
+  int omp = ancf_openmp_serial_begin();
+  int done = cholmod_l_solve2(CHOLMOD_A, k->active, &B, NULL, &k->X, NULL,
+                              &k->Y, &k->E, &k->cc);
+  ancf_openmp_serial_end(omp);
+  if (!done)
     return ancf_fail(err, k->cc.status == CHOLMOD_OUT_OF_MEMORY
                               ? ANCF_ERR_MEMORY
                               : ANCF_ERR_SOLVE,

@@ -27,6 +27,7 @@
  * try costs a partial factorization; a singular matrix's column is named
  * only when the fallback is KLU.
  */
+#include "engine/linalg/blas.h"
 #include "engine/linalg/lu_backend.h"
 
 #ifdef ANCF_WITH_CHOLMOD
@@ -54,29 +55,8 @@ typedef struct lu_cholmod {
   long lu_since_try, retry_gap;
 } lu_cholmod;
 
-/* Debian's CHOLMOD runs parts of its supernodal factorization in OpenMP
- * regions of 4 threads (CHOLMOD_OMP_NUM_THREADS, fixed when it was built).
- * On the 2-core machine of docs/performance.md that oversubscription
- * doubled the numeric factorization of the 32x32 plate (2.5 s against
- * 1.1-1.5 s single-threaded over the run). Every CHOLMOD call is therefore
- * bracketed with max-active-levels 0 (no parallel region is active: each
- * runs on the calling thread), and the caller's setting is restored after.
- * Weak references: a CHOLMOD built without OpenMP brings no libgomp. */
-extern int omp_get_max_active_levels(void) __attribute__((weak));
-extern void omp_set_max_active_levels(int) __attribute__((weak));
-
-static int cholmod_serial_begin(void) {
-  if (!omp_get_max_active_levels || !omp_set_max_active_levels)
-    return -1;
-  int old = omp_get_max_active_levels();
-  omp_set_max_active_levels(0);
-  return old;
-}
-
-static void cholmod_serial_end(int old) {
-  if (old >= 0)
-    omp_set_max_active_levels(old);
-}
+/* Every CHOLMOD call runs with OpenMP's parallel regions off
+ * (ancf_openmp_serial_begin, blas.h: why). */
 
 static void lu_cholmod_destroy(void *state) {
   lu_cholmod *k = state;
@@ -125,9 +105,9 @@ static int cholmod_analyze_pattern(lu_cholmod *k, ancf_error *err) {
     k->cc.nmethods = 1;
     k->cc.method[0].ordering = CHOLMOD_NESDIS;
   }
-  int omp = cholmod_serial_begin();
+  int omp = ancf_openmp_serial_begin();
   k->chL = cholmod_l_analyze(S, &k->cc);
-  cholmod_serial_end(omp);
+  ancf_openmp_serial_end(omp);
   if (!k->chL)
     return ancf_fail(err, ANCF_ERR_SOLVE,
                      "CHOLMOD symbolic analysis failed (status %d)",
@@ -157,9 +137,9 @@ static int lu_cholmod_create(const ancf_csc *A, ancf_timings *timings,
 static int cholmod_try(lu_cholmod *k, double *v, ancf_error *err) {
   k->chA.x = v;
   k->chA.xtype = CHOLMOD_REAL;
-  int omp = cholmod_serial_begin();
+  int omp = ancf_openmp_serial_begin();
   int ok = cholmod_l_factorize(&k->chA, k->chL, &k->cc);
-  cholmod_serial_end(omp);
+  ancf_openmp_serial_end(omp);
   if (ok && k->cc.status == CHOLMOD_OK)
     return ANCF_OK;
   if (k->cc.status == CHOLMOD_NOT_POSDEF)
@@ -215,10 +195,10 @@ static int cholmod_solve_in_place(lu_cholmod *k, double *b, ancf_error *err) {
   B.x = b;
   B.xtype = CHOLMOD_REAL;
   B.dtype = CHOLMOD_DOUBLE;
-  int omp = cholmod_serial_begin();
+  int omp = ancf_openmp_serial_begin();
   int ok = cholmod_l_solve2(CHOLMOD_A, k->chL, &B, NULL, &k->chX, NULL,
                             &k->chY, &k->chE, &k->cc);
-  cholmod_serial_end(omp);
+  ancf_openmp_serial_end(omp);
   if (!ok)
     return ancf_fail(err, ANCF_ERR_SOLVE, "CHOLMOD solve failed (status %d)",
                      k->cc.status);

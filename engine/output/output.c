@@ -49,6 +49,7 @@ static void probes_header(FILE *f, const ancf_case *cs, int monitors) {
     for (int k = 0; k < nc; k++)
       fprintf(f, ",%s.%s", cs->probes[p].name, col[k]);
   }
+  ancf_output_stability_header(f, cs);
   if (monitors)
     fprintf(f, ",energy.kinetic,energy.strain,energy.gravity,"
                "energy.total,constraint.position,"
@@ -274,6 +275,9 @@ static int output_open(ancf_output *out, const ancf_case *cs, const char *dir,
   out->monitors = monitors;
   out->restart = c;
   out->checkpoint_every = cs->output.checkpoint_every;
+  out->stab.columns = cs->solver->reports_inertia &&
+                      cs->solver->reports_inertia(cs->solver_config);
+  out->stab.first_bad_step = -1;
   snprintf(out->directory, sizeof out->directory, "%s",
            dir ? dir : cs->output.directory);
   ANCF_CALL(make_dirs(out->directory, err));
@@ -486,6 +490,7 @@ int ancf_output_step(ancf_output *out, long step, double t, const double *q,
     for (int k = 0; k < n; k++)
       fprintf(out->probes, ",%.12g", x[k]);
   }
+  ancf_output_stability_row(out, step, t);
   output_monitors(out, t, q, mon);
   fprintf(out->probes, "\n");
   char path[1100];
@@ -760,6 +765,7 @@ void ancf_output_solver_io(ancf_output *out, ancf_solver_io *io) {
   io->interrupted = io_interrupted;
   io->interrupt_name = io_interrupt_name;
   io->mode = io_mode;
+  io->inertia = out->stab.columns ? ancf_output_inertia : NULL;
   io->checkpoints = out->checkpoint_every > 0.0;
   if (out->restart) {
     io->resume_state = out->restart->solver_state;

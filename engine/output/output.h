@@ -25,6 +25,34 @@ enum ancf_progress {
 };
 #define ANCF_PROGRESS_LOG_SECONDS 5.0
 
+/* The stability of the static states a run wrote (stability.c): the
+ * inertia of each row's tangent (io->inertia), the probes.csv columns
+ * stability.negative_eigenvalues, .singular, .stable and summary.json's
+ * figures. Counts over the converged steps (step >= 1; row 0 is the
+ * reference state, reported but not judged). */
+#define ANCF_STABILITY_CHANGES 32
+typedef struct ancf_stability_track {
+  int columns;             /* the run reports it (solver reports_inertia)  */
+  int given;               /* `last` belongs to the row being written      */
+  long step;               /* the step `last` is of                        */
+  ancf_inertia_result last;
+  int methods;             /* 1 << method of every row                     */
+  long checked, unstable, singular, unknown, lower_bound;
+  long max_negative;
+  long first_bad_step;     /* -1: none (a step not stable)                  */
+  double first_bad_t;
+  long first_bad_negative;
+  int first_bad_singular;
+  long rows;               /* rows written with a count                     */
+  long prev_negative;      /* of the previous row                           */
+  int nchanges;            /* changes of the count between rows, the first  */
+  long changes_total;      /* ANCF_STABILITY_CHANGES kept                   */
+  long change_step[ANCF_STABILITY_CHANGES];
+  double change_t[ANCF_STABILITY_CHANGES];
+  long change_from[ANCF_STABILITY_CHANGES], change_to[ANCF_STABILITY_CHANGES];
+  char note[160];          /* the first note of a method (a fallback)       */
+} ancf_stability_track;
+
 typedef struct ancf_output {
   const ancf_case *cs;
   const ancf_scene *model; /* cs->scene                                    */
@@ -78,6 +106,7 @@ typedef struct ancf_output {
   FILE *modes_csv, *modes_pvd;
   int nmodes, modes_capacity;
   double *mode_hz;         /* [nmodes]                                      */
+  ancf_stability_track stab; /* static runs with the inertia check         */
 } ancf_output;
 
 /* monitors: 1 for dynamic runs (monitor columns); t_end for the progress
@@ -148,6 +177,17 @@ const char *ancf_output_signal_name(const ancf_output *out);
 /* io <- the solver's view of out (solver.h): steps, checkpoints, the
  * interruption, and the restart's solver state. */
 void ancf_output_solver_io(ancf_output *out, ancf_solver_io *io);
+
+/* The stability of static states (stability.c): io->inertia's target;
+ * probes.csv's header columns and a row's values (and the counts);
+ * summary.json's figures inside its "stability" object, with the
+ * stability.require_stable verdict appended to msg[size] at *used. */
+void ancf_output_inertia(void *ctx, long step, double t,
+                         const ancf_inertia_result *r);
+void ancf_output_stability_header(FILE *f, const ancf_case *cs);
+void ancf_output_stability_row(ancf_output *out, long step, double t);
+void ancf_output_stability_summary(FILE *f, const ancf_output *out, char *msg,
+                                   size_t size, size_t *used);
 
 double ancf_wall_seconds(void);
 

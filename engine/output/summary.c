@@ -131,6 +131,7 @@ static void write_stability(FILE *f, ancf_output *out) {
                              "%ld written steps hold NaN or Inf, the first at "
                              "t = %.9g; ",
                              out->nonfinite_steps, out->nonfinite_t);
+  ancf_output_stability_summary(f, out, msg, size, &used);
   if (out->monitors && out->steps_written > 0) {
     double scale = c->energy_scale > 0 ? c->energy_scale
                                        : out->extreme_max.kinetic;
@@ -203,7 +204,8 @@ static void json_timings(FILE *f, const ancf_case *cs,
                      T->jacobian_assembly.seconds +
                      (lin ? T->symbolic.seconds + T->numeric.seconds +
                                 T->solves.seconds
-                          : 0.0);
+                          : 0.0) +
+                     T->inertia.seconds;
   double steps = st->steps > 0 ? (double)st->steps : NAN;
   fprintf(f, ",\n  \"timings\": {\n    \"clock\": \"CLOCK_MONOTONIC\",\n"
              "    \"jacobian\": \"%s\",\n    \"linear_solver\": \"%s\",\n",
@@ -226,6 +228,7 @@ static void json_timings(FILE *f, const ancf_case *cs,
   json_timer(f, "factorization_symbolic", &T->symbolic, lin, ",");
   json_timer(f, "factorization_numeric", &T->numeric, lin, ",");
   json_timer(f, "solves", &T->solves, lin, ",");
+  json_timer(f, "inertia", &T->inertia, 1, ",");
   fprintf(f, "    \"factor_entries\": ");
   json_number(f, lin && T->factor_entries > 0.0 ? T->factor_entries : NAN);
   fprintf(f, ",\n    \"fallback_factorizations\": ");

@@ -21,6 +21,7 @@
 #include "engine/base/status.h"
 #include "engine/base/timing.h"
 #include "engine/core/scene.h"
+#include "engine/linalg/inertia.h"
 
 /* Counters every solver fills, reported in summary.json. */
 typedef struct ancf_run_stats {
@@ -117,6 +118,13 @@ typedef struct ancf_solver_io {
    * weighted RMS norm of the step control (< 0: the method has none) */
   void (*step_monitor)(void *ctx, double t, double he, const double *u,
                        const double *w, double error);
+  /* the stability of the static state of the step about to be reported
+   * through step (same step and t; may be NULL: not asked for, and a
+   * static solver then skips the check): the inertia of its tangent
+   * restricted to the joints' manifold (engine/linalg/inertia.h,
+   * docs/continuation.md "Stability") */
+  void (*inertia)(void *ctx, long step, double t,
+                  const ancf_inertia_result *r);
   /* 1 if checkpoint_due can ever return 1 (a solver keeps what a
    * checkpoint needs only then) */
   int checkpoints;
@@ -184,6 +192,11 @@ typedef struct ancf_solver_type {
    * that cannot give one; returns how many (3). */
   int (*bench_reference)(const void *config, ancf_bench_sweep runs[3],
                          int *order);
+  /* 1 if a run with this configuration reports the inertia of every
+   * converged step through io->inertia (the static solver unless
+   * `inertia: none`); NULL: never. The outputs read it for their columns,
+   * the loader for `stability: {require_stable: true}`. */
+  int (*reports_inertia)(const void *config);
 } ancf_solver_type;
 
 const ancf_solver_type *ancf_solver_find(const char *name);

@@ -60,6 +60,7 @@ typedef struct arc_run {
   ancf_solver_io *io;
   ancf_run_stats *st;
   static_system sys; /* the equations (with the joints' rows if any)     */
+  static_stability stab; /* the inertia of converged states              */
   ancf_lu *klu; /* its own LU (solver.linear_solver): the bordered solves */
   int n, N;     /* free coordinates (the arc's space), unknowns [u, mu]  */
   double *K;    /* [pattern nnz] the Jacobian of the system              */
@@ -170,6 +171,7 @@ static void arc_free(arc_run *S) {
   if (S->klu)
     S->st->factorizations = ancf_lu_factorizations(S->klu);
   ancf_lu_free(S->klu);
+  static_stability_free(&S->stab);
   static_system_free(&S->sys);
   free(S->K);
   free(S->fs);
@@ -205,6 +207,8 @@ static int arc_setup(arc_run *S, const ancf_numerics *num, ancf_error *err) {
   S->Rp = wk + 8 * N;
   S->q = wk + 9 * N;
   ANCF_CALL(static_scales(&S->sys, S->c->tolerance, S->us, S->fs, S->u, err));
+  ANCF_CALL(static_stability_create(&S->stab, &S->sys, S->c->inertia, S->io,
+                                    err));
   int kind;
   ANCF_CALL(ancf_lu_choose(&S->sys.pattern, num->linear_solver,
                            ancf_scene_unsymmetric_reason(m, 1), &kind, err));
@@ -385,6 +389,10 @@ static int arc_accept(arc_run *S, double lam_try, double Dl, int iterations,
   st->steps = S->step;
   st->t_reached = S->lambda;
   ancf_scene_expand(S->m, S->u, S->q_full);
+  /* its tangent (S->K: assembled by the convergence test at this state),
+   * before the contact state moves on */
+  ANCF_CALL(static_stability_report(&S->stab, &S->sys, S->u, S->lambda, S->K,
+                                    S->step, S->io, err));
   /* contact: the friction anchors of the converged point of the path */
   ANCF_CALL(ancf_assembly_commit(S->sys.a, S->u, NULL, S->lambda, err));
   return S->io->step(S->io->ctx, S->step, S->lambda, S->q_full, NULL,
@@ -471,6 +479,10 @@ int static_run_arc_length(const ancf_scene *m, const static_config *c,
     st->max_step = 0.0;
     ancf_scene_expand(m, S.u, S.q_full);
     st->multipliers = S.sys.nm;
+    rc = static_stability_report(&S.stab, &S.sys, S.u, 0.0, NULL, 0, io,
+                                 err);
+  }
+  if (rc == ANCF_OK) {
     rc = io->step(io->ctx, 0, 0.0, S.q_full, NULL,
                   static_system_multipliers(&S.sys, S.u), NULL, 0, err);
   }

@@ -52,7 +52,7 @@ static const char *const static_keys[] = {
     "step_tolerance", "line_search", "predictor", "arc_length",
     "arc_length_min", "arc_length_max", "arc_load_weight",
     "arc_target_iterations", "arc_max_steps", "end_load_factor",
-    "joint_time", NULL};
+    "joint_time", "inertia", NULL};
 
 static int static_configure(ancf_options *o, void **config, ancf_error *err) {
   static_config *c = calloc(1, sizeof *c);
@@ -97,10 +97,20 @@ static int static_configure(ancf_options *o, void **config, ancf_error *err) {
                                     &c->end_load_factor, err));
   ANCF_CALL(ancf_options_get_double(o, "joint_time", NAN, 0.0, 1e12,
                                     &c->joint_time, err));
+  /* the stability check of every converged step (static_stability.c);
+   * the choices in the order of enum ancf_inertia_method */
+  static const char *const inertias[] = {"none", "ldlt", "shift_invert",
+                                         "auto", NULL};
+  ANCF_CALL(ancf_options_get_choice(o, "inertia", ANCF_INERTIA_AUTO,
+                                    inertias, &c->inertia, err));
   return ancf_options_check_unused(o, static_keys, err);
 }
 
 static void static_free_config(void *config) { free(config); }
+
+static int static_reports_inertia(const void *config) {
+  return ((const static_config *)config)->inertia != ANCF_INERTIA_NONE;
+}
 
 typedef struct static_run {
   static_system sys;      /* the equations, with the joints if any         */
@@ -231,6 +241,7 @@ typedef struct static_kinsol {
   SUNLinearSolver LS;
   int lin_timed;     /* LS is the project's LU (timed), not SUNDIALS' KLU  */
   static_run S;      /* the callbacks' data                               */
+  static_stability stab; /* the inertia of converged states              */
   ancf_error cb_err; /* the first element failure inside a callback        */
   double *q;         /* [ncoord] output scratch                           */
 } static_kinsol;
@@ -249,6 +260,7 @@ static void static_kinsol_free(static_kinsol *K) {
   N_VDestroy(K->fscale);
   if (K->ctx)
     SUNContext_Free(&K->ctx);
+  static_stability_free(&K->stab);
   static_system_free(&K->S.sys);
   free(K->q);
 }
@@ -405,6 +417,9 @@ static int static_step_load(static_kinsol *K, const ancf_scene *m,
       st->t_reached = lambda;
       const double *y = N_VGetArrayPointer(K->u);
       ancf_scene_expand(m, y, K->q);
+      /* its tangent, before the contact state moves on */
+      ANCF_CALL(static_stability_report(&K->stab, &K->S.sys, y, lambda, NULL,
+                                        step, io, err));
       /* contact: friction carries its tangential state from load step to
        * load step (the anchors of the converged state) */
       ANCF_CALL(ancf_assembly_commit(K->S.sys.a, y, NULL, lambda, err));
@@ -441,6 +456,8 @@ static int static_run_model(const ancf_scene *m, const void *config,
   memset(&K, 0, sizeof K);
   long newton_total = 0;
   int rc = static_kinsol_setup(&K, m, c, num, err);
+  if (rc == ANCF_OK)
+    rc = static_stability_create(&K.stab, &K.S.sys, c->inertia, io, err);
   if (rc == ANCF_OK) {
     double *y = N_VGetArrayPointer(K.u);
     N_VConst(0.0, K.u); /* multipliers start at 0 */
@@ -450,6 +467,11 @@ static int static_run_model(const ancf_scene *m, const void *config,
     st->max_step = 0.0;
     st->multipliers = K.S.sys.nm;
     ancf_scene_expand(m, y, K.q);
+    rc = static_stability_report(&K.stab, &K.S.sys, y, 0.0, NULL, 0, io,
+                                 err);
+  }
+  if (rc == ANCF_OK) {
+    const double *y = N_VGetArrayPointer(K.u);
     rc = io->step(io->ctx, 0, 0.0, K.q, NULL,
                   static_system_multipliers(&K.S.sys, y), NULL, 0, err);
   }
@@ -479,4 +501,5 @@ const ancf_solver_type ancf_static_solver = {
     .free_config = static_free_config,
     .run = static_run_model,
     .bench_sweep = NULL,
-    .bench_reference = NULL};
+    .bench_reference = NULL,
+    .reports_inertia = static_reports_inertia};

@@ -40,6 +40,9 @@ typedef struct static_config {
   /* the time at which the joints are evaluated (prescribed motions,
    * motors); NAN: the load factor, as the loads (the default) */
   double joint_time;
+  /* the inertia of the tangent at every converged step: enum
+   * ancf_inertia_method (NONE: off; static_stability.c) */
+  int inertia;
 } static_config;
 
 /* The equations (static_system.c): without joints R = F - Q over the n
@@ -72,6 +75,24 @@ const double *static_system_multipliers(const static_system *S,
  * static_system.c); work[N] is scratch. */
 int static_scales(static_system *S, double tolerance, double *us, double *fs,
                   double *work, ancf_error *err);
+
+/* The stability of converged states (static_stability.c): the inertia of
+ * the tangent on the joints' manifold, reported through io->inertia. */
+typedef struct static_stability {
+  ancf_inertia *I;   /* NULL: not asked (inertia: none, or io->inertia NULL) */
+  double *J;         /* [pattern nnz] the tangent, when the caller has none */
+} static_stability;
+/* For the system S and the method of static_config.inertia. */
+int static_stability_create(static_stability *T, const static_system *S,
+                            int method, const ancf_solver_io *io,
+                            ancf_error *err);
+/* Reports the inertia at (y, load factor t), step `step`, through
+ * io->inertia: J the system's Jacobian there on S->pattern, or NULL
+ * (assembled here). Nothing if T is off. */
+int static_stability_report(static_stability *T, static_system *S,
+                            const double *y, double t, const double *J,
+                            long step, ancf_solver_io *io, ancf_error *err);
+void static_stability_free(static_stability *T);
 
 /* `control: arc_length` (static_arc_length.c). */
 int static_run_arc_length(const ancf_scene *m, const static_config *c,
