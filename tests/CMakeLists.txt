@@ -313,6 +313,18 @@ add_test(NAME pullout_16x24_arc_length_follows_snap
                  ${OUT}/sze2004_pullout_16x24_arc_length/probes.csv -B.ux 0.50 0.525 0.1 4)
 set_tests_properties(pullout_16x24_arc_length_follows_snap PROPERTIES
                      LABELS "reference;slow" FIXTURES_REQUIRED pullout_arc_16x24)
+# Stability of static equilibria (solver.inertia, stability.require_stable;
+# tests/check_stability.py): a pinned pendulum upright (2 negative
+# eigenvalues on the joint's manifold, 1 in a plane) and hanging (0), exit
+# 3 with require_stable; Euler's column (the count 0 -> 2 at pi^2 EI/4L^2);
+# the snapping roof's count 0 -> 1 -> 0 at the load's extrema along the
+# arc-length path; a follower load's unsymmetric tangent by shift-invert.
+foreach(which pendulum column roof follower)
+  add_test(NAME stability_static_${which}
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_stability.py ${ANCF}
+                   ${PROJECT_SOURCE_DIR} ${OUT}/stability_${which} ${which})
+  set_tests_properties(stability_static_${which} PROPERTIES LABELS reference)
+endforeach()
 # Snapping hinged cylindrical roof (Sze et al. 2004 test 3.8, h = 12.7): the
 # load factor at the tabulated centre deflections, through both limit
 # points; E x 1.05 must fail (exit 3: out of tolerance).

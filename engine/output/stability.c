@@ -6,6 +6,9 @@
  *                                   the joints' manifold (-1: unknown)
  *   stability.singular              1 if one is within the zero tolerance
  *   stability.stable                1 if neither: none negative, none zero
+ *   stability.nearest_eigenvalue    the eigenvalue nearest zero, of the
+ *                                   equilibrated tangent (dimensionless:
+ *                                   its sign and zero crossings matter)
  * and summary.json's figures in its "stability" object, with the verdict
  * of `stability: {require_stable: true}` (docs/case-format.md).
  * Row 0 is the reference state (an equilibrium only where the loads start
@@ -35,7 +38,7 @@ void ancf_output_stability_header(FILE *f, const ancf_case *cs) {
   if (cs->solver->reports_inertia &&
       cs->solver->reports_inertia(cs->solver_config))
     fprintf(f, ",stability.negative_eigenvalues,stability.singular,"
-               "stability.stable");
+               "stability.stable,stability.nearest_eigenvalue");
 }
 
 /* The counts of summary.json over the converged steps. */
@@ -86,12 +89,12 @@ void ancf_output_stability_row(ancf_output *out, long step, double t) {
     r.nearest = NAN;
   }
   T->given = 0;
-  fprintf(out->probes, ",%ld,%d,%d", r.negative, r.singular ? 1 : 0,
-          row_stable(&r));
+  fprintf(out->probes, ",%ld,%d,%d,%.6g", r.negative, r.singular ? 1 : 0,
+          row_stable(&r), r.nearest);
   track(T, step, t, &r);
 }
 
-static void json_t(FILE *f, double t) {
+static void json_value(FILE *f, double t) {
   if (isfinite(t))
     fprintf(f, "%.12g", t);
   else
@@ -103,7 +106,7 @@ static void write_changes(FILE *f, const ancf_stability_track *T) {
   fprintf(f, ", \"count_changes\": [");
   for (int k = 0; k < T->nchanges; k++) {
     fprintf(f, "%s{\"step\": %ld, \"t\": ", k ? ", " : "", T->change_step[k]);
-    json_t(f, T->change_t[k]);
+    json_value(f, T->change_t[k]);
     fprintf(f, ", \"from\": %ld, \"to\": %ld}", T->change_from[k],
             T->change_to[k]);
   }
@@ -129,6 +132,8 @@ void ancf_output_stability_summary(FILE *f, const ancf_output *out, char *msg,
     fprintf(f, "%ld", r->negative);
   else
     fputs("null", f);
+  fprintf(f, ", \"nearest_eigenvalue\": ");
+  json_value(f, have ? r->nearest : NAN);
   fprintf(f, ", \"inertia_method\": \"%s\", \"steps_checked\": %ld, "
              "\"unstable_steps\": %ld, \"singular_steps\": %ld, "
              "\"unknown_steps\": %ld, \"lower_bound_steps\": %ld, "
@@ -140,7 +145,7 @@ void ancf_output_stability_summary(FILE *f, const ancf_output *out, char *msg,
     fprintf(f, "%ld, \"first_unstable_t\": ", T->first_bad_step);
   else
     fputs("null, \"first_unstable_t\": ", f);
-  json_t(f, bad ? T->first_bad_t : NAN);
+  json_value(f, bad ? T->first_bad_t : NAN);
   write_changes(f, T);
   if (T->note[0]) {
     fputs(", \"inertia_note\": \"", f);

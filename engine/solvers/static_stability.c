@@ -23,7 +23,6 @@
  * (its convergence test assembled it); then one symbolic analysis per run
  * and one factorization and four solves per step.
  */
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -65,7 +64,6 @@ int static_stability_report(static_stability *T, static_system *S,
   }
   ancf_inertia_result r;
   ANCF_CALL(ancf_inertia_compute(T->I, J, &r, err));
-  if (getenv("ANCF_DEBUG_INERTIA")) fprintf(stderr, "DBG step %ld t %g method %d neg %ld sing %d nearest %.3e note %s\n", step, t, r.method, r.negative, r.singular, r.nearest, r.note);
   io->inertia(io->ctx, step, t, &r);
   return ANCF_OK;
 }
