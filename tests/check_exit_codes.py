@@ -6,7 +6,9 @@ is provoked and is the one documented, and the documentation agrees:
   1  solve stopped      a load jump the static solver cannot follow
                         (tests/cases/solve_failure_load_jump.yaml)
   2  bad input          an unknown key, and an unknown option
-  3  out of tolerance   the cantilever with E x 1.01 against its closed form
+  3  out of tolerance   the cantilever with E x 1.01 against its closed form;
+                        an upright pendulum under stability.require_stable
+                        (tests/cases/stability_pendulum.yaml)
   4  output error       -o under a path that is not a directory (/dev/null/x)
   5  out of memory      a 1e6-element beam under `ulimit -v 120000` (skipped
                         with --sanitized: AddressSanitizer reserves more
@@ -62,6 +64,11 @@ expect(3, "out of tolerance",
         os.path.join(ref, "cantilever_tip_load_closed_form.csv"),
         "-o", os.path.join(out, "tolerance"), "--set",
         "materials.steel.E=1.01*E"])
+expect(3, "an unstable static equilibrium under require_stable",
+       [ancf, "run", os.path.join(src, "tests", "cases",
+                                  "stability_pendulum.yaml"),
+        "-o", os.path.join(out, "unstable"), "--quiet", "--set",
+        "stability.require_stable=true"])
 r = expect(4, "an output directory that cannot be made",
            [ancf, "run", os.path.join(cases, "paper", "semicircle_beam.yaml"),
             "-o", "/dev/null/x", "--quiet"])

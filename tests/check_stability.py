@@ -58,6 +58,23 @@ def run(case, name, sets=(), code=0):
     return rows, summary, r
 
 
+def ldlt_built():
+    """0 in a build without CHOLMOD (solver.inertia: ldlt refused)."""
+    r = subprocess.run([ancf, "run", os.path.join(src, "tests", "cases",
+                                                  "stability_column.yaml"),
+                        "-o", os.path.join(out, "ldlt_probe"), "--quiet",
+                        "--set", "solver.inertia=ldlt", "--set",
+                        "solver.steps=1"], capture_output=True, text=True,
+                       timeout=300)
+    if "needs a build with CHOLMOD" in r.stderr:
+        print("skip ldlt: this build has no CHOLMOD (shift_invert only)")
+        return 0
+    return 1
+
+
+METHODS = ("ldlt", "shift_invert") if ldlt_built() else ("shift_invert",)
+
+
 def counts(rows):
     return [int(r["stability.negative_eigenvalues"]) for r in rows]
 
@@ -77,7 +94,7 @@ def pendulum():
     for case, upright in (("stability_pendulum.yaml", 2),
                           ("stability_pendulum_planar.yaml", 1)):
         path = os.path.join(cases, case)
-        for method in ("ldlt", "shift_invert"):
+        for method in METHODS:
             for up, want in (("1", upright), ("-1", 0)):
                 name = f"{case[:-5]}_{method}_up{up}"
                 rows, s, _ = run(path, name, [f"parameters.up={up}",
@@ -106,10 +123,9 @@ def pendulum():
 
 def column():
     path = os.path.join(src, "tests", "cases", "stability_column.yaml")
-    for name, sets in (("column_ldlt", ["solver.inertia=ldlt"]),
-                       ("column_shift_invert", ["solver.inertia=shift_invert"]),
-                       ("column_clamped", [])):
-        if name == "column_clamped":
+    for name, sets in (("column_" + m, ["solver.inertia=" + m])
+                       for m in METHODS + ("clamped",)):
+        if name == "column_clamped":  # no joint: the Cholesky path
             d = os.path.join(out, "column_clamped.yaml")
             text = open(path).read().replace(
                 "joints:\n  - {type: weld, name: base, at: {body: column, "

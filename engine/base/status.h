@@ -19,7 +19,8 @@ enum ancf_status {
                              interrupted); outputs hold every converged step */
   ANCF_ERR_INPUT = 2,     /* bad case file or argument: nothing was computed   */
   ANCF_ERR_COMPARE = 3,   /* a result out of tolerance: a reference table
-                             (ancf compare) or the case's stability bounds  */
+                             (ancf compare), the case's stability bounds, or
+                             an unstable static state (require_stable)     */
   ANCF_ERR_IO = 4,        /* a file could not be written or read                */
   ANCF_ERR_MEMORY = 5,    /* allocation failed                                  */
   ANCF_ERR_INTERNAL = 6   /* a bug: an invariant of the library was violated    */

@@ -45,8 +45,9 @@ static const struct exit_code_row {
                      "every converged step"},
     {ANCF_ERR_INPUT, "bad input (case file, --set or command line): nothing "
                      "was computed"},
-    {ANCF_ERR_COMPARE, "out of tolerance (a reference table, or the case's "
-                       "stability bounds)"},
+    {ANCF_ERR_COMPARE, "out of tolerance (a reference table, the case's "
+                       "stability bounds, or an unstable static state under "
+                       "stability.require_stable)"},
     {ANCF_ERR_IO, "an output or input file could not be written or read"},
     {ANCF_ERR_MEMORY, "out of memory"},
     {ANCF_ERR_INTERNAL, "internal error (a bug: please report it)"},

@@ -494,7 +494,10 @@ const ancf_solver_type ancf_static_solver = {
     .name = "static",
     .flags = ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
              ANCF_SOLVER_HANDLES_CONTACT,
-    .memory_per_entry = 60.0,
+    /* 60 of the 120 bytes per entry: the inertia check's own factor of the
+     * tangent (static_stability.c; measured on the 24x36 pull-out
+     * cylinder, peak 116 -> 156 MiB with it) */
+    .memory_per_entry = 120.0,
     .memory_per_coordinate = 128.0,
     .option_keys = static_keys,
     .configure = static_configure,

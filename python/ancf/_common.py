@@ -13,8 +13,9 @@ class AncfError(RuntimeError):
 
     str(error) is the library's message (what, where in the case file as
     file:line:column, what to try); .code is the status, the exit code the
-    `ancf` command would return (1 solve, 2 input, 3 compare, 4 I/O,
-    5 memory, 6 internal). .out_dir, when set, names the directory of a run
+    `ancf` command would return (1 solve, 2 input, 3 out of tolerance: a
+    reference table, the stability bounds or stability.require_stable,
+    4 I/O, 5 memory, 6 internal). .out_dir, when set, names the directory of a run
     whose outputs hold every converged step before the failure.
     """
 
