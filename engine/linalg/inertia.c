@@ -124,8 +124,10 @@ static int inertia_pattern(ancf_inertia *I, ancf_error *err) {
     rc = ancf_csc_build(I->N, total, rows, cols, &I->T, I->pos, err);
   free(rows);
   free(cols);
-  I->diag = I->pos + P->nnz;
-  I->pair_t = I->diag + I->n;
+  if (rc == ANCF_OK) {
+    I->diag = I->pos + P->nnz;
+    I->pair_t = I->diag + I->n;
+  }
   return rc;
 }
 

@@ -89,6 +89,7 @@ void ancf_output_stability_row(ancf_output *out, long step, double t) {
     r.nearest = NAN;
   }
   T->given = 0;
+  T->last = r; /* the last row's, for summary.json */
   fprintf(out->probes, ",%ld,%d,%d,%.6g", r.negative, r.singular ? 1 : 0,
           row_stable(&r), r.nearest);
   track(T, step, t, &r);
