@@ -23,7 +23,8 @@ equilibria (solver.inertia, probes.csv stability.*, summary.json
             a quantity independent of the tangent's inertia), and
             summary.json agrees with probes.csv.
   follower  cases/benchmarks/strip_roll_up.yaml (an edge moment: an
-            unsymmetric tangent): shift_invert, stable up to half the load
+            unsymmetric tangent once loaded): shift_invert (ldlt on the
+            unloaded row 0: "mixed"), stable up to half the load
             (near the unloaded state the tangent is the elastic stiffness,
             positive definite on the clamped strip), and solver.inertia:
             ldlt refused with exit 2. (Further on, at t ~ 0.94, a real
@@ -195,7 +196,9 @@ def follower():
     rows, s, _ = run(path, "strip_follower")
     check_rows("strip_roll_up", [r for r in rows if float(r["t"]) <= 0.5], 0,
                "edge moment (unsymmetric), t <= 0.5")
-    if s["stability"]["inertia_method"] != "shift_invert":
+    # row 0 (no load: a symmetric tangent) by ldlt, the loaded rows by
+    # shift_invert: "mixed"
+    if s["stability"]["inertia_method"] != "mixed":
         fail.append(f"strip: method {s['stability']['inertia_method']}")
     r = subprocess.run([ancf, "run", path, "-o",
                         os.path.join(out, "strip_ldlt"), "--quiet", "--set",

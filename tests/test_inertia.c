@@ -25,6 +25,9 @@
  *     tridiagonal with off-diagonal -sqrt(0.5 x 2) = -1, so the same
  *     eigenvalues; with the rows x_0 = 0, x_39 = 0: 2 negative, by
  *     shift-invert.
+ *  4. method auto on a matrix not known to be symmetric: the symmetric
+ *     tridiagonal goes to L D L^T (its values are tested), the
+ *     unsymmetric one to shift-invert; the same counts.
  * LDLT only in builds with CHOLMOD (skipped otherwise). */
 #include <math.h>
 #include <stdio.h>
@@ -123,8 +126,9 @@ static void small(const char *what, double k1, const double *b,
 
 /* Cases 2 and 3: n = 40, tridiag(lo, 2 - c, up), rows holding x_0 and
  * x_39 (rows 0, 1, or 2 of them). */
-static void tridiagonal(const char *what, double lo, double up, double c,
-                        int rows, int method, long negative, int singular) {
+static void tridiagonal_as(const char *what, double lo, double up, double c,
+                           int rows, int known_symmetric, int method,
+                           int want_method, long negative, int singular) {
   enum { n = 40 };
   static double S[MAXN * MAXN];
   int N = n + rows;
@@ -142,11 +146,18 @@ static void tridiagonal(const char *what, double lo, double up, double c,
     S[(n + k) + at[k] * N] = scale[k];
     S[at[k] + (n + k) * N] = scale[k];
   }
-  if (method == ANCF_INERTIA_LDLT && !ancf_inertia_ldlt_available()) {
+  if (want_method == ANCF_INERTIA_LDLT && !ancf_inertia_ldlt_available()) {
     printf("skip %s: no CHOLMOD in this build\n", what);
     return;
   }
-  expect(what, n, rows, S, lo == up, method, method, negative, singular);
+  expect(what, n, rows, S, known_symmetric, method, want_method, negative,
+         singular);
+}
+
+static void tridiagonal(const char *what, double lo, double up, double c,
+                        int rows, int method, long negative, int singular) {
+  tridiagonal_as(what, lo, up, c, rows, lo == up, method, method, negative,
+                 singular);
 }
 
 static void large(void) {
@@ -167,6 +178,14 @@ static void large(void) {
   tridiagonal("unsymmetric tridiag(-0.5, 1.95, -2), x_0 = x_39 = 0 "
               "(shift_invert)",
               -0.5, -2.0, 0.05, 2, ANCF_INERTIA_SHIFT_INVERT, 2, 0);
+  /* not known symmetric, method auto: the values are tested; symmetric
+   * ones go to L D L^T, unsymmetric ones to shift-invert */
+  tridiagonal_as("auto, not known symmetric, symmetric values -> ldlt",
+                 -1.0, -1.0, 0.05, 2, 0, ANCF_INERTIA_AUTO, ANCF_INERTIA_LDLT,
+                 2, 0);
+  tridiagonal_as("auto, unsymmetric values -> shift_invert", -0.5, -2.0,
+                 0.05, 2, 0, ANCF_INERTIA_AUTO, ANCF_INERTIA_SHIFT_INVERT, 2,
+                 0);
 }
 
 int main(void) {

@@ -27,12 +27,17 @@
  *     iteration with the factor: the u-part of T^-1 [x; 0] is Z (Z^T A~
  *     Z)^-1 Z^T x, so its largest eigenvalues are the inverses of the
  *     nearest ones; 1 / |y| bounds |lambda_min| from above. singular if it
- *     is within ANCF_INERTIA_ZERO.
+ *     is within ANCF_INERTIA_ZERO, and then a negative one is not counted.
  *  4. otherwise (unsymmetric S, no CHOLMOD, a breakdown) shift-invert
- *     (inertia_shift_invert.c).
+ *     (inertia_shift_invert.c). A matrix not known to be symmetric is
+ *     tested at every step (its equilibrated entries against their
+ *     transposes, to 1e-12): a scene flagged unsymmetric for its dynamics
+ *     (a damper, whose dQ/dv does not enter statics) has a symmetric
+ *     static tangent, and L D L^T takes it.
  * Known limits: the test for a near-zero eigenvalue is an estimate (4
  * inverse iterations: a cluster of small eigenvalues is reported at the
- * size of the cluster); no pivoting, so a matrix whose pivots grow large
+ * size of the cluster, and of a near-zero negative pair only one is left
+ * out of the count); no pivoting, so a matrix whose pivots grow large
  * (a nearly singular leading block) may lose digits in the later pivots:
  * the count is the inertia of a matrix within the factorization's
  * backward error of T, correct when no eigenvalue is within that of zero.
@@ -61,6 +66,7 @@ void ancf_inertia_free(ancf_inertia *I) {
   free(I->s);
   free(I->scaled);
   free(I->pos);
+  free(I->tpos);
   free(I->pair_a);
   free(I->pair_b);
   free(I->tv);
@@ -131,6 +137,38 @@ static int inertia_pattern(ancf_inertia *I, ancf_error *err) {
   return rc;
 }
 
+/* tpos: for each entry (i, j) of P the index of (j, i), -1 if absent (a
+ * binary search in column i: its rows are sorted, csc.h). */
+static int transpose_map(ancf_inertia *I, ancf_error *err) {
+  const ancf_csc *P = I->P;
+  I->tpos = malloc(((size_t)P->nnz + 1) * sizeof *I->tpos);
+  if (!I->tpos)
+    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  for (int64_t c = 0; c < P->n; c++)
+    for (int64_t p = P->colptr[c]; p < P->colptr[c + 1]; p++) {
+      int64_t i = P->rowind[p], lo = P->colptr[i], hi = P->colptr[i + 1];
+      while (lo < hi) {
+        int64_t mid = lo + (hi - lo) / 2;
+        if (P->rowind[mid] < c)
+          lo = mid + 1;
+        else
+          hi = mid;
+      }
+      I->tpos[p] = lo < P->colptr[i + 1] && P->rowind[lo] == c ? lo : -1;
+    }
+  return ANCF_OK;
+}
+
+/* 1 if the equilibrated values are symmetric to 1e-12 (entries <= ~1). */
+static int values_symmetric(const ancf_inertia *I) {
+  for (int64_t p = 0; p < I->P->nnz; p++) {
+    double t = I->tpos[p] >= 0 ? I->scaled[I->tpos[p]] : 0.0;
+    if (!(fabs(I->scaled[p] - t) <= 1e-12))
+      return 0;
+  }
+  return 1;
+}
+
 int ancf_inertia_create(const ancf_csc *P, int n, int symmetric, int method,
                         ancf_timings *timings, ancf_inertia **out,
                         ancf_error *err) {
@@ -165,9 +203,10 @@ int ancf_inertia_create(const ancf_csc *P, int n, int symmetric, int method,
     if (!I->tv)
       rc = ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   }
-  if (rc == ANCF_OK && method != ANCF_INERTIA_SHIFT_INVERT && symmetric &&
-      ancf_inertia_ldlt_available())
-    rc = inertia_ldlt_create(I, err);
+  I->ldlt_usable =
+      method != ANCF_INERTIA_SHIFT_INVERT && ancf_inertia_ldlt_available();
+  if (rc == ANCF_OK && I->ldlt_usable && !symmetric)
+    rc = transpose_map(I, err);
   if (rc != ANCF_OK) {
     ancf_inertia_free(I);
     return rc;
@@ -257,6 +296,8 @@ static int nearest_eigenvalue(ancf_inertia *I, double *out, ancf_error *err) {
  * be used. */
 static int compute_ldlt(ancf_inertia *I, ancf_inertia_result *r,
                         ancf_error *err) {
+  if (!I->ldlt) /* analysed at the first symmetric tangent */
+    ANCF_CALL(inertia_ldlt_create(I, err));
   fill_augmented(I);
   long neg = 0, pos = 0;
   int ok = 0;
@@ -277,6 +318,10 @@ static int compute_ldlt(ancf_inertia *I, ancf_inertia_result *r,
   r->negative = neg - I->m;
   r->nearest = nearest;
   r->singular = !(fabs(nearest) > ANCF_INERTIA_ZERO);
+  /* a zero eigenvalue that came out negative is not counted (one: a
+   * near-zero pair of one sign counts one of them) */
+  if (r->singular && nearest < 0.0 && r->negative > 0)
+    r->negative--;
   return ANCF_OK;
 }
 
@@ -291,7 +336,7 @@ int ancf_inertia_compute(ancf_inertia *I, const double *values,
   if (!equilibrate(I, values)) {
     snprintf(r->note, sizeof r->note, "the tangent is not finite");
   } else {
-    if (I->ldlt)
+    if (I->ldlt_usable && (I->symmetric || values_symmetric(I)))
       rc = compute_ldlt(I, r, err);
     if (rc == ANCF_OK && r->method == ANCF_INERTIA_NONE) {
       r->negative = -1;

@@ -46,11 +46,14 @@ enum ancf_inertia_method {
 
 /* An eigenvalue of the equilibrated restricted matrix (entries of size 1,
  * inertia.c) of magnitude at most this is "zero": the tangent is
- * singular (a limit or bifurcation point, a mechanism). Its round-off is
- * ~1e3 machine epsilon (the assembled tangent's, static_system.c); the
- * lowest eigenvalues of a slender steel beam are ~1e-8 to 1e-10 at this
- * scale (docs/continuation.md, "Stability"). */
-#define ANCF_INERTIA_ZERO 1e-12
+ * singular (a limit or bifurcation point, a mechanism), and such an
+ * eigenvalue is not counted as negative. ~450 machine epsilon, the
+ * round-off of the assembled tangent (static_system.c). Measured
+ * (docs/continuation.md, "Stability of the equilibria"): the zero of a
+ * mechanism comes out at 1e-16 to 5e-15; the softest mode of an unloaded
+ * straight cantilever at 5e-9 with 100 elements, 6e-11 with 300, 5e-13
+ * with 1000 (as N^-4), its sign still right at 1e-14. */
+#define ANCF_INERTIA_ZERO 1e-13
 
 /* Eigenvalues the shift-invert method computes (at most; fewer for small
  * problems). */
@@ -58,7 +61,8 @@ enum ancf_inertia_method {
 
 typedef struct ancf_inertia_result {
   int method;       /* enum ancf_inertia_method that gave it; NONE: failed */
-  long negative;    /* negative eigenvalues of Z^T A Z; -1 unknown         */
+  /* eigenvalues of Z^T A Z below -ANCF_INERTIA_ZERO; -1 unknown */
+  long negative;
   int singular;     /* an eigenvalue of magnitude <= ANCF_INERTIA_ZERO     */
   /* shift-invert: every eigenvalue computed is negative, so there may be
    * more than `negative` */
@@ -78,9 +82,10 @@ int ancf_inertia_ldlt_available(void);
 
 /* For S on the pattern P (N x N, full storage of both triangles; its m x m
  * block (rows and columns >= n) must be empty), the first n rows A's.
- * symmetric: the caller knows S's values are symmetric. method: enum
- * ancf_inertia_method (not NONE); LDLT for an unsymmetric S, or without
- * CHOLMOD, is an input error. timings (may be NULL): the record its
+ * symmetric: the caller knows S's values are symmetric (else they are
+ * tested at each compute, and LDLT used where they are). method: enum
+ * ancf_inertia_method (not NONE); LDLT for an S not known symmetric, or
+ * without CHOLMOD, is an input error. timings (may be NULL): the record its
  * factorizations and solves are timed into (timings->inertia). P must
  * outlive the object. */
 int ancf_inertia_create(const ancf_csc *P, int n, int symmetric, int method,

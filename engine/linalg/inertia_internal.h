@@ -14,8 +14,12 @@
 struct ancf_inertia {
   const ancf_csc *P;      /* the caller's pattern of S (N x N)            */
   int n, m, N;            /* rows of A, of B, n + m                       */
-  int symmetric;
+  int symmetric;          /* known symmetric; else tested at each compute */
   int method;             /* asked: LDLT, SHIFT_INVERT or AUTO           */
+  int ldlt_usable;        /* LDLT may be used: CHOLMOD, not SHIFT_INVERT  */
+  /* [P->nnz] (not symmetric only) the index in P of the transposed
+   * entry, -1 if the pattern lacks it */
+  int64_t *tpos;
   ancf_timings *timings;  /* the caller's record, or NULL                */
   /* symmetric equilibration (inertia.c): scaled[e] = s_i s_j S_ij */
   double *s;              /* [N]                                          */
