@@ -542,8 +542,12 @@ int case_find_solver(loader *L, cnode *s) {
   return ANCF_OK;
 }
 
-/* Every sub-block of solver: must be a solver's; the inactive ones are
- * checked too (so that --set solver.type=... never meets a mistake). */
+/* Every sub-block of solver: must be a solver's. Then every inactive
+ * solver's configure runs on the block's shared scalars and its own
+ * sub-block, so that the values of keys only an inactive solver reads
+ * (`steps: abc` on a dynamic case) are checked too and --set
+ * solver.type=... never meets a mistake. No solver requires a key (each
+ * has a default), so this checks values only. */
 static int check_solver_blocks(loader *L, cnode *s) {
   for (int i = 0; i < s->n; i++) {
     if (s->items[i]->kind != CN_MAP)
@@ -557,6 +561,9 @@ static int check_solver_blocks(loader *L, cnode *s) {
                        case_where(L, s->keynodes[i]), s->keys[i], known);
     }
     s->used[i] = 1;
+  }
+  for (int i = 0; ancf_solver_at(i); i++) {
+    const ancf_solver_type *other = ancf_solver_at(i);
     if (other == L->c->solver)
       continue;
     ancf_options o;
@@ -567,6 +574,12 @@ static int check_solver_blocks(loader *L, cnode *s) {
     if (other->free_config)
       other->free_config(cfg);
     ancf_options_free(&o);
+    if (rc != ANCF_OK && L->err) { /* say whose key it was */
+      size_t len = strlen(L->err->message);
+      snprintf(L->err->message + len, sizeof L->err->message - len,
+               " (a key of the inactive solver %s, checked so that "
+               "--set solver.type=%s runs)", other->name, other->name);
+    }
     ANCF_CALL(rc);
   }
   return ANCF_OK;

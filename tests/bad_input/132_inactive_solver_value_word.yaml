@@ -1,0 +1,46 @@
+# expect-where: 38:10
+# expect: solver.about = 'whatever' is not one of: reference, static (a key of the inactive solver modal
+# The one mistake: a word that only an inactive solver (modal) reads is not one of its choices.
+# valid_base.yaml: a straight steel cantilever, clamped at x = 0, tip force.
+# Every NN_*.yaml here is this file with exactly one mistake (see its header).
+case: bad_input_base
+description: Straight cantilever, the base of the malformed-input tests
+units: SI
+parameters:
+  L: 1.0
+  h: 0.01
+  E: 2.1e11
+  P: 10
+materials:
+  steel: {E: E, nu: 0.3, rho: 7850}
+bodies:
+  - name: beam
+    type: beam_line
+    material: steel
+    section: {shape: square, side: h}
+    start: [0, 0, 0]
+    end: [L, 0, 0]
+    elements: 4
+    gauss_points: 5
+node_sets:
+  root: {point: [0, 0, 0]}
+  tip: {body: beam, node: last}
+boundary_conditions:
+  - {type: clamp, at: root}
+  - {type: fix, at: {where: {z: 0}}, components: [z, rx.z]}
+loads:
+  - {type: point_force, at: tip, value: [0, -P, 0], ramp: linear}
+  - {type: gravity, value: [0, -9.81, 0], ramp: [[0, 0], [1, 1]]}
+solver:
+  type: generalized_alpha
+  t_end: 0.01
+  output_interval: 0.01
+  about: whatever
+  generalized_alpha: {h: 1e-3}
+  ida: {rtol: 1e-6}
+output:
+  directory: out/bad_input_base
+  vtk: false
+probes:
+  tip: [L, 0, 0]
+  mid: {body: beam, node: 2}
