@@ -22,7 +22,16 @@ in generalized-alpha and in IDA:
 hanging mass (cases/mechanisms/hanging_spring_mass.yaml, static):
   4. the spring stretches by m g / k and carries m g (Hooke) within 1e-9
      relative; the damper gives nothing in statics.
+force and damping tables:
+  5. a force_table that spans the motion and is the linear law (k at both
+     ends) gives the linear spring's motion (within 1e-9 of the amplitude:
+     only the rounding of the interpolation differs);
+  6. an accepted state beyond a table's range stops the run (exit 1) with
+     "beyond its force_table's range" (or damping_table's), in
+     generalized-alpha, IDA and statics: the law is not known there, and
+     holding the table's end value would be a silent clamp.
 """
+import subprocess
 import math
 import os
 import sys
@@ -108,5 +117,59 @@ if rows is not None:
     fe = summary.get("force_elements", {}).get("spring", {})
     if abs(fe.get("force", 0.0) / (mh * g) - 1) > 1e-9:
         fail.append(f"hanging: summary.json force_elements.spring {fe}")
+
+# 5. and 6. tables
+with open(os.path.join(cases, "spring_mass_damper.yaml")) as f:
+    smd = f.read()
+with open(os.path.join(cases, "hanging_spring_mass.yaml")) as f:
+    hang = f.read()
+LINEAR = "stiffness: k, damping: c,"
+assert LINEAR in smd and "stiffness: k, damping: 3.0}" in hang
+
+
+def write_case(name, text):
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, name + ".yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+wide = write_case("table_wide", smd.replace(
+    LINEAR, "force_table: [[-0.2, -0.2*k], [0.2, 0.2*k]], damping: c,"))
+lin_rows, _ = run_case(ancf, os.path.join(cases, "spring_mass_damper.yaml"),
+                       out, "table_linear", ["solver.t_end=0.5"], fail)
+tab_rows, _ = run_case(ancf, wide, out, "table_wide", ["solver.t_end=0.5"],
+                       fail)
+if lin_rows and tab_rows:
+    d = max(abs(float(a["x.x"]) - float(b["x.x"]))
+            for a, b in zip(lin_rows, tab_rows))
+    print(f"linear force table vs stiffness: max |dx| = {d:.2e} m")
+    if len(lin_rows) != len(tab_rows) or d > 1e-9 * A:
+        fail.append(f"a linear force_table differs from stiffness by {d:.2e}")
+
+narrow = {
+    "force_table": (smd.replace(LINEAR, "force_table: [[-0.05, -0.05*k], "
+                                "[0.05, 0.05*k]], damping: c,"), []),
+    "damping_table": (smd.replace(LINEAR, "stiffness: k, damping_table: "
+                                  "[[-0.1, -0.1*c], [0.1, 0.1*c]],"), []),
+}
+narrow["force_table_ida"] = (narrow["force_table"][0], ["solver.type=ida"])
+narrow["force_table_static"] = (hang.replace(
+    "stiffness: k, damping: 3.0}",
+    "force_table: [[-0.01, -0.01*k], [0.01, 0.01*k]], damping: 3.0}"), [])
+for name, (text, sets) in narrow.items():
+    path = write_case("beyond_" + name, text)
+    args = [ancf, "run", path, "-o", os.path.join(out, "beyond_" + name),
+            "--quiet"]
+    for x in sets:
+        args += ["--set", x]
+    r = subprocess.run(args, capture_output=True, text=True)
+    table = name.replace("_ida", "").replace("_static", "")
+    want = f"beyond its {table}'s range"
+    print(f"beyond the {name}: exit {r.returncode}: {r.stderr.strip()[:150]}")
+    if r.returncode != 1 or want not in r.stderr:
+        fail.append(f"beyond the {name}: exit {r.returncode}, expected 1 "
+                    f"with '{want}': {r.stderr.strip()}")
 
 finish(fail)

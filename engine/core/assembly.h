@@ -143,6 +143,10 @@ void ancf_assembly_state_reset(ancf_assembly *a, const double *q);
  * its limit: ANCF_ERR_SOLVE with what to change). */
 int ancf_assembly_commit(ancf_assembly *a, const double *u, const double *w,
                          double t, ancf_error *err);
+/* 1 if ancf_assembly_commit does something (contacts, or a force element
+ * with a commit: friction state, a table's range), so that a solver that
+ * can take its own steps (IDA) steps one at a time only then. */
+int ancf_assembly_needs_commit(const ancf_assembly *a);
 /* The work friction has dissipated since the start (all pairs). */
 double ancf_assembly_dissipated(const ancf_assembly *a);
 

@@ -348,6 +348,16 @@ int ancf_assembly_commit(ancf_assembly *a, const double *u, const double *w,
   return ANCF_OK;
 }
 
+int ancf_assembly_needs_commit(const ancf_assembly *a) {
+  const ancf_scene *m = a->scene;
+  if (m->ncontacts > 0)
+    return 1;
+  for (int f = 0; f < ancf_scene_nforce_all(m); f++)
+    if (ancf_scene_force_at(m, f)->type->commit)
+      return 1;
+  return 0;
+}
+
 double ancf_assembly_dissipated(const ancf_assembly *a) {
   double sum = 0.0;
   for (int p = 0; p < a->scene->ncontacts; p++)

@@ -605,15 +605,16 @@ static int ida_create(ancf_stepper *drv, const void *config, void **method,
 
 #define IDA_SOLVE_COMMIT_FAILED (-1000)
 
-/* IDASolve to tout. With contact, one step at a time (IDA_ONE_STEP, not
- * beyond tout): after each accepted step the contact state is committed
- * (friction anchors, the friction work, the penetration check:
+/* IDASolve to tout. With contact or another force element that checks
+ * its accepted states, one step at a time (IDA_ONE_STEP, not beyond
+ * tout): after each accepted step the state is committed (friction
+ * anchors, the friction work, the penetration check, a table's range:
  * ancf_assembly_commit), as generalized-alpha does after its steps.
  * Returns IDA's flag, or IDA_SOLVE_COMMIT_FAILED with err set. */
 static int ida_solve(ida_run *R, double tout, double *tret, ancf_error *err) {
   ida_sundials *S = &R->S;
   ancf_dynamics *d = R->d;
-  if (d->model->ncontacts == 0)
+  if (!ancf_assembly_needs_commit(d->a))
     return IDASolve(S->mem, tout, tret, S->y, S->yp, IDA_NORMAL);
   IDASetStopTime(S->mem, tout);
   int flag;

@@ -234,6 +234,8 @@ static double modal_stiffness_scale(const modal_system *S) {
 static int modal_factor(modal_system *S, const modal_config *c,
                         ancf_error *err) {
   ancf_scene_restrict(S->scene, S->q, S->u);
+  /* the checks of an accepted state (a force table's range) hold here too */
+  ANCF_CALL(ancf_assembly_commit(S->a, S->u, NULL, S->t, err));
   ANCF_CALL(ancf_assembly_static_jacobian(S->a, S->u, S->t, S->K, NULL, err));
   ancf_assembly_mass(S->a, S->M);
   double scale = modal_stiffness_scale(S);

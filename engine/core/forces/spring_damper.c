@@ -23,8 +23,10 @@
  * (default: the reference distance), force_table: TABLE (tension against
  * elongation, instead of stiffness), damping_table: TABLE (force against
  * rate, instead of damping), actuator: F, ramp: TIME FUNCTION,
- * allow_negative: false}. Tables are held constant outside their range
- * (engine/base/ramp.h): they should span the motion.
+ * allow_negative: false}. Inside a Newton iteration a table is held
+ * constant beyond its ends (engine/base/ramp.h), so that a trial iterate
+ * can overshoot; an accepted state beyond a table's range stops the run
+ * (sd_commit), since the law there is not known.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -336,6 +338,40 @@ static int sd_unsymmetric(const ancf_force_element *fe) {
   return D->c != 0.0 || D->has_damping_table;
 }
 
+/* "beyond the table's range" of table T at argument x, or 0. */
+static int sd_check_range(const ancf_force_element *fe, const ancf_ramp *T,
+                          double x, const char *table, const char *argument,
+                          double t, ancf_error *err) {
+  double lo = T->t[0], hi = T->t[T->npoints - 1];
+  if (x >= lo && x <= hi)
+    return ANCF_OK;
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "at t = %.6g: spring_damper '%s': its %s %.9g is beyond "
+                   "its %s's range [%g, %g]; the law is not known there: "
+                   "extend the table to span the motion",
+                   t, fe->name, argument, x, table, lo, hi);
+}
+
+/* After every accepted step: the state must lie inside the tables. */
+static int sd_commit(const ancf_force_element *fe, const ancf_force_eval *ev,
+                     ancf_error *err) {
+  const sd_data *D = fe->data;
+  if (!D->has_force_table && !D->has_damping_table)
+    return ANCF_OK;
+  sd_state S;
+  if (sd_law(D, ev, &S) != 0)
+    return ancf_fail(err, ANCF_ERR_SOLVE,
+                     "at t = %.6g: spring_damper '%s': its ends coincide or "
+                     "its force is not finite", ev->t, fe->name);
+  if (D->has_force_table)
+    ANCF_CALL(sd_check_range(fe, &D->force_table, S.delta, "force_table",
+                             "elongation", ev->t, err));
+  if (D->has_damping_table && !ev->statics)
+    ANCF_CALL(sd_check_range(fe, &D->damping_table, S.rate, "damping_table",
+                             "elongation rate", ev->t, err));
+  return ANCF_OK;
+}
+
 const ancf_force_type ancf_spring_damper_force = {
     .name = "spring_damper",
     .params = sd_params,
@@ -345,4 +381,5 @@ const ancf_force_type ancf_spring_damper_force = {
     .report = sd_report,
     .unsymmetric = sd_unsymmetric,
     .velocity_dependent = sd_unsymmetric,
+    .commit = sd_commit,
 };
