@@ -677,3 +677,14 @@ add_test(NAME belt_drive
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_belt_drive.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/belt_drive)
 set_tests_properties(belt_drive PROPERTIES LABELS "reference;dynamics")
+
+# The loader's one place for solver capabilities (tests/test_capabilities.c,
+# engine/case/case_capability.c), and that no other loader file decides one
+# (tests/check_capabilities.py)
+add_executable(test_capabilities test_capabilities.c)
+target_link_libraries(test_capabilities PRIVATE ancf)
+add_test(NAME capabilities COMMAND test_capabilities)
+add_test(NAME capabilities_one_place
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_capabilities.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(capabilities capabilities_one_place PROPERTIES LABELS "unit")

@@ -128,15 +128,6 @@ int case_load_boundary_conditions(loader *L, cnode *bcs) {
 /* initial_conditions: rigid-body velocity fields v + w x (r - c) on
  * positions and w x r_x, w x r_y on gradients. */
 /* A block only dynamic solvers use, in a case whose solver is not one. */
-static int not_dynamic(loader *L, const cnode *n, const char *what) {
-  char dynamic[256];
-  ancf_solver_list_with(ANCF_SOLVER_DYNAMIC, dynamic, sizeof dynamic);
-  return ancf_fail(L->err, ANCF_ERR_INPUT,
-                   "%s: %s for a dynamic solver, and solver %s is not one "
-                   "(remove it, or choose one of %s)",
-                   case_where(L, n), what, L->c->solver->name, dynamic);
-}
-
 int case_load_initial_conditions(loader *L, cnode *ics) {
   ancf_scene *m = L->m;
   m->v_init = calloc((size_t)m->ncoord, sizeof(double));
@@ -144,8 +135,8 @@ int case_load_initial_conditions(loader *L, cnode *ics) {
     return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
   if (!ics)
     return ANCF_OK;
-  if (!(L->c->solver->flags & ANCF_SOLVER_DYNAMIC))
-    return not_dynamic(L, ics, "initial_conditions are");
+  ANCF_CALL(case_require_solver(L, ics, ANCF_SOLVER_DYNAMIC,
+                                "initial_conditions are", NULL));
   ANCF_CALL(case_expect_kind(L, ics, CN_SEQ, "initial_conditions"));
   for (int i = 0; i < ics->n; i++) {
     cnode *ic = ics->items[i], *v;
@@ -193,8 +184,7 @@ int case_load_initial_conditions(loader *L, cnode *ics) {
 int case_load_damping(loader *L, cnode *d) {
   if (!d)
     return ANCF_OK;
-  if (!(L->c->solver->flags & ANCF_SOLVER_DYNAMIC))
-    return not_dynamic(L, d, "damping is");
+  ANCF_CALL(case_require_solver(L, d, ANCF_SOLVER_DYNAMIC, "damping is", NULL));
   ANCF_CALL(case_expect_kind(L, d, CN_MAP, "damping"));
   cnode *v;
   if ((v = cn_get(d, "alpha"))) {

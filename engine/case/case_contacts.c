@@ -504,16 +504,10 @@ int case_load_contacts(loader *L, cnode *contacts) {
   if (!contacts)
     return ANCF_OK;
   ANCF_CALL(case_expect_kind(L, contacts, CN_SEQ, "contacts"));
-  const ancf_solver_type *S = L->c->solver;
-  if (!(S->flags & ANCF_SOLVER_HANDLES_CONTACT)) {
-    char able[256];
-    ancf_solver_list_with(ANCF_SOLVER_HANDLES_CONTACT, able, sizeof able);
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: solver %s does not handle contact (a modal "
-                     "analysis linearises about one state, and contact is "
-                     "not smooth there): use %s",
-                     case_where(L, contacts), S->name, able);
-  }
+  ANCF_CALL(case_require_solver(L, contacts, ANCF_SOLVER_HANDLES_CONTACT,
+                                "the contacts: block is",
+                                "contact is not smooth, so a solver that "
+                                "linearises about one state cannot take it"));
   ancf_scene *m = L->m;
   /* allocated once: the contact elements point at their pair */
   m->contacts = calloc((size_t)contacts->n + 1, sizeof *m->contacts);

@@ -84,14 +84,8 @@ static int read_static(loader *L, cnode *st) {
 int case_load_initial_state(loader *L, cnode *s) {
   if (!s)
     return ANCF_OK;
-  if (!(L->c->solver->flags & ANCF_SOLVER_DYNAMIC)) {
-    char dynamic[256];
-    ancf_solver_list_with(ANCF_SOLVER_DYNAMIC, dynamic, sizeof dynamic);
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: initial_state is for a dynamic solver, and solver "
-                     "%s is not one (remove it, or choose one of %s)",
-                     case_where(L, s), L->c->solver->name, dynamic);
-  }
+  ANCF_CALL(case_require_solver(L, s, ANCF_SOLVER_DYNAMIC, "initial_state is",
+                                NULL));
   ANCF_CALL(case_expect_kind(L, s, CN_MAP, "initial_state"));
   cnode *v;
   if ((v = cn_get(s, "velocities"))) {

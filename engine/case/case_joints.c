@@ -95,17 +95,11 @@ static int load_joint(loader *L, cnode *j, int index, int *cap) {
     return ancf_fail(L->err, ANCF_ERR_INPUT, "%s: unknown joint type '%s' (%s)",
                      case_where(L, type), type->scalar, known);
   }
-  const ancf_solver_type *S = L->c->solver;
-  if (!(S->flags & ANCF_SOLVER_HANDLES_JOINTS)) {
-    char able[256];
-    ancf_solver_list_with(ANCF_SOLVER_HANDLES_JOINTS, able, sizeof able);
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: joint '%s' (%s): solver %s cannot enforce joints "
-                     "(it has no multipliers): use a solver that does (%s), "
-                     "or a boundary condition where the joint holds "
-                     "coordinates fixed",
-                     case_where(L, type), c.name, T->name, S->name, able);
-  }
+  char what[160];
+  snprintf(what, sizeof what, "joint '%s' (%s) is", c.name, T->name);
+  ANCF_CALL(case_require_solver(L, type, ANCF_SOLVER_HANDLES_JOINTS, what,
+                                "or a boundary condition where the joint "
+                                "holds coordinates fixed"));
   ANCF_CALL(joint_build(L, j, T, &c));
   int rc = joint_check_rows(L, &c, j);
   if (rc == ANCF_OK)
@@ -277,6 +271,13 @@ static int body_constraints(loader *L, int *cap) {
   for (int b = 0; b < m->nbodies; b++) {
     const char *kind = L->body_info[b].node_constraint;
     const ancf_body *bd = &m->bodies[b];
+    if (kind) { /* its rows are constraints: the solver must take them */
+      char what[160];
+      snprintf(what, sizeof what, "body '%s' (its frame's %s rows) is",
+               bd->name, kind);
+      ANCF_CALL(case_require_solver(L, L->body_info[b].where,
+                                    ANCF_SOLVER_HANDLES_JOINTS, what, NULL));
+    }
     for (int k = bd->first_node; kind && k < bd->first_node + bd->nnodes;
          k++) {
       const ancf_constraint_type *T = ancf_constraint_type_find(kind);

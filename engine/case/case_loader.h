@@ -61,6 +61,12 @@ typedef struct loader {
 /* ---- case_read.c ---------------------------------------------------------- */
 /* "file:line:column" of n (in L's scratch: valid until the next call). */
 const char *case_where(loader *L, const cnode *n);
+/* ANCF_OK if the active solver has capability `flag` (one
+ * ANCF_SOLVER_* flag); otherwise "n: WHAT is for <the capability>, and
+ * solver S is not one (remove it, or choose one of <those that are>)",
+ * then "; HINT" if hint is not NULL (case_capability.c). */
+int case_require_solver(loader *L, const cnode *n, unsigned flag,
+                        const char *what, const char *hint);
 int case_need(loader *L, cnode *map, const char *key, const char *what,
               cnode **out);
 int case_expect_kind(loader *L, const cnode *n, cn_kind kind,

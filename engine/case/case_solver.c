@@ -677,15 +677,12 @@ int case_load_stability(loader *L, cnode *b) {
     if (v)
       ANCF_CALL(case_read_positive(L, v, keys[i], dst[i]));
   }
-  if (!(L->c->solver->flags & ANCF_SOLVER_DYNAMIC) &&
-      (c->energy_growth > 0 || c->energy_drift > 0 ||
-       c->constraint_position > 0 || c->constraint_velocity > 0))
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: energy and constraint bounds need a dynamic solver "
-                     "(a static run has no energy or constraint monitors); "
-                     "keep an empty stability: {} to check only for finite "
-                     "outputs",
-                     case_where(L, b));
+  if (c->energy_growth > 0 || c->energy_drift > 0 ||
+      c->constraint_position > 0 || c->constraint_velocity > 0)
+    ANCF_CALL(case_require_solver(
+        L, b, ANCF_SOLVER_DYNAMIC, "energy and constraint bounds are",
+        "a static run has no energy or constraint monitors: keep an empty "
+        "stability: {} to check only for finite outputs"));
   return cn_check_unused(b, "stability",
                          "energy_growth, energy_drift, energy_scale, "
                          "constraint_position, constraint_velocity",
