@@ -109,6 +109,8 @@ typedef struct ancf_element_type {
 
 /* Registry: the element types compiled in, looked up by name. */
 const ancf_element_type *ancf_element_type_find(const char *name);
+/* "beam, shell, rigid" into buf, for messages and `ancf kinds`. */
+void ancf_element_type_list(char *buf, int size);
 
 
 #endif

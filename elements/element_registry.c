@@ -1,6 +1,7 @@
 /* element_registry.c - the element types compiled in. A new element type is
  * one file in elements/ and one entry here (its declaration and its line in
  * the table; docs/architecture.md). */
+#include <stdio.h>
 #include <string.h>
 
 #include "elements/element.h"
@@ -17,4 +18,12 @@ const ancf_element_type *ancf_element_type_find(const char *name) {
     if (strcmp(ancf_element_types[i]->name, name) == 0)
       return ancf_element_types[i];
   return NULL;
+}
+
+void ancf_element_type_list(char *buf, int size) {
+  int used = 0;
+  buf[0] = '\0';
+  for (int i = 0; ancf_element_types[i] && used < size; i++)
+    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
+                     ancf_element_types[i]->name);
 }

@@ -688,3 +688,11 @@ add_test(NAME capabilities_one_place
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_capabilities.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(capabilities capabilities_one_place PROPERTIES LABELS "unit")
+
+# Every registry name in docs/case-format.md's Kinds table and in its
+# sections; no split table; messages list the registries' names
+# (tests/check_docs_kinds.py)
+add_test(NAME docs_kinds
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_docs_kinds.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} --self-test)
+set_tests_properties(docs_kinds PROPERTIES LABELS "unit")

@@ -133,6 +133,14 @@ typedef struct ancf_case {
 } ancf_case;
 
 /* sets: "a.b=value" overrides applied before validation (may be NULL). */
+/* The names of one category of kinds a case may use ("element", "body",
+ * "joint", "load", "force_element", "friction", "contact_primitive",
+ * "solver", "probe"), comma-separated into buf, from the registries
+ * (case_kinds.c); category NULL: the categories. ANCF_ERR_INPUT for an
+ * unknown category. */
+int ancf_case_kinds(const char *category, char *buf, int size,
+                    ancf_error *err);
+
 int ancf_case_load(const char *path, const char *const *sets, int nsets,
                    ancf_case **out, ancf_error *err);
 /* The same from text[size] (name stands for the file in messages; relative

@@ -447,6 +447,15 @@ static const struct body_type {
     {"rigid_body", "rigid", 0, case_mesh_rigid_body, "rigid_frame"},
     {NULL, NULL, 0, NULL, NULL}};
 
+void case_body_type_list(char *buf, int size) {
+  const char *names[sizeof body_types / sizeof body_types[0]];
+  int n = 0;
+  for (const struct body_type *bt = body_types; bt->type; bt++)
+    names[n++] = bt->type;
+  names[n] = NULL;
+  case_name_list(names, buf, size);
+}
+
 /* The element type of a body: the body type's, or `element:`, which must
  * have the mesh's node layout. */
 static int body_element(loader *L, cnode *b, cnode *v,
@@ -528,11 +537,13 @@ static int case_load_body(loader *L, cnode *b) {
   const struct body_type *bt = body_types;
   while (bt->type && strcmp(bt->type, type->scalar) != 0)
     bt++;
-  if (!bt->type)
+  if (!bt->type) {
+    char known[256];
+    case_body_type_list(known, sizeof known);
     return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: unknown body type '%s' (known: beam_line, beam_arc, "
-                     "shell_parallelogram, shell_cylinder, rigid_body)",
-                     case_where(L, type), type->scalar);
+                     "%s: unknown body type '%s' (known: %s)",
+                     case_where(L, type), type->scalar, known);
+  }
   ANCF_CALL(body_common(L, b, bt->material, body, info));
   info->node_constraint = bt->node_constraint;
   cnode *element = cn_get(b, "element"); /* read after meshing */

@@ -92,8 +92,16 @@ static int read_direction(loader *L, cnode *map, const char *key,
   return ANCF_OK;
 }
 
+/* the primitive shapes, in the order of their kinds (contact.h) */
+static const char *const primitive_kinds[] = {"plane", "sphere", "cylinder",
+                                              NULL};
+
+void case_contact_primitive_list(char *buf, int size) {
+  case_name_list(primitive_kinds, buf, size);
+}
+
 static int primitive_shape(loader *L, cnode *with, ancf_primitive *P) {
-  static const char *const kinds[] = {"plane", "sphere", "cylinder"};
+  const char *const *kinds = primitive_kinds;
   cnode *shape = NULL, *v;
   int found = 0;
   for (int k = 0; k < 3; k++)

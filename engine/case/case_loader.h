@@ -67,6 +67,13 @@ const char *case_where(loader *L, const cnode *n);
  * then "; HINT" if hint is not NULL (case_capability.c). */
 int case_require_solver(loader *L, const cnode *n, unsigned flag,
                         const char *what, const char *hint);
+/* names[] (NULL-terminated) as "a, b, c" into buf (case_kinds.c), and the
+ * loader's own tables of names: body types (case_bodies.c), probe kinds
+ * (case_solver.c), contact primitives (case_contacts.c). */
+void case_name_list(const char *const *names, char *buf, int size);
+void case_body_type_list(char *buf, int size);
+void case_probe_kind_list(char *buf, int size);
+void case_contact_primitive_list(char *buf, int size);
 int case_need(loader *L, cnode *map, const char *key, const char *what,
               cnode **out);
 int case_expect_kind(loader *L, const cnode *n, cn_kind kind,

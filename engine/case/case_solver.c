@@ -179,25 +179,33 @@ static int probe_contact(loader *L, cnode *v, ancf_probe *p) {
                    case_where(L, cn), p->name, cn->scalar);
 }
 
+/* the probe kinds, in the order of ancf_probe_kind */
+static const char *const probe_kinds[] = {"position",      "tangent",
+                                          "normal",        "reaction",
+                                          "force_element", "contact", NULL};
+
+void case_probe_kind_list(char *buf, int size) {
+  case_name_list(probe_kinds, buf, size);
+}
+
 /* kind: of a probe map (position when absent) */
 static int probe_kind(loader *L, cnode *v, int *kind) {
-  static const char *const names[] = {"position", "tangent", "normal",
-                                      "reaction", "force_element",
-                                      "contact"};
+  const char *const *names = probe_kinds;
   *kind = ANCF_PROBE_POSITION;
   cnode *k = v->kind == CN_MAP ? cn_get(v, "kind") : NULL;
   if (!k)
     return ANCF_OK;
   ANCF_CALL(case_expect_kind(L, k, CN_SCALAR, "a probe's kind"));
-  for (int i = 0; i < 6; i++)
+  for (int i = 0; names[i]; i++)
     if (strcmp(k->scalar, names[i]) == 0) {
       *kind = i;
       return ANCF_OK;
     }
+  char known[256];
+  case_probe_kind_list(known, sizeof known);
   return ancf_fail(L->err, ANCF_ERR_INPUT,
-                   "%s: unknown probe kind '%s' (known: position, tangent, "
-                   "normal, reaction, force_element, contact)",
-                   case_where(L, k), k->scalar);
+                   "%s: unknown probe kind '%s' (known: %s)", case_where(L, k),
+                   k->scalar, known);
 }
 
 int case_load_probes(loader *L, cnode *probes) {

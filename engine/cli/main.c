@@ -65,7 +65,9 @@ static void usage(FILE *f) {
           "  ancf bench CASE [-o DIR] [--set KEY=VALUE]...   error against "
           "run time\n"
           "  ancf bench --kernels CASE [--set KEY=VALUE]...  us per element "
-          "call: force, Jacobian, finite-difference Jacobian\n\n"
+          "call: force, Jacobian, finite-difference Jacobian\n"
+          "  ancf kinds [CATEGORY]   the names a case may use (element, body, "
+          "joint, load, ...)\n\n"
           "  --set solver.steps=50   overrides any scalar of the case file\n"
           "  -o DIR                  output directory (default: the case's "
           "output.directory, else out/CASE)\n"
@@ -122,7 +124,41 @@ static const struct verb_help {
      "writes DIR/bench.csv,\nbench.md, bench.svg, bench.png (default DIR: "
      "out/bench_CASE). --kernels: us per\nelement call of the force and "
      "Jacobian loops, one JSON line.\n"},
+    {"kinds",
+     "usage: ancf kinds [CATEGORY]\n\n"
+     "Prints the names a case file may use, one category per line "
+     "(\"joint: spherical,\nhinge, ...\"), from the engine's registries; "
+     "with CATEGORY only its names,\none per line.\n"},
     {NULL, NULL}};
+
+/* `ancf kinds [CATEGORY]`: the registries' names (engine/case/case_kinds.c) */
+static int cmd_kinds(int argc, char **argv) {
+  char buf[4096], cats[512];
+  if (argc > 3) {
+    fprintf(stderr, "ancf kinds: at most one CATEGORY\n");
+    return ANCF_ERR_INPUT;
+  }
+  if (argc == 3) {
+    ancf_error err = {0, ""};
+    if (ancf_case_kinds(argv[2], buf, sizeof buf, &err) != ANCF_OK) {
+      fprintf(stderr, "ancf kinds: %s\n", err.message);
+      return ANCF_ERR_INPUT;
+    }
+    char *save = NULL;
+    for (char *name = strtok_r(buf, ", ", &save); name;
+         name = strtok_r(NULL, ", ", &save))
+      printf("%s\n", name);
+    return 0;
+  }
+  ancf_case_kinds(NULL, cats, sizeof cats, NULL);
+  char *save = NULL;
+  for (char *c = strtok_r(cats, ", ", &save); c;
+       c = strtok_r(NULL, ", ", &save)) {
+    ancf_case_kinds(c, buf, sizeof buf, NULL);
+    printf("%s: %s\n", c, buf);
+  }
+  return 0;
+}
 
 static int verb_help(const char *verb) {
   for (const struct verb_help *h = verb_helps; h->verb; h++)
@@ -351,6 +387,11 @@ int main(int argc, char **argv) {
     printf("ancf %s\n", ANCF_VERSION);
     return 0;
   }
+  if (strcmp(cmd, "kinds") == 0)
+    return argc == 3 && (strcmp(argv[2], "--help") == 0 ||
+                         strcmp(argv[2], "-h") == 0)
+               ? verb_help("kinds")
+               : cmd_kinds(argc, argv);
   static const char *const verbs[] = {"run", "check", "compare", "bench",
                                       NULL};
   cli_args A;

@@ -54,6 +54,14 @@ extern "C" {
 /* "0.2.0": the version of the library actually linked */
 const char *ancf_version(void);
 
+/* The names a case file may use for one category of kinds, comma-separated
+ * into buf[size] ("beam, shell, rigid"), from the engine's registries:
+ * category "element", "body", "joint", "load", "force_element",
+ * "friction", "contact_primitive", "solver" or "probe"; NULL gives the
+ * categories. Returns ANCF_OK, or ANCF_ERR_INPUT with the message in buf
+ * for an unknown category. */
+int ancf_kinds(const char *category, char *buf, int size);
+
 #ifndef ANCF_STATUS_H /* the engine's status.h defines the same values */
 enum ancf_status {
   ANCF_OK = 0,

@@ -16,10 +16,11 @@ installation (ancf/_config.py), else the system's library path
 """
 from ._common import AncfError
 from ._lib import LIBRARY_PATH, LIBRARY_VERSION
+from ._kinds import kinds
 from ._run import read_probes_csv, read_results, run
 from ._simulation import Simulation
 
 AncfError.__module__ = "ancf"          # as users name it in tracebacks
 __version__ = LIBRARY_VERSION
-__all__ = ["AncfError", "Simulation", "run", "read_results",
+__all__ = ["AncfError", "Simulation", "kinds", "run", "read_results",
            "read_probes_csv", "LIBRARY_PATH", "LIBRARY_VERSION"]

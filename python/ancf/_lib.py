@@ -16,6 +16,7 @@ HEADER_VERSION = (0, 2)
 
 CDEF = """
 const char *ancf_version(void);
+int ancf_kinds(const char *category, char *buf, int size);
 
 enum ancf_status {
   ANCF_OK = 0, ANCF_ERR_SOLVE = 1, ANCF_ERR_INPUT = 2, ANCF_ERR_COMPARE = 3,

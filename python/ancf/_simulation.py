@@ -471,7 +471,7 @@ class Simulation:
 
     @property
     def solver(self):
-        """The solver's name: "static", "generalized_alpha" or "ida"."""
+        """The solver's name, one of ancf.kinds("solver")."""
         return ffi.string(lib.ancf_sim_solver(self._handle())).decode()
 
     @property
