@@ -33,10 +33,20 @@ forms. Usage: check_modal.py ANCF SOURCE_DIR OUT_DIR
    slope over all), within 0.1%.
 5. bad input: an unknown key, modes: 0, a material without rho: exit 2 with
    file:line:column.
-6. a square cantilever plate (cases/modal/cantilever_plate.yaml) against
-   Leissa, Vibration of Plates, NASA SP-160 (1969), Table 4.20: converged
-   in the mesh and below Leissa's Ritz upper bounds by at most 1% (a
-   chosen bound: the table states no error).
+6. a square cantilever plate (cases/modal/cantilever_plate.yaml, 16 x 16
+   and 32 x 32) against tests/reference/cfff_plate_ritz.csv: Kirchhoff
+   plate, nu = 0.3, computed by the project's maintainers with an
+   independent Rayleigh-Ritz code (not this engine, unpublished; N = 30,
+   correct to about 1e-5). Each of the five lowest lambda at 32 x 32 within
+   5e-4 relative of it (the acceptance bound set for this benchmark; our
+   own estimate of the 32 x 32 error, |lambda_16 - lambda_32| / 3 for the
+   order 2 seen in modes 2-5, is at most 2.2e-4, plus the reference's
+   1e-5; mode 1 is pre-asymptotic but its error, 9.5e-6, is of the
+   reference's size), and the mesh converged (16 -> 32 changes each by
+   less than 0.2%). Leissa, Vibration of Plates, NASA SP-160 (1969), Table
+   4.20 (after Barton 1951; Ritz with few terms, so upper bounds) is
+   printed for context and must lie above both the reference and the
+   32 x 32 values.
 """
 import csv
 import math
@@ -186,28 +196,48 @@ print("     generalized-alpha: %d zero crossings, f %.6f Hz; modal %.6f Hz "
 check(n >= 10 and abs(rel) < 1e-3,
       "generalized-alpha's free vibration period = modal f_1 within 0.1%")
 
-# 6. cantilever plate against Leissa 1969 (tests/reference/
-# leissa1969_cantilever_plate.csv): the shell mesh converges (16 -> 32 per
-# side changes each of the 5 frequencies by less than 0.2%), and the
-# converged values lie below Leissa's, which are Rayleigh-Ritz upper
-# bounds of the exact eigenvalues (Barton 1951, few terms), by at most 1%:
-# a bound this test sets for that truncation (a stated choice: the table
-# gives no error estimate)
-LEISSA = [3.492, 8.525, 21.43, 27.33, 31.11]
+# 6. cantilever plate against the independent Ritz values (tests/reference/
+# cfff_plate_ritz.csv, the N = 30 row) within 5e-4 relative at 32 x 32 (the
+# acceptance bound; the reference is correct to about 1e-5, and our 32 x 32
+# error, O(h^2) in modes 2-5 (16/32/64 per side: 8.7e-4, 2.2e-4, 5.5e-5 in
+# mode 3), is estimated by |lambda_16 - lambda_32| / 3 <= 2.2e-4); the mesh
+# converged (16 -> 32 changes each by less than 0.2%). Leissa 1969 Table 4.20
+# (tests/reference/leissa1969_cantilever_plate.csv), Rayleigh-Ritz with few
+# terms, hence upper bounds: printed for context; it must lie above the
+# reference and above the 32 x 32 values (0.2-0.7% above; docs/modal.md).
+REFDIR = os.path.join(SRC, "tests", "reference")
+
+
+def table(name):
+    with open(os.path.join(REFDIR, name)) as f:
+        return list(csv.DictReader(ln for ln in f if not ln.startswith("#")))
+
+
+RITZ = [float(r["lambda%d" % i]) for r in table("cfff_plate_ritz.csv")
+        if r["a_over_b"] == "1" and r["N"] == "30" for i in range(1, 6)]
+LEISSA = [float(r["lambda"]) for r in table("leissa1969_cantilever_plate.csv")]
 D_PLATE = 2.1e11 * 0.01**3 / (12 * (1 - 0.3**2))
 LAMBDA = 2 * math.pi / math.sqrt(D_PLATE / (7850.0 * 0.01))  # a = 1 m
 p16 = modes("cantilever_plate.yaml", "plate16", "parameters.n=16")
 p32 = modes("cantilever_plate.yaml", "plate32", "parameters.n=32")
-for i, ref in enumerate(LEISSA):
+check(len(RITZ) == 5 and len(LEISSA) == 5,
+      "plate: five reference values each (Ritz N = 30, Leissa)")
+for i, (ritz, leissa) in enumerate(zip(RITZ, LEISSA)):
     lam16, lam32 = p16[i] * LAMBDA, p32[i] * LAMBDA
     change = abs(lam32 - lam16) / lam32
-    below = (ref - lam32) / ref
-    print("     plate mode %d: lambda 16x16 %.4f, 32x32 %.4f (change %.1e), "
-          "Leissa %.4g (ours %.2f%% below)" % (i + 1, lam16, lam32, change,
-                                              ref, 100 * below))
-    check(change < 2e-3 and 0 <= below <= 1e-2,
-          "plate mode %d: converged, below Leissa's upper bound within 1%%"
+    err16, err32 = (lam16 - ritz) / ritz, (lam32 - ritz) / ritz
+    print("     plate mode %d: lambda 16x16 %.5f (%+.2e), 32x32 %.5f "
+          "(%+.2e), Ritz %.6f; change %.1e, estimate %.1e; Leissa %.4g "
+          "(%.2f%% above the Ritz, %.2f%% above ours)"
+          % (i + 1, lam16, err16, lam32, err32, ritz, change, change / 3,
+             leissa, 100 * (leissa - ritz) / ritz,
+             100 * (leissa - lam32) / lam32))
+    check(change < 2e-3 and abs(err32) <= 5e-4,
+          "plate mode %d: converged, 32 x 32 within 5e-4 of the Ritz value"
           % (i + 1))
+    check(leissa > ritz and leissa > lam32,
+          "plate mode %d: Leissa's upper bound lies above the Ritz value "
+          "and ours" % (i + 1))
 
 # 5. bad input
 with open(os.path.join(CASES, "cantilever.yaml")) as f:
