@@ -494,7 +494,9 @@ set_tests_properties(flexible_slider_crank PROPERTIES LABELS "reference;dynamics
 
 # The spin-up beam of Simo & Vu-Quoc (1986) on a motor-driven hub: mesh and
 # step convergence, bounded after the spin-up, the centrifugal stretch
-# against the rotating bar's closed form (tests/check_spin_up_beam.py)
+# against the rotating bar's closed form, the tip history against an
+# independent geometrically exact rod (tests/reference/spinup_beam_ws6.csv)
+# within its error plus ours (tests/check_spin_up_beam.py)
 add_test(NAME spin_up_beam
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_spin_up_beam.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/spin_up_beam)

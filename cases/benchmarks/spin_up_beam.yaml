@@ -13,6 +13,11 @@
 # hub; the root may stretch). Output: the tip's deflection in the rotating
 # frame, v = -sin(theta) x_tip + cos(theta) y_tip (tests/
 # check_spin_up_beam.py; the mesh and step study in docs/mechanisms.md).
+# Reference history: tests/reference/spinup_beam_ws6.csv, a geometrically
+# exact rod with the same root condition (independent code, peak lag
+# -0.573786 m at 6.762 s); it is matched by `bending: exact`
+# (--set bodies.1.bending=exact); the default `paper` measure lies 2.7e-5 m
+# from it (its curvature carries the centrifugal stretch).
 # A geometrically linear model diverges here (its first bending frequency,
 # 3.8 rad/s, is below omega_s); the nonlinear beam stays bounded.
 case: spin_up_beam
@@ -33,6 +38,7 @@ bodies:
     type: beam_line
     material: kane
     section: {A: 4e-4, I: 2e-7}
+    bending: paper             # the default; exact: Reissner's rod
     start: [0, 0, 0]
     end: [L, 0, 0]
     elements: n
