@@ -1,9 +1,9 @@
 /* constraint_registry.c - the constraint kinds compiled in, by their
  * case-file name. A new kind is one file in constraints/ and one entry here
  * (its declaration and its line in the table; docs/architecture.md). */
-#include <stdio.h>
 #include <string.h>
 
+#include "engine/base/names.h"
 #include "constraints/constraint.h"
 
 extern const ancf_constraint_type ancf_spherical_joint;
@@ -29,11 +29,10 @@ const ancf_constraint_type *ancf_constraint_type_find(const char *name) {
 }
 
 void ancf_constraint_type_list(char *buf, int size) {
-  int used = 0;
+  size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; ancf_constraint_types[i] && used < size; i++)
-    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
-                     ancf_constraint_types[i]->name);
+  for (int i = 0; ancf_constraint_types[i]; i++)
+    ancf_names_append(buf, (size_t)size, &used, ancf_constraint_types[i]->name);
 }
 
 void ancf_constraint_free(ancf_constraint *c) {

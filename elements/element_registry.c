@@ -1,9 +1,9 @@
 /* element_registry.c - the element types compiled in. A new element type is
  * one file in elements/ and one entry here (its declaration and its line in
  * the table; docs/architecture.md). */
-#include <stdio.h>
 #include <string.h>
 
+#include "engine/base/names.h"
 #include "elements/element.h"
 
 extern const ancf_element_type ancf_beam_element;
@@ -21,9 +21,8 @@ const ancf_element_type *ancf_element_type_find(const char *name) {
 }
 
 void ancf_element_type_list(char *buf, int size) {
-  int used = 0;
+  size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; ancf_element_types[i] && used < size; i++)
-    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
-                     ancf_element_types[i]->name);
+  for (int i = 0; ancf_element_types[i]; i++)
+    ancf_names_append(buf, (size_t)size, &used, ancf_element_types[i]->name);
 }

@@ -15,6 +15,7 @@
 
 #include "constraints/constraint.h"
 #include "elements/element.h"
+#include "engine/base/names.h"
 #include "engine/core/force_element.h"
 #include "engine/core/load.h"
 #include "engine/solvers/solver.h"
@@ -178,7 +179,26 @@ static void test_forces(void) {
   printf("force-element kinds: %d\n", n);
 }
 
+/* ancf_names_append: the joined list, and a buffer too small truncates
+ * without overrunning (the bytes after it untouched). */
+static void test_names(void) {
+  char buf[16];
+  size_t used = 0;
+  buf[0] = '\0';
+  ancf_names_append(buf, sizeof buf, &used, "beam");
+  ancf_names_append(buf, sizeof buf, &used, "shell");
+  check(strcmp(buf, "beam, shell") == 0, "joined list", buf);
+  char small[12] = {0};
+  small[8] = 'X';
+  used = 0;
+  ancf_names_append(small, 8, &used, "spherical");
+  ancf_names_append(small, 8, &used, "hinge");
+  check(strcmp(small, "spheric") == 0 && small[8] == 'X',
+        "a full buffer truncates and stays in bounds", small);
+}
+
 int main(void) {
+  test_names();
   test_constraints();
   test_loads();
   test_solvers();

@@ -4,10 +4,10 @@
  * the loader's own tables, never written out by hand. Messages, `ancf
  * kinds`, the Python package (ancf.kinds) and tests/check_docs_kinds.py
  * (every name is documented in docs/case-format.md) read them here. */
-#include <stdio.h>
 #include <string.h>
 
 #include "constraints/constraint.h"
+#include "engine/base/names.h"
 #include "elements/element.h"
 #include "engine/case/case_loader.h"
 #include "engine/core/contact/contact.h"
@@ -15,11 +15,10 @@
 #include "engine/core/load.h"
 
 void case_name_list(const char *const *names, char *buf, int size) {
-  int used = 0;
+  size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; names[i] && used < size; i++)
-    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
-                     names[i]);
+  for (int i = 0; names[i]; i++)
+    ancf_names_append(buf, (size_t)size, &used, names[i]);
 }
 
 static void solver_list(char *buf, int size) {

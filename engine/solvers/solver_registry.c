@@ -1,9 +1,9 @@
 /* solver_registry.c - the solver registry: `solver.type` name -> solver. A
  * new solver is one file in engine/solvers/ and one entry here (its
  * declaration and its line in the table; docs/architecture.md). */
-#include <stdio.h>
 #include <string.h>
 
+#include "engine/base/names.h"
 #include "engine/solvers/solver.h"
 
 extern const ancf_solver_type ancf_static_solver;
@@ -35,10 +35,9 @@ void ancf_solver_list(char *buf, size_t size) {
 void ancf_solver_list_with(unsigned flags, char *buf, size_t size) {
   size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; ancf_solvers[i] && used < size; i++)
+  for (int i = 0; ancf_solvers[i]; i++)
     if ((ancf_solvers[i]->flags & flags) == flags)
-      used += (size_t)snprintf(buf + used, size - used, "%s%s",
-                               used ? ", " : "", ancf_solvers[i]->name);
+      ancf_names_append(buf, size, &used, ancf_solvers[i]->name);
 }
 
 int ancf_solver_option_known_elsewhere(const char *key,

@@ -2,9 +2,9 @@
  * name (friction: {law: NAME}). A new law is one file in
  * engine/core/contact/ and one entry here (its declaration and its line in
  * the table; docs/architecture.md). */
-#include <stdio.h>
 #include <string.h>
 
+#include "engine/base/names.h"
 #include "engine/core/contact/contact.h"
 
 extern const ancf_friction_type ancf_friction_coulomb;
@@ -21,9 +21,8 @@ const ancf_friction_type *ancf_friction_type_find(const char *name) {
 }
 
 void ancf_friction_type_list(char *buf, int size) {
-  int used = 0;
+  size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; ancf_friction_types[i] && used < size; i++)
-    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
-                     ancf_friction_types[i]->name);
+  for (int i = 0; ancf_friction_types[i]; i++)
+    ancf_names_append(buf, (size_t)size, &used, ancf_friction_types[i]->name);
 }

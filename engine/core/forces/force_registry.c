@@ -2,9 +2,9 @@
  * case-file name, and the helpers their build ops share. A new kind is
  * one file in engine/core/forces/ and one entry here (its declaration and
  * its line in the table; docs/architecture.md). */
-#include <stdio.h>
 #include <string.h>
 
+#include "engine/base/names.h"
 #include "engine/core/force_element.h"
 #include "engine/core/scene.h"
 
@@ -25,11 +25,10 @@ const ancf_force_type *ancf_force_type_find(const char *name) {
 }
 
 void ancf_force_type_list(char *buf, int size) {
-  int used = 0;
+  size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; ancf_force_types[i] && used < size; i++)
-    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
-                     ancf_force_types[i]->name);
+  for (int i = 0; ancf_force_types[i]; i++)
+    ancf_names_append(buf, (size_t)size, &used, ancf_force_types[i]->name);
 }
 
 int ancf_force_add_node(ancf_force_element *fe, const ancf_scene *s, int node) {

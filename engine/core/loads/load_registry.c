@@ -1,9 +1,9 @@
 /* load_registry.c - the load types compiled in, by their case-file name. A
  * new load type is one file in engine/core/loads/ and one entry here
  * (its declaration and its line in the table; docs/architecture.md). */
-#include <stdio.h>
 #include <string.h>
 
+#include "engine/base/names.h"
 #include "engine/core/load.h"
 
 extern const ancf_load_type ancf_point_force_load;
@@ -25,9 +25,8 @@ const ancf_load_type *ancf_load_type_find(const char *name) {
 }
 
 void ancf_load_type_list(char *buf, int size) {
-  int used = 0;
+  size_t used = 0;
   buf[0] = '\0';
-  for (int i = 0; ancf_load_types[i] && used < size; i++)
-    used += snprintf(buf + used, (size_t)(size - used), "%s%s", i ? ", " : "",
-                     ancf_load_types[i]->name);
+  for (int i = 0; ancf_load_types[i]; i++)
+    ancf_names_append(buf, (size_t)size, &used, ancf_load_types[i]->name);
 }
