@@ -570,9 +570,61 @@ static int beam_init_reference(void *data, const double *e0,
   return ANCF_OK;
 }
 
+/* The beam's keys in a body block (docs/case-format.md, "bodies"): its
+ * section (A and I), the curvature measure and the Gauss points. */
+enum { BEAM_SECTION, BEAM_BENDING, BEAM_GAUSS };
+static const ancf_param beam_params[] = {
+    {"section", ANCF_PARAM_SECTION, 1},
+    {"bending", ANCF_PARAM_WORD, 0},
+    {"gauss_points", ANCF_PARAM_NUMBER, 0},
+    {NULL, 0, 0}};
+
+static int beam_set_params(const ancf_param_value *v, ancf_element_params *p,
+                           int *bad, ancf_error *err) {
+  *bad = BEAM_SECTION;
+  if (!(v[BEAM_SECTION].numbers[1] > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "a beam's section needs I, its second moment of area "
+                     "(the bending stiffness EI; a section without bending "
+                     "is a truss's: element: truss)");
+  p->area = v[BEAM_SECTION].numbers[0];
+  p->inertia = v[BEAM_SECTION].numbers[1];
+  p->bending_exact = 0; /* paper: Eq. (19), the default */
+  if (v[BEAM_BENDING].present) {
+    *bad = BEAM_BENDING;
+    if (strcmp(v[BEAM_BENDING].word, "exact") == 0)
+      p->bending_exact = 1;
+    else if (strcmp(v[BEAM_BENDING].word, "paper") != 0)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "unknown bending '%s' (paper: the strains of Eq. "
+                       "(19) of Liu et al. 2012, the default; exact: those "
+                       "of Reissner's extensible rod, eps = |r'| - 1, kappa "
+                       "= |r' x r''| / |r'|^2)",
+                       v[BEAM_BENDING].word);
+  }
+  p->gauss_points = 0;
+  *bad = BEAM_GAUSS;
+  if (v[BEAM_GAUSS].present)
+    ANCF_CALL(ancf_element_param_count(&v[BEAM_GAUSS], "gauss_points", 1,
+                                       BEAM_MAX_GAUSS_POINTS,
+                                       &p->gauss_points, err));
+  return ANCF_OK;
+}
+
+/* The section depth of a square section of the same A and I. */
+static double beam_thickness(const ancf_element_params *p, const char **what) {
+  *what = "section depth sqrt(12 I/A)";
+  return sqrt(12.0 * p->inertia / p->area);
+}
+
 const ancf_element_type ancf_beam_element = {
     .name = "beam",
+    .kind = ANCF_ELEMENT_LINE,
     .dim = 1,
+    .output_cell = ANCF_CELL_LINE,
+    .params = beam_params,
+    .set_params = beam_set_params,
+    .thickness = beam_thickness,
     .nodes = BEAM_NODES,
     .coords_per_node = BEAM_NDOF / BEAM_NODES,
     .ndof = BEAM_NDOF,

@@ -7,16 +7,31 @@
  * vectors, YAML, solvers or output. Dense element matrices are column-major,
  * ndof x ndof. Kernels allocate nothing.
  *
- * Coordinates of a node are stored as consecutive blocks of 3:
+ * Coordinates of a node are stored as consecutive blocks of 3; a type
+ * declares its node layout (coords_per_node):
+ *   truss node (3):  r                  (no gradients)
  *   beam  node (6):  r, r_x            (r_x = dr/dX, X the reference arc length)
  *   shell node (9):  r, r_x, r_y       (gradients along the element edges)
+ *   rigid node (12): r, a, b, c        (origin and body frame)
  * and e is the concatenation of the element's nodes in its local node order.
+ * A body's mesh generator makes nodes of positions and gradients; a node of
+ * a type with fewer coordinates per node keeps the first ones (a truss on a
+ * beam_line keeps r), so the scene holds no unused coordinates.
+ *
+ * What a type is, is declared, never inferred from its dimension or name:
+ * its kind flags (a line, a surface, a rigid body: what loads, contact,
+ * probes and the loader ask of a body), how the VTU output draws it and
+ * which point fields it writes (output_cell, strain_names), and its own
+ * case-file keys (params, set_params: section, thickness, bending measure,
+ * Gauss points), which a body block of it takes besides the body type's
+ * geometry and mesh keys (engine/case/case_bodies.c).
  */
 #ifndef ANCF_ELEMENT_H
 #define ANCF_ELEMENT_H
 
 #include <stddef.h>
 
+#include "engine/base/params.h"
 #include "engine/base/status.h"
 
 /* Material and section data an element needs; each type reads what it uses. */
@@ -24,7 +39,7 @@ typedef struct ancf_element_params {
   double E;          /* Young's modulus                                   */
   double nu;         /* Poisson's ratio                                   */
   double rho;        /* mass density                                      */
-  double area;       /* beam: cross-section area A                        */
+  double area;       /* beam, truss: cross-section area A                 */
   double inertia;    /* beam: second moment of area I (bending, isotropic) */
   double thickness;  /* shell: thickness t                                */
   int gauss_points;  /* quadrature points per direction; 0 = type default */
@@ -37,14 +52,65 @@ typedef struct ancf_element_params {
                         1 = Reissner's extensible rod (`bending: exact`)  */
 } ancf_element_params;
 
+/* Kind flags: exactly one of LINE, SURFACE, RIGID (tests/test_registries.c
+ * checks them against the ops). */
+enum ancf_element_kind {
+  /* a centre line r(xi), xi in [0, 1] (dim 1): a tangent r_xi at every
+   * point, points `xi: [s]`, `kind: tangent` probes, contact with
+   * primitives at a radius (from its section, or `radius:`) */
+  ANCF_ELEMENT_LINE = 1u << 0,
+  /* a surface r(xi, eta) on [0, 1]^2 (dim 2): a normal r_xi x r_eta
+   * (`kind: normal` probes), contact at an offset of half its thickness,
+   * edges (edge_load), a continuous VTU grid (output.vtk_shells) */
+  ANCF_ELEMENT_SURFACE = 1u << 1,
+  /* a rigid body: one node [r, a, b, c] carrying the body frame (dim 3):
+   * its material points are body-frame coordinates (X, Y, Z) (`local:`),
+   * its points carry the frame (welds, forces and torques in the body
+   * frame), it can carry contact primitives */
+  ANCF_ELEMENT_RIGID = 1u << 2
+};
+
+/* How the VTU output (engine/output/vtk.c) draws an element. */
+enum ancf_element_cell {
+  ANCF_CELL_NONE = 0, /* not drawn                                          */
+  ANCF_CELL_LINE,     /* position() at xi = (s, 0, 0), s in [0, 1] sampled,
+                         joined by VTK_LINE cells                            */
+  ANCF_CELL_QUAD      /* position() on a grid over (xi, eta) in [0, 1]^2,
+                         VTK_QUAD cells                                      */
+};
+
 typedef struct ancf_element_type {
   const char *name;      /* as in the case file and summary.json ("beam")   */
-  int dim;               /* parametric dimension: 1 (beam), 2 (shell), 3
-                            (rigid body: its body-frame coordinates)       */
+  unsigned kind;         /* enum ancf_element_kind                          */
+  int dim;               /* parametric dimension: the number of coordinates
+                            xi of position, material_point and strains (1
+                            line, 2 surface, 3 rigid body: its body-frame
+                            coordinates)                                    */
   int nodes;             /* nodes per element                                */
-  int coords_per_node;   /* 6 for the beam, 9 for the shell                  */
+  int coords_per_node;   /* 3 truss, 6 beam, 9 shell, 12 rigid body          */
   int ndof;              /* nodes * coords_per_node                          */
   size_t data_size;      /* bytes of per-element reference data              */
+
+  /* Output: how VTU draws it (enum ancf_element_cell); its point fields
+   * are its strain measures (strains, strain_names) and their energy
+   * density. */
+  int output_cell;
+
+  /* Its case-file keys in a body block (engine/base/params.h; NULL or an
+   * empty table: none), NULL-terminated, and set_params, which fills the
+   * section and numerics of p from their resolved values v[] (the
+   * material's E, nu, rho are in p already). set_params reports a mistake
+   * with the index of the parameter it is about in *bad (-1: the body);
+   * the loader adds file:line:column. NULL when params is empty. */
+  const ancf_param *params;
+  int (*set_params)(const ancf_param_value *v, ancf_element_params *p,
+                    int *bad, ancf_error *err);
+
+  /* The through-thickness size of its thin-body model (a shell's
+   * thickness, a beam's section depth sqrt(12 I / A)) and its name, for
+   * the loader's thin-body checks against the body's curvature, span and
+   * elements; NULL: no such model (a truss, a rigid body). */
+  double (*thickness)(const ancf_element_params *p, const char **what);
 
   /* Precomputes reference data from the reference nodal coordinates
    * e0[ndof] and the parameters. Fails (ANCF_ERR_INPUT) on a degenerate
@@ -107,8 +173,37 @@ typedef struct ancf_element_type {
   const char *const *strain_names; /* e.g. {"axial_strain", "curvature"} */
 } ancf_element_type;
 
-/* Registry: the element types compiled in, looked up by name. */
+/* Registry: the element types compiled in, looked up by name; the i-th
+ * (0-based, NULL past the last); the 1-based position of T in the
+ * registry (the VTU's element_type cell field), 0 if T is not in it. */
 const ancf_element_type *ancf_element_type_find(const char *name);
+const ancf_element_type *ancf_element_type_at(int i);
+int ancf_element_type_index(const ancf_element_type *T);
+
+/* A whole number in [lo, hi] from a NUMBER parameter (a set_params
+ * helper: gauss_points). */
+static inline int ancf_element_param_count(const ancf_param_value *v,
+                                           const char *key, int lo, int hi,
+                                           int *out, ancf_error *err) {
+  double x = v->nnumbers == 1 ? v->numbers[0] : 0.5;
+  if (!(x >= lo && x <= hi) || x != (double)(int)x)
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "%s must be a whole number in [%d, %d], got %g", key, lo,
+                     hi, x);
+  *out = (int)x;
+  return ANCF_OK;
+}
+
+/* A positive number from a NUMBER parameter (a set_params helper). */
+static inline int ancf_element_param_positive(const ancf_param_value *v,
+                                              const char *what, double *out,
+                                              ancf_error *err) {
+  double x = v->nnumbers == 1 ? v->numbers[0] : 0.0;
+  if (!(x > 0.0))
+    return ancf_fail(err, ANCF_ERR_INPUT, "%s must be > 0, got %g", what, x);
+  *out = x;
+  return ANCF_OK;
+}
 
 
 #endif

@@ -1,6 +1,7 @@
 /* element_registry.c - the element types compiled in. A new element type is
  * one file in elements/ and one entry here (its declaration and its line in
- * the table; docs/architecture.md). */
+ * the table; docs/architecture.md). Their order is the VTU's element_type
+ * numbering (ancf_element_type_index): a new type goes at the end. */
 #include <string.h>
 
 #include "elements/element.h"
@@ -17,4 +18,16 @@ const ancf_element_type *ancf_element_type_find(const char *name) {
     if (strcmp(ancf_element_types[i]->name, name) == 0)
       return ancf_element_types[i];
   return NULL;
+}
+
+const ancf_element_type *ancf_element_type_at(int i) {
+  int n = (int)(sizeof ancf_element_types / sizeof ancf_element_types[0]) - 1;
+  return i >= 0 && i < n ? ancf_element_types[i] : NULL;
+}
+
+int ancf_element_type_index(const ancf_element_type *T) {
+  for (int i = 0; ancf_element_types[i]; i++)
+    if (ancf_element_types[i] == T)
+      return i + 1;
+  return 0;
 }

@@ -157,7 +157,13 @@ static int rigid_material_point(const void *data, const double *xi,
 
 const ancf_element_type ancf_rigid_element = {
     .name = "rigid",
+    .kind = ANCF_ELEMENT_RIGID,
     .dim = 3,
+    .output_cell = ANCF_CELL_LINE, /* a segment along its first axis */
+    .params = NULL, /* its keys (mass properties, frame) are the rigid_body
+                       body type's: it has no other body type */
+    .set_params = NULL,
+    .thickness = NULL,
     .nodes = 1,
     .coords_per_node = RIGID_NDOF,
     .ndof = RIGID_NDOF,

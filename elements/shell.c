@@ -545,9 +545,40 @@ static int shell_edge_load(const void *data, const double *e, int edge,
   return ancf_all_finite(Q, SHELL_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
+/* The shell's keys in a body block (docs/case-format.md, "bodies"). */
+enum { SHELL_THICKNESS, SHELL_GAUSS };
+static const ancf_param shell_params[] = {
+    {"thickness", ANCF_PARAM_NUMBER, 1},
+    {"gauss_points", ANCF_PARAM_NUMBER, 0},
+    {NULL, 0, 0}};
+
+static int shell_set_params(const ancf_param_value *v, ancf_element_params *p,
+                            int *bad, ancf_error *err) {
+  *bad = SHELL_THICKNESS;
+  ANCF_CALL(ancf_element_param_positive(&v[SHELL_THICKNESS], "thickness",
+                                        &p->thickness, err));
+  p->gauss_points = 0;
+  *bad = SHELL_GAUSS;
+  if (v[SHELL_GAUSS].present)
+    ANCF_CALL(ancf_element_param_count(&v[SHELL_GAUSS], "gauss_points", 1,
+                                       SHELL_MAX_GAUSS_POINTS,
+                                       &p->gauss_points, err));
+  return ANCF_OK;
+}
+
+static double shell_thickness(const ancf_element_params *p, const char **what) {
+  *what = "thickness";
+  return p->thickness;
+}
+
 const ancf_element_type ancf_shell_element = {
     .name = "shell",
+    .kind = ANCF_ELEMENT_SURFACE,
     .dim = 2,
+    .output_cell = ANCF_CELL_QUAD,
+    .params = shell_params,
+    .set_params = shell_set_params,
+    .thickness = shell_thickness,
     .nodes = SHELL_NODES,
     .coords_per_node = SHELL_NDOF / SHELL_NODES,
     .ndof = SHELL_NDOF,

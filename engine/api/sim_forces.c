@@ -186,7 +186,7 @@ int ancf_sim_add_point_force(ancf_sim *sim, const char *body, int element,
     return sim->err.code;
   const ancf_scene *s = sim->c->scene;
   const ancf_body *bd = &s->bodies[b];
-  int rigid = bd->type->dim == 3;
+  int rigid = (bd->type->kind & ANCF_ELEMENT_RIGID) != 0;
   if (!xi)
     return forces_fail(sim, ANCF_ERR_INPUT, "%s: xi is NULL: give the "
                        "point's coordinates", fn);

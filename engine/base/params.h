@@ -1,5 +1,7 @@
 /* params.h - the case-file parameters of a kind (a constraint kind,
- * constraints/constraint.h; a load type, engine/core/load.h): each kind
+ * constraints/constraint.h; a load type, engine/core/load.h; a force
+ * element, engine/core/force_element.h; an element type's keys in a body
+ * block, elements/element.h): each kind
  * declares its keys and what they hold in a table of ancf_param; the case
  * loader (the only code that knows YAML) resolves them into
  * ancf_param_value and hands them to the kind's build op. So a new kind
@@ -77,8 +79,14 @@ enum ancf_param_kind {
   ANCF_PARAM_FLAG,           /* true or false (in flag)                    */
   ANCF_PARAM_FRAME,          /* the frame a vector is given in: world (flag
                                 0, the default) or body (flag 1)           */
-  ANCF_PARAM_JOINT           /* a joint's name (in joint: its index among
+  ANCF_PARAM_JOINT,          /* a joint's name (in joint: its index among
                                 the scene's constraints)                   */
+  ANCF_PARAM_SECTION,        /* a cross-section {shape: square, side: h},
+                                {shape: circle, diameter: d} or {A: a, I:
+                                i} (I optional): in numbers [A, I, R], I 0
+                                when not given, R the radius of the
+                                inscribed circle (0 for {A, I})            */
+  ANCF_PARAM_WORD            /* one word (in word), which the kind checks  */
 };
 
 /* A component index of COMPONENTS named for a rigid body's node */
@@ -120,6 +128,7 @@ typedef struct ancf_param_value {
   ancf_ramp ramp;        /* RAMP                                           */
   int flag;              /* FLAG: 1 for true; FRAME: 1 for body            */
   int joint;             /* JOINT: index into the scene's constraints      */
+  const char *word;      /* WORD                                           */
 } ancf_param_value;
 
 #endif

@@ -60,40 +60,6 @@ static int case_find_material(loader *L, const cnode *n, int *out) {
                    case_where(L, n), name);
 }
 
-static int case_load_section(loader *L, cnode *s, ancf_element_params *p) {
-  ANCF_CALL(case_expect_kind(L, s, CN_MAP, "section"));
-  cnode *shape = cn_get(s, "shape"), *v;
-  if (!shape) {
-    ANCF_CALL(case_need(L, s, "A", "a section without shape:", &v));
-    ANCF_CALL(case_read_positive(L, v, "section area A", &p->area));
-    ANCF_CALL(case_need(L, s, "I", "a section without shape:", &v));
-    ANCF_CALL(case_read_positive(L, v, "second moment of area I", &p->inertia));
-    return cn_check_unused(s, "section", "shape, A, I", L->err);
-  }
-  ANCF_CALL(case_expect_kind(L, shape, CN_SCALAR, "section shape"));
-  if (strcmp(shape->scalar, "square") == 0) {
-    double h;
-    ANCF_CALL(case_need(L, s, "side", "a square section", &v));
-    ANCF_CALL(case_read_positive(L, v, "side", &h));
-    p->area = h * h;
-    p->inertia = h * h * h * h / 12.0;
-    return cn_check_unused(s, "a square section", "shape, side", L->err);
-  }
-  if (strcmp(shape->scalar, "circle") == 0) {
-    double d;
-    ANCF_CALL(case_need(L, s, "diameter", "a circular section", &v));
-    ANCF_CALL(case_read_positive(L, v, "diameter", &d));
-    p->area = M_PI * d * d / 4.0;
-    p->inertia = M_PI * d * d * d * d / 64.0;
-    return cn_check_unused(s, "a circular section", "shape, diameter", L->err);
-  }
-  return ancf_fail(L->err, ANCF_ERR_INPUT,
-                   "%s: unknown section shape '%s' (square, circle; or give A "
-                   "and I without shape:). This beam's bending stiffness is "
-                   "isotropic: one I for both directions",
-                   case_where(L, shape), shape->scalar);
-}
-
 static int case_add_mesh(loader *L, ancf_body *body, const ancf_mesh *mesh,
                     const ancf_element_type *type) {
   ancf_scene *m = L->m;
@@ -101,8 +67,11 @@ static int case_add_mesh(loader *L, ancf_body *body, const ancf_mesh *mesh,
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: the scene would have more than %d nodes",
                      case_where(L, L->body_info[m->nbodies].where), ANCF_MAX_NODES);
+  /* each node keeps the element's coords_per_node first coordinates of
+   * the mesh's (a truss keeps a beam mesh's positions) */
+  int cpn = type->coords_per_node;
   int nn = m->nnodes + mesh->nnodes, ne = m->nelements + mesh->nelements;
-  int nc = m->ncoord + mesh->nnodes * mesh->coords_per_node;
+  int nc = m->ncoord + mesh->nnodes * cpn;
   int nen = m->element_node_start[m->nelements] +
             mesh->nelements * mesh->nodes_per_element;
   int cap = L->nnode_cap;
@@ -134,12 +103,13 @@ static int case_add_mesh(loader *L, ancf_body *body, const ancf_mesh *mesh,
   body->ny = mesh->ny;
   for (int i = 0; i < mesh->nnodes; i++) {
     int node = m->nnodes + i;
-    m->node_ncoord[node] = mesh->coords_per_node;
-    m->node_offset[node] = m->ncoord + i * mesh->coords_per_node;
+    m->node_ncoord[node] = cpn;
+    m->node_offset[node] = m->ncoord + i * cpn;
     m->node_body[node] = m->nbodies;
+    memcpy(m->q_ref + m->node_offset[node],
+           mesh->q + (size_t)i * (size_t)mesh->coords_per_node,
+           (size_t)cpn * sizeof(double));
   }
-  memcpy(m->q_ref + m->ncoord, mesh->q,
-         (size_t)mesh->nnodes * (size_t)mesh->coords_per_node * sizeof(double));
   int pos = m->element_node_start[m->nelements];
   for (int k = 0; k < mesh->nelements; k++) {
     m->element_type[m->nelements + k] = type;
@@ -199,46 +169,37 @@ static int case_read_plane(loader *L, cnode *v, double u[3], double w2[3],
   return ANCF_OK;
 }
 
-/* shell_parallelogram and shell_cylinder bodies (the thin shell element). */
-/* ---- the body types: keys, mesh generator, element type ---------------- */
+/* ---- the body types: geometry and mesh keys, mesh generator ------------ */
 
-/* A mesh generator's status (mesh.c: only memory can fail) as a message. */
-static int meshed(loader *L, const ancf_body *body, int rc) {
-  return rc == ANCF_OK ? ANCF_OK
-                       : ancf_fail(L->err, ANCF_ERR_MEMORY,
-                                   "out of memory meshing '%s'", body->name);
+/* A mesh generator's status (mesh.c: only memory can fail) as a message;
+ * on success the body's thin-body geometry (case_check_thin: its radius of
+ * curvature R, 0 straight, its smallest span and its shortest element
+ * edge) is kept with the mesh. */
+static int meshed(loader *L, const ancf_body *body, int rc, ancf_mesh *mesh,
+                  double R, double span, double edge) {
+  if (rc != ANCF_OK)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory meshing '%s'",
+                     body->name);
+  mesh->thin_radius = R;
+  mesh->thin_span = span;
+  mesh->thin_edge = edge;
+  return ANCF_OK;
 }
 
-/* beams: `elements: n`, a section and the optional curvature measure
- * `bending: paper | exact` (elements/beam.c, docs/beam-element.md) */
-static int beam_common(loader *L, cnode *b, ancf_element_params *p, int *n) {
+/* lines: `elements: n` */
+static int line_elements(loader *L, cnode *b, int *n) {
   cnode *v;
   ANCF_CALL(case_need(L, b, "elements", "a body", &v));
-  ANCF_CALL(case_read_int(L, v, "elements", 1, ANCF_MAX_ELEMENTS_PER_BODY, n));
-  p->bending_exact = 0; /* paper: Eq. (19), the default */
-  if ((v = cn_get(b, "bending"))) {
-    ANCF_CALL(case_expect_kind(L, v, CN_SCALAR, "bending"));
-    if (strcmp(v->scalar, "exact") == 0)
-      p->bending_exact = 1;
-    else if (strcmp(v->scalar, "paper") != 0)
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: unknown bending '%s' (paper: the strains of Eq. "
-                       "(19) of Liu et al. 2012, the default; exact: those of "
-                       "Reissner's extensible rod, eps = |r'| - 1, kappa = "
-                       "|r' x r''| / |r'|^2)",
-                       case_where(L, v), v->scalar);
-  }
-  ANCF_CALL(case_need(L, b, "section", "a beam body", &v));
-  return case_load_section(L, v, p);
+  return case_read_int(L, v, "elements", 1, ANCF_MAX_ELEMENTS_PER_BODY, n);
 }
 
 static int mesh_beam_line(loader *L, cnode *b, const ancf_body *body,
         const case_material *mat, ancf_element_params *p, ancf_mesh *mesh) {
-  (void)mat;
+  (void)mat, (void)p;
   cnode *v;
   int n;
   double a[3], e[3];
-  ANCF_CALL(beam_common(L, b, p, &n));
+  ANCF_CALL(line_elements(L, b, &n));
   ANCF_CALL(case_need(L, b, "start", "a beam_line body", &v));
   ANCF_CALL(case_read_vec3(L, v, "start", a));
   ANCF_CALL(case_need(L, b, "end", "a beam_line body", &v));
@@ -249,47 +210,33 @@ static int mesh_beam_line(loader *L, cnode *b, const ancf_body *body,
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: start and end of beam_line '%s' coincide",
                      case_where(L, v), body->name);
-  ANCF_CALL(cn_check_unused(b, "a beam_line body",
-                            "name, type, material, section, elements, "
-                            "start, end, gauss_points, element, bending",
-                            L->err));
-  ANCF_CALL(case_check_thin(L, b, body->name, "section depth sqrt(12 I/A)",
-                            sqrt(12.0 * p->inertia / p->area), 0.0, d,
-                            d / n));
-  return meshed(L, body, ancf_mesh_beam_line(a, e, n, mesh));
+  return meshed(L, body, ancf_mesh_beam_line(a, e, n, mesh), mesh, 0.0, d,
+                d / n);
 }
 
 static int mesh_beam_arc(loader *L, cnode *b, const ancf_body *body,
         const case_material *mat, ancf_element_params *p, ancf_mesh *mesh) {
-  (void)mat;
+  (void)mat, (void)p;
   cnode *v;
   int n;
   double c[3], R, ang[2], u[3], w[3], nrm[3];
-  ANCF_CALL(beam_common(L, b, p, &n));
+  ANCF_CALL(line_elements(L, b, &n));
   ANCF_CALL(case_need(L, b, "center", "a beam_arc body", &v));
   ANCF_CALL(case_read_vec3(L, v, "center", c));
   ANCF_CALL(case_need(L, b, "radius", "a beam_arc body", &v));
   ANCF_CALL(case_read_positive(L, v, "radius", &R));
   ANCF_CALL(case_read_arc_angles(L, b, "a beam_arc body", ang));
   ANCF_CALL(case_read_plane(L, cn_get(b, "plane"), u, w, nrm));
-  ANCF_CALL(cn_check_unused(b, "a beam_arc body",
-                            "name, type, material, section, elements, "
-                            "center, radius, angles_deg, plane, "
-                            "gauss_points, element, bending",
-                            L->err));
   double arc = R * fabs(ang[1] - ang[0]) * M_PI / 180.0;
-  ANCF_CALL(case_check_thin(L, b, body->name, "section depth sqrt(12 I/A)",
-                            sqrt(12.0 * p->inertia / p->area), R, arc,
-                            arc / n));
   return meshed(L, body,
                 ancf_mesh_beam_arc(c, R, u, w, ang[0] * M_PI / 180.0,
-                                   ang[1] * M_PI / 180.0, n, mesh));
+                                   ang[1] * M_PI / 180.0, n, mesh),
+                mesh, R, arc, arc / n);
 }
 
-/* shells: `elements: [nx, ny]` and a thickness */
-static int shell_common(loader *L, cnode *b, ancf_element_params *p, int *nx,
-                        int *ny) {
-  cnode *elements, *v;
+/* surfaces: `elements: [nx, ny]` */
+static int surface_elements(loader *L, cnode *b, int *nx, int *ny) {
+  cnode *elements;
   ANCF_CALL(case_need(L, b, "elements", "a body", &elements));
   if (elements->kind != CN_SEQ || elements->n != 2)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
@@ -303,17 +250,16 @@ static int shell_common(loader *L, cnode *b, ancf_element_params *p, int *nx,
                      "%s: %d x %d elements exceed %d per body",
                      case_where(L, elements), *nx, *ny,
                      ANCF_MAX_ELEMENTS_PER_BODY);
-  ANCF_CALL(case_need(L, b, "thickness", "a shell body", &v));
-  return case_read_positive(L, v, "thickness", &p->thickness);
+  return ANCF_OK;
 }
 
 static int mesh_shell_parallelogram(loader *L, cnode *b, const ancf_body *body,
         const case_material *mat, ancf_element_params *p, ancf_mesh *mesh) {
-  (void)mat;
+  (void)mat, (void)p;
   cnode *v;
   int nx, ny;
   double o[3] = {0, 0, 0}, len[2], theta = 90.0, u[3], w[3], nrm[3];
-  ANCF_CALL(shell_common(L, b, p, &nx, &ny));
+  ANCF_CALL(surface_elements(L, b, &nx, &ny));
   if ((v = cn_get(b, "origin")))
     ANCF_CALL(case_read_vec3(L, v, "origin", o));
   ANCF_CALL(case_need(L, b, "lengths", "a shell_parallelogram body", &v));
@@ -332,20 +278,14 @@ static int mesh_shell_parallelogram(loader *L, cnode *b, const ancf_body *body,
                        case_where(L, v), theta);
   }
   ANCF_CALL(case_read_plane(L, cn_get(b, "plane"), u, w, nrm));
-  ANCF_CALL(cn_check_unused(b, "a shell_parallelogram body",
-                            "name, type, material, thickness, elements, "
-                            "origin, lengths, angle_deg, plane, gauss_points, "
-                            "element",
-                            L->err));
   /* the heights of the parallelogram across each pair of edges */
   double sn = sin(theta * M_PI / 180.0);
-  ANCF_CALL(case_check_thin(L, b, body->name, "thickness", p->thickness, 0.0,
-                            fmin(len[0], len[1]) * sn,
-                            fmin(len[0] / nx, len[1] / ny) * sn));
   return meshed(L, body,
                 ancf_mesh_shell_parallelogram(o, u, w, len[0], len[1],
                                               theta * M_PI / 180.0, nx, ny,
-                                              mesh));
+                                              mesh),
+                mesh, 0.0, fmin(len[0], len[1]) * sn,
+                fmin(len[0] / nx, len[1] / ny) * sn);
 }
 
 /* axis: x | y | z -> (u, v, w) right handed, w the axis */
@@ -368,14 +308,44 @@ static int read_axis(loader *L, cnode *v, const double **pu,
   return ANCF_OK;
 }
 
+/* skew_deg (helical generatrices) or cut_slopes (oblique end planes) */
+static int read_cylinder_ends(loader *L, cnode *b, double *skew,
+                              double cut[2], int *has_cut) {
+  cnode *v;
+  if ((v = cn_get(b, "skew_deg"))) {
+    ANCF_CALL(case_read_number(L, v, skew));
+    if (!(fabs(*skew) < 80.0))
+      return ancf_fail(L->err, ANCF_ERR_INPUT,
+                       "%s: skew_deg must be in (-80, 80), got %g",
+                       case_where(L, v), *skew);
+  }
+  cnode *cutn = cn_get(b, "cut_slopes");
+  *has_cut = cutn != NULL;
+  if (!cutn)
+    return ANCF_OK;
+  if (cutn->kind != CN_SEQ || cutn->n != 2)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: cut_slopes must be [slope along u, slope along "
+                     "v] of the end planes",
+                     case_where(L, cutn));
+  ANCF_CALL(case_read_number(L, cutn->items[0], &cut[0]));
+  ANCF_CALL(case_read_number(L, cutn->items[1], &cut[1]));
+  if (*skew != 0.0)
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: give skew_deg (helical generatrices) or "
+                     "cut_slopes (oblique end planes), not both",
+                     case_where(L, cutn));
+  return ANCF_OK;
+}
+
 static int mesh_shell_cylinder(loader *L, cnode *b, const ancf_body *body,
         const case_material *mat, ancf_element_params *p, ancf_mesh *mesh) {
-  (void)mat;
+  (void)mat, (void)p;
   cnode *v;
-  int nx, ny;
+  int nx, ny, cut_ends = 0;
   double c[3], R, ang[2], len, skew = 0.0, cut[2] = {0, 0};
   const double *pu, *pv, *pw;
-  ANCF_CALL(shell_common(L, b, p, &nx, &ny));
+  ANCF_CALL(surface_elements(L, b, &nx, &ny));
   ANCF_CALL(case_need(L, b, "center", "a shell_cylinder body", &v));
   ANCF_CALL(case_read_vec3(L, v, "center", c));
   ANCF_CALL(case_need(L, b, "radius", "a shell_cylinder body", &v));
@@ -384,74 +354,87 @@ static int mesh_shell_cylinder(loader *L, cnode *b, const ancf_body *body,
   ANCF_CALL(case_read_positive(L, v, "length", &len));
   ANCF_CALL(case_read_arc_angles(L, b, "a shell_cylinder body", ang));
   ANCF_CALL(read_axis(L, cn_get(b, "axis"), &pu, &pv, &pw));
-  if ((v = cn_get(b, "skew_deg"))) {
-    ANCF_CALL(case_read_number(L, v, &skew));
-    if (!(fabs(skew) < 80.0))
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: skew_deg must be in (-80, 80), got %g",
-                       case_where(L, v), skew);
-  }
-  cnode *cutn = cn_get(b, "cut_slopes");
-  if (cutn) {
-    if (cutn->kind != CN_SEQ || cutn->n != 2)
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: cut_slopes must be [slope along u, slope along "
-                       "v] of the end planes",
-                       case_where(L, cutn));
-    ANCF_CALL(case_read_number(L, cutn->items[0], &cut[0]));
-    ANCF_CALL(case_read_number(L, cutn->items[1], &cut[1]));
-    if (skew != 0.0)
-      return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: give skew_deg (helical generatrices) or "
-                       "cut_slopes (oblique end planes), not both",
-                       case_where(L, cutn));
-  }
-  ANCF_CALL(cn_check_unused(b, "a shell_cylinder body",
-                            "name, type, material, thickness, elements, "
-                            "center, axis, radius, angles_deg, length, "
-                            "skew_deg, cut_slopes, gauss_points, element",
-                            L->err));
+  ANCF_CALL(read_cylinder_ends(L, b, &skew, cut, &cut_ends));
   double phi0 = ang[0] * M_PI / 180.0, phi1 = ang[1] * M_PI / 180.0;
   double arc = R * fabs(phi1 - phi0);
-  ANCF_CALL(case_check_thin(L, b, body->name, "thickness", p->thickness, R,
-                            fmin(arc, len), fmin(arc / nx, len / ny)));
-  if (cutn)
-    return meshed(L, body,
-                  ancf_mesh_shell_cylinder_cut(c, pu, pv, pw, R, phi0, phi1,
-                                               len, cut, nx, ny, mesh));
-  return meshed(L, body,
-                ancf_mesh_shell_cylinder(c, pu, pv, pw, R, phi0, phi1, len,
-                                         skew * M_PI / 180.0, nx, ny, mesh));
+  int rc = cut_ends ? ancf_mesh_shell_cylinder_cut(c, pu, pv, pw, R, phi0,
+                                                   phi1, len, cut, nx, ny,
+                                                   mesh)
+                    : ancf_mesh_shell_cylinder(c, pu, pv, pw, R, phi0, phi1,
+                                               len, skew * M_PI / 180.0, nx,
+                                               ny, mesh);
+  return meshed(L, body, rc, mesh, R, fmin(arc, len),
+                fmin(arc / nx, len / ny));
 }
 
-/* The body types: `type:` -> the element type it is meshed with (by its
- * registry name; `element:` may choose another of the same node layout)
- * and its mesh generator, which reads the type's own keys. A new body
- * shape is a generator in mesh.c and one row here. */
+/* The body types: `type:` -> its mesh generator (which reads the type's
+ * geometry and mesh keys, listed in `keys`), the node layout of its mesh
+ * and the element kind it is a mesh of, and its default element type (by
+ * registry name). `element:` may choose another type of that kind whose
+ * nodes and coordinates fit the mesh's; the element type's own keys
+ * (section, thickness, ...: elements/element.h params) are read with the
+ * body type's. A new body shape is a generator in mesh.c and one row here. */
 typedef int (*body_mesher)(loader *L, cnode *b, const ancf_body *body,
                            const case_material *mat, ancf_element_params *p,
                            ancf_mesh *mesh);
 static const struct body_type {
   const char *type;
-  const char *element;
+  const char *element; /* the default element type                     */
+  unsigned kind;       /* the element kind it meshes (ancf_element_kind) */
+  int nodes, coords;   /* its mesh: nodes per element, coordinates per
+                          node (an element may keep fewer)              */
   int material; /* 1: material: required (its E, nu, rho); 0: optional */
   body_mesher mesh;
+  const char *keys;    /* its geometry and mesh keys                    */
   /* the constraint kind every node of the body carries (the rigid body's
    * frame normalisation), added by case_joints.c; NULL: none */
   const char *node_constraint;
 } body_types[] = {
-    {"beam_line", "beam", 1, mesh_beam_line, NULL},
-    {"beam_arc", "beam", 1, mesh_beam_arc, NULL},
-    {"shell_parallelogram", "shell", 1, mesh_shell_parallelogram, NULL},
-    {"shell_cylinder", "shell", 1, mesh_shell_cylinder, NULL},
-    {"rigid_body", "rigid", 0, case_mesh_rigid_body, "rigid_frame"},
-    {NULL, NULL, 0, NULL, NULL}};
+    {"beam_line", "beam", ANCF_ELEMENT_LINE, 2, 6, 1, mesh_beam_line,
+     "elements, start, end", NULL},
+    {"beam_arc", "beam", ANCF_ELEMENT_LINE, 2, 6, 1, mesh_beam_arc,
+     "elements, center, radius, angles_deg, plane", NULL},
+    {"shell_parallelogram", "shell", ANCF_ELEMENT_SURFACE, 4, 9, 1,
+     mesh_shell_parallelogram,
+     "elements, origin, lengths, angle_deg, plane", NULL},
+    {"shell_cylinder", "shell", ANCF_ELEMENT_SURFACE, 4, 9, 1,
+     mesh_shell_cylinder,
+     "elements, center, axis, radius, angles_deg, length, skew_deg, "
+     "cut_slopes",
+     NULL},
+    {"rigid_body", "rigid", ANCF_ELEMENT_RIGID, 1, 12, 0,
+     case_mesh_rigid_body,
+     "mass, inertia, center_of_mass, shape, density, origin, axes, "
+     "rotation, size",
+     "rigid_frame"},
+    {NULL, NULL, 0, 0, 0, 0, NULL, NULL, NULL}};
+
+/* The body type of `type:`, or a refusal listing the known ones. */
+static int find_body_type(loader *L, cnode *type,
+                          const struct body_type **out) {
+  char known[256];
+  size_t used = 0;
+  known[0] = '\0';
+  for (const struct body_type *bt = body_types; bt->type; bt++) {
+    if (strcmp(bt->type, type->scalar) == 0) {
+      *out = bt;
+      return ANCF_OK;
+    }
+    used += (size_t)snprintf(known + used, sizeof known - used, "%s%s",
+                             used ? ", " : "", bt->type);
+  }
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: unknown body type '%s' (known: %s)",
+                   case_where(L, type), type->scalar, known);
+}
 
 /* The element type of a body: the body type's, or `element:`, which must
- * have the mesh's node layout. */
-static int body_element(loader *L, cnode *b, cnode *v,
-                        const struct body_type *bt, const ancf_mesh *mesh,
+ * be of the body type's kind and fit its mesh: as many nodes per element,
+ * and as many coordinates per node or fewer (a node keeps the first
+ * ones: the position, then the gradients). */
+static int body_element(loader *L, cnode *b, const struct body_type *bt,
                         const ancf_element_type **out) {
+  cnode *v = cn_get(b, "element");
   const char *name = bt->element;
   if (v) {
     ANCF_CALL(case_expect_kind(L, v, CN_SCALAR, "element"));
@@ -462,20 +445,27 @@ static int body_element(loader *L, cnode *b, cnode *v,
     return ancf_fail(L->err, v ? ANCF_ERR_INPUT : ANCF_ERR_INTERNAL,
                      "%s: no element type '%s' in this build",
                      case_where(L, v ? v : b), name);
-  if (T->coords_per_node != mesh->coords_per_node ||
-      T->nodes != mesh->nodes_per_element)
+  if (T->nodes != bt->nodes || T->coords_per_node > bt->coords ||
+      T->coords_per_node % 3 != 0)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: element '%s' has %d nodes of %d coordinates, and a "
-                     "%s body's mesh has %d of %d",
+                     "%s body's mesh has %d of %d (an element takes a mesh "
+                     "of its nodes per element, whose nodes carry its "
+                     "coordinates or more)",
                      case_where(L, v), name, T->nodes, T->coords_per_node,
-                     bt->type, mesh->nodes_per_element, mesh->coords_per_node);
+                     bt->type, bt->nodes, bt->coords);
+  if (!(T->kind & bt->kind))
+    return ancf_fail(L->err, ANCF_ERR_INPUT,
+                     "%s: element '%s' is not of the kind a %s body meshes "
+                     "(a line, a surface or a rigid body)",
+                     case_where(L, v), name, bt->type);
   *out = T;
   return ANCF_OK;
 }
 
 /* name, material (and its density where the solver needs a mass matrix;
- * optional for a rigid body, whose mass is its own), gauss_points: the
- * keys every body has. */
+ * optional for a rigid body, whose mass is its own): the keys every body
+ * has. */
 static int body_common(loader *L, cnode *b, int material, ancf_body *body,
                        case_body_info *info) {
   ancf_scene *m = L->m;
@@ -508,10 +498,48 @@ static int body_common(loader *L, cnode *b, int material, ancf_body *body,
   info->params.E = mat->E;
   info->params.nu = mat->nu;
   info->params.rho = mat->has_rho ? mat->rho : 0.0;
-  if ((v = cn_get(b, "gauss_points")))
-    ANCF_CALL(case_read_int(L, v, "gauss_points", 1, 20,
-                            &info->params.gauss_points));
   return ANCF_OK;
+}
+
+/* The element type's keys (its parameter table) into info->params. */
+static int element_params(loader *L, cnode *b, const char *what,
+                          const ancf_element_type *T, case_body_info *info) {
+  case_params P;
+  int rc = case_read_param_values(L, b, what, T->params, &P);
+  if (rc == ANCF_OK && T->set_params) {
+    int bad = -1;
+    ancf_error why;
+    if (T->set_params(P.v, &info->params, &bad, &why) != ANCF_OK)
+      rc = case_param_error(L, &P, b, bad, &why);
+  }
+  case_params_free(&P);
+  return rc;
+}
+
+/* After meshing: no key but the body type's and the element type's, and
+ * the thin-body checks of the element's model. */
+static int body_checks(loader *L, cnode *b, const char *what,
+                       const struct body_type *bt, const ancf_element_type *T,
+                       const ancf_body *body, const case_body_info *info,
+                       const ancf_mesh *mesh) {
+  char common[256], keys[512];
+  snprintf(common, sizeof common, "name, type, material, element, %s",
+           bt->keys);
+  case_param_keys(common, T->params, keys, sizeof keys);
+  ANCF_CALL(cn_check_unused(b, what, keys, L->err));
+  if (mesh->coords_per_node != bt->coords ||
+      mesh->nodes_per_element != bt->nodes)
+    return ancf_fail(L->err, ANCF_ERR_INTERNAL,
+                     "%s: body type %s made a mesh of %d nodes of %d "
+                     "coordinates, not of its %d of %d",
+                     case_where(L, b), bt->type, mesh->nodes_per_element,
+                     mesh->coords_per_node, bt->nodes, bt->coords);
+  if (!T->thickness)
+    return ANCF_OK;
+  const char *measure = "thickness";
+  double t = T->thickness(&info->params, &measure);
+  return case_check_thin(L, b, body->name, measure, t, mesh->thin_radius,
+                         mesh->thin_span, mesh->thin_edge);
 }
 
 static int case_load_body(loader *L, cnode *b) {
@@ -523,29 +551,30 @@ static int case_load_body(loader *L, cnode *b) {
   memset(info, 0, sizeof *info);
   info->where = b;
   cnode *type;
+  const struct body_type *bt = NULL;
+  const ancf_element_type *T = NULL;
   ANCF_CALL(case_need(L, b, "type", "a body", &type));
   ANCF_CALL(case_expect_kind(L, type, CN_SCALAR, "body type"));
-  const struct body_type *bt = body_types;
-  while (bt->type && strcmp(bt->type, type->scalar) != 0)
-    bt++;
-  if (!bt->type)
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: unknown body type '%s' (known: beam_line, beam_arc, "
-                     "shell_parallelogram, shell_cylinder, rigid_body)",
-                     case_where(L, type), type->scalar);
+  ANCF_CALL(find_body_type(L, type, &bt));
   ANCF_CALL(body_common(L, b, bt->material, body, info));
   info->node_constraint = bt->node_constraint;
-  cnode *element = cn_get(b, "element"); /* read after meshing */
+  ANCF_CALL(body_element(L, b, bt, &T));
+  char what[128];
+  if (strcmp(T->name, bt->element) == 0)
+    snprintf(what, sizeof what, "a %s body", bt->type);
+  else
+    snprintf(what, sizeof what, "a %s body of %s elements", bt->type,
+             T->name);
+  ANCF_CALL(element_params(L, b, what, T, info));
   ancf_mesh mesh;
   memset(&mesh, 0, sizeof mesh);
   const case_material *mat =
       info->material >= 0 ? &L->materials[info->material] : NULL;
   int rc = bt->mesh(L, b, body, mat, &info->params, &mesh);
-  const ancf_element_type *etype = NULL;
   if (rc == ANCF_OK)
-    rc = body_element(L, b, element, bt, &mesh, &etype);
+    rc = body_checks(L, b, what, bt, T, body, info, &mesh);
   if (rc == ANCF_OK)
-    rc = case_add_mesh(L, body, &mesh, etype);
+    rc = case_add_mesh(L, body, &mesh, T);
   ancf_mesh_free(&mesh);
   if (rc == ANCF_OK)
     m->nbodies++;

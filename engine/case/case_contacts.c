@@ -49,8 +49,8 @@ static int contact_bodies(loader *L, cnode *n, int *bodies, int *nb) {
     cnode *item = n->kind == CN_SEQ ? n->items[i] : n;
     int b;
     ANCF_CALL(case_find_body(L, item, &b));
-    int dim = L->m->bodies[b].type->dim;
-    if (dim != 1 && dim != 2)
+    if (!(L->m->bodies[b].type->kind &
+          (ANCF_ELEMENT_LINE | ANCF_ELEMENT_SURFACE)))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: body '%s' is rigid: contact is for beams and "
                        "shells against a primitive (carry the primitive by "
@@ -146,7 +146,7 @@ static int contact_primitive(loader *L, cnode *with, ancf_contact_pair *P) {
   int b;
   ANCF_CALL(case_find_body(L, bn, &b));
   const ancf_body *bd = &L->m->bodies[b];
-  if (bd->type->dim != 3)
+  if (!(bd->type->kind & ANCF_ELEMENT_RIGID))
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: body '%s' is not a rigid body: a primitive moves "
                      "with a rigid body (or stays with ground: leave body: "
@@ -208,10 +208,12 @@ static int contact_friction(loader *L, cnode *f, int dynamic,
 static int contact_radius(loader *L, cnode *e, const cnode *bn,
                           const int *bodies, int nb, double *R) {
   const ancf_scene *m = L->m;
-  int dim = m->bodies[bodies[0]].type->dim;
-  const char *key = dim == 1 ? "radius" : "offset";
+  /* lines touch at a radius about their centre line, surfaces at an
+   * offset from their mid-surface */
+  unsigned line = m->bodies[bodies[0]].type->kind & ANCF_ELEMENT_LINE;
+  const char *key = line ? "radius" : "offset";
   for (int i = 1; i < nb; i++)
-    if (m->bodies[bodies[i]].type->dim != dim)
+    if ((m->bodies[bodies[i]].type->kind & ANCF_ELEMENT_LINE) != line)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: a pair's bodies are all beams or all shells "
                        "(one radius or offset for the pair): make two pairs",
@@ -222,7 +224,7 @@ static int contact_radius(loader *L, cnode *e, const cnode *bn,
   *R = INFINITY;
   for (int i = 0; i < nb; i++) {
     double r;
-    if (dim == 1)
+    if (line)
       ANCF_CALL(section_radius(L, bodies[i], &r));
     else
       r = 0.5 * L->body_info[bodies[i]].params.thickness;
@@ -267,10 +269,10 @@ static int contact_law(loader *L, cnode *e, ancf_contact_pair *P) {
   return ANCF_OK;
 }
 
-static int contact_numerics(loader *L, cnode *e, int dim, ancf_contact_pair *P,
-                            int *allow_initial) {
+static int contact_numerics(loader *L, cnode *e, const ancf_element_type *T,
+                            ancf_contact_pair *P, int *allow_initial) {
   cnode *v;
-  P->points = dim == 1 ? 4 : 3;
+  P->points = (T->kind & ANCF_ELEMENT_LINE) ? 4 : 3;
   if ((v = cn_get(e, "points")))
     ANCF_CALL(
         case_read_int(L, v, "points", 1, ANCF_CONTACT_MAX_POINTS, &P->points));
@@ -358,7 +360,7 @@ static int contact_beams(loader *L, cnode *e, int index, pair_bodies *B,
   ancf_contact_pair *P = &m->contacts[index];
   cnode *v;
   for (int i = 0; i < B->n; i++)
-    if (m->bodies[B->b[i]].type->dim != 1)
+    if (!(m->bodies[B->b[i]].type->kind & ANCF_ELEMENT_LINE))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: body '%s' is a shell: contact between bodies is "
                        "for beams (a shell against rigid primitives only)",
@@ -371,7 +373,7 @@ static int contact_beams(loader *L, cnode *e, int index, pair_bodies *B,
     cnode *wb = cn_get(with, "bodies");
     ANCF_CALL(contact_bodies(L, wb, B->other, &B->nother));
     for (int i = 0; i < B->nother; i++) {
-      if (m->bodies[B->other[i]].type->dim != 1)
+      if (!(m->bodies[B->other[i]].type->kind & ANCF_ELEMENT_LINE))
         return ancf_fail(L->err, ANCF_ERR_INPUT,
                          "%s: body '%s' is a shell: contact between bodies "
                          "is for beams",
@@ -407,7 +409,8 @@ static int contact_beams(loader *L, cnode *e, int index, pair_bodies *B,
     ANCF_CALL(case_read_positive(L, v, "self_exclusion", &exclusion));
   }
   int allow_initial;
-  ANCF_CALL(contact_numerics(L, e, 1, P, &allow_initial));
+  ANCF_CALL(
+      contact_numerics(L, e, m->bodies[B->b[0]].type, P, &allow_initial));
   ANCF_CALL(cn_check_unused(e, "a beam contact",
                             "name, bodies, with, self, radius, stiffness, "
                             "point_stiffness, damping, onset, friction, "
@@ -490,7 +493,7 @@ static int contact_one(loader *L, cnode *e, int index, pair_bodies *all,
   ANCF_CALL(contact_law(L, e, P));
   int allow_initial;
   ANCF_CALL(
-      contact_numerics(L, e, m->bodies[B->b[0]].type->dim, P, &allow_initial));
+      contact_numerics(L, e, m->bodies[B->b[0]].type, P, &allow_initial));
   ANCF_CALL(cn_check_unused(e, "a contact",
                             "name, bodies, with, radius, offset, stiffness, "
                             "damping, onset, friction, points, "

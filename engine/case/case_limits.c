@@ -10,7 +10,8 @@
  * The estimate (bytes) is
  *   32 MiB + sum over elements of (reference data + ndof^2 * b_e * w)
  *          + ncoord * b_c,
- * w = max(1, log2(n_s) / 10) for the n_s surface (shell) elements, 1 for
+ * w = max(1, log2(n_s) / 10) for the n_s surface elements (kind SURFACE,
+ * elements/element.h), 1 for
  * the others,
  * with b_e, b_c the solver's memory_per_entry and memory_per_coordinate
  * (solver.h). They were calibrated against the peak resident memory of
@@ -121,7 +122,7 @@ int case_check_memory(loader *L) {
     double e = (double)t->ndof * (double)t->ndof;
     data += (double)((t->data_size + 15) / 16 * 16);
     entries += e;
-    if (t->dim == 2)
+    if (t->kind & ANCF_ELEMENT_SURFACE)
       surface += e, nsurface++;
   }
   /* the LU factors of a surface mesh fill in like n log n (nested

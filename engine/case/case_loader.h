@@ -121,6 +121,15 @@ typedef struct case_params {
 int case_read_params(loader *L, cnode *map, const char *what,
                      const char *common_keys, const ancf_param *params,
                      case_params *P);
+/* The same without the check of unused keys (params may be NULL: none),
+ * for a map whose keys come from two tables (a body block: its body
+ * type's and its element type's). */
+int case_read_param_values(loader *L, cnode *map, const char *what,
+                           const ancf_param *params, case_params *P);
+/* "common_keys, key1, key2, ...": the keys of a table after common_keys
+ * (either may be empty), for cn_check_unused. */
+void case_param_keys(const char *common_keys, const ancf_param *params,
+                     char *keys, size_t size);
 void case_params_free(case_params *P);
 /* Material points (docs/case-format.md, "Points"): a selector of one node,
  * {body, local: [X, Y, Z]} (a rigid body) or {body, element, xi} (inside

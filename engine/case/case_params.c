@@ -154,16 +154,17 @@ static int nearest_point(loader *L, cnode *xn, int body, int *k, double *xi,
   const ancf_body *bd = &m->bodies[body];
   double x[3], S[ANCF_POINT_MAX_BLOCKS], e0[3 * ANCF_POINT_MAX_BLOCKS];
   ANCF_CALL(case_read_vec3(L, xn, "nearest", x));
-  int dim = bd->type->dim, ng = 16;
+  int dim = bd->type->dim, ng = 16; /* the element's parametric dimension */
   double best = INFINITY;
-  if (dim > 2 || bd->type->ndof / 3 > ANCF_POINT_MAX_BLOCKS)
+  if ((bd->type->kind & ANCF_ELEMENT_RIGID) ||
+      bd->type->ndof / 3 > ANCF_POINT_MAX_BLOCKS)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: nearest: is for beams and shells; give a rigid "
                      "body's point as local: [X, Y, Z]",
                      case_where(L, xn));
   for (int j = 0; j < bd->nelements; j++)
     for (int a = 0; a <= ng; a++)
-      for (int b = 0; b <= (dim == 2 ? ng : 0); b++) {
+      for (int b = 0; b <= (dim > 1 ? ng : 0); b++) {
         double t[3] = {(double)a / ng, (double)b / ng, 0.0};
         double d = distance2(m, bd->first_element + j, t, x, S, e0);
         if (d < best)
@@ -228,7 +229,7 @@ static int point_in_element(loader *L, cnode *n, ancf_point_ref *P) {
                        case_where(L, near));
     ANCF_CALL(nearest_point(L, near, body, &k, xi, &dist));
   } else if (loc) {
-    if (T->dim != 3)
+    if (!(T->kind & ANCF_ELEMENT_RIGID))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: local: is a point of a rigid body; body '%s' is "
                        "not one (give element: and xi:)",
@@ -241,7 +242,8 @@ static int point_in_element(loader *L, cnode *n, ancf_point_ref *P) {
                        "index) and xi: (%d coordinate(s) in [0, 1])",
                        case_where(L, n), bd->name, T->dim);
     ANCF_CALL(case_read_int(L, el, "element", 0, bd->nelements - 1, &k));
-    if (xn->kind != CN_SEQ || xn->n != T->dim || T->dim > 2)
+    if (xn->kind != CN_SEQ || xn->n != T->dim ||
+        (T->kind & ANCF_ELEMENT_RIGID))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: xi must be a list of %d number(s) in [0, 1]",
                        case_where(L, xn), T->dim);
@@ -268,7 +270,7 @@ static int point_in_element(loader *L, cnode *n, ancf_point_ref *P) {
   P->node = -1;
   P->body = body;
   P->frame = -1;
-  if (T->dim == 3) /* a rigid body's point carries the body's frame */
+  if (T->kind & ANCF_ELEMENT_RIGID) /* its point carries the body's frame */
     point_frame(m, m->element_nodes[m->element_node_start[e]], P);
   return ANCF_OK;
 }
@@ -331,6 +333,48 @@ static int param_joint(loader *L, cnode *n, ancf_param_value *v) {
                    case_where(L, n), n->scalar);
 }
 
+/* A cross-section (engine/base/params.h): numbers [A, I, R], I 0 when
+ * {A} alone is given, R the inscribed radius (0 for {A, I}). */
+static int param_section(loader *L, cnode *s, ancf_param_value *v) {
+  ANCF_CALL(case_expect_kind(L, s, CN_MAP, "section"));
+  v->numbers = calloc(3, sizeof(double));
+  if (!v->numbers)
+    return ancf_fail(L->err, ANCF_ERR_MEMORY, "out of memory");
+  v->nnumbers = 3;
+  double *A = &v->numbers[0], *I = &v->numbers[1], *R = &v->numbers[2], h;
+  cnode *shape = cn_get(s, "shape"), *n;
+  if (!shape) {
+    ANCF_CALL(case_need(L, s, "A", "a section without shape:", &n));
+    ANCF_CALL(case_read_positive(L, n, "section area A", A));
+    if ((n = cn_get(s, "I")))
+      ANCF_CALL(case_read_positive(L, n, "second moment of area I", I));
+    return cn_check_unused(s, "section", "shape, A, I", L->err);
+  }
+  ANCF_CALL(case_expect_kind(L, shape, CN_SCALAR, "section shape"));
+  if (strcmp(shape->scalar, "square") == 0) {
+    ANCF_CALL(case_need(L, s, "side", "a square section", &n));
+    ANCF_CALL(case_read_positive(L, n, "side", &h));
+    *A = h * h;
+    *I = h * h * h * h / 12.0;
+    *R = 0.5 * h;
+    return cn_check_unused(s, "a square section", "shape, side", L->err);
+  }
+  if (strcmp(shape->scalar, "circle") == 0) {
+    ANCF_CALL(case_need(L, s, "diameter", "a circular section", &n));
+    ANCF_CALL(case_read_positive(L, n, "diameter", &h));
+    *A = M_PI * h * h / 4.0;
+    *I = M_PI * h * h * h * h / 64.0;
+    *R = 0.5 * h;
+    return cn_check_unused(s, "a circular section", "shape, diameter",
+                           L->err);
+  }
+  return ancf_fail(L->err, ANCF_ERR_INPUT,
+                   "%s: unknown section shape '%s' (square, circle; or give A "
+                   "and I without shape:). This beam's bending stiffness is "
+                   "isotropic: one I for both directions",
+                   case_where(L, shape), shape->scalar);
+}
+
 /* One parameter p from map's key, into v. */
 static int read_param(loader *L, cnode *map, const char *what,
                       const ancf_param *p, ancf_param_value *v,
@@ -372,6 +416,12 @@ static int read_param(loader *L, cnode *map, const char *what,
     return case_read_choice(L, n, p->key, "body", "world", &v->flag);
   case ANCF_PARAM_JOINT:
     return param_joint(L, n, v);
+  case ANCF_PARAM_SECTION:
+    return param_section(L, n, v);
+  case ANCF_PARAM_WORD:
+    ANCF_CALL(case_expect_kind(L, n, CN_SCALAR, p->key));
+    v->word = n->scalar;
+    return ANCF_OK;
   default:
     return ancf_fail(L->err, ANCF_ERR_INTERNAL,
                      "%s: parameter '%s' of unknown kind %d", what, p->key,
@@ -379,12 +429,11 @@ static int read_param(loader *L, cnode *map, const char *what,
   }
 }
 
-int case_read_params(loader *L, cnode *map, const char *what,
-                     const char *common_keys, const ancf_param *params,
-                     case_params *P) {
+int case_read_param_values(loader *L, cnode *map, const char *what,
+                           const ancf_param *params, case_params *P) {
   int n = 0;
   memset(P, 0, sizeof *P);
-  while (params[n].key)
+  while (params && params[n].key)
     n++;
   if (n > CASE_MAX_PARAMS)
     return ancf_fail(L->err, ANCF_ERR_INTERNAL,
@@ -392,11 +441,23 @@ int case_read_params(loader *L, cnode *map, const char *what,
   P->n = n;
   for (int i = 0; i < P->n; i++)
     ANCF_CALL(read_param(L, map, what, &params[i], &P->v[i], &P->where[i]));
+  return ANCF_OK;
+}
+
+void case_param_keys(const char *common_keys, const ancf_param *params,
+                     char *keys, size_t size) {
+  size_t used = (size_t)snprintf(keys, size, "%s", common_keys);
+  for (int i = 0; params && params[i].key && used < size; i++)
+    used += (size_t)snprintf(keys + used, size - used, "%s%s",
+                             used ? ", " : "", params[i].key);
+}
+
+int case_read_params(loader *L, cnode *map, const char *what,
+                     const char *common_keys, const ancf_param *params,
+                     case_params *P) {
+  ANCF_CALL(case_read_param_values(L, map, what, params, P));
   char keys[512];
-  size_t used = (size_t)snprintf(keys, sizeof keys, "%s", common_keys);
-  for (int i = 0; i < P->n && used < sizeof keys; i++)
-    used += (size_t)snprintf(keys + used, sizeof keys - used, ", %s",
-                             params[i].key);
+  case_param_keys(common_keys, params, keys, sizeof keys);
   return cn_check_unused(map, what, keys, L->err);
 }
 

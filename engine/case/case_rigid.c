@@ -215,11 +215,8 @@ int case_mesh_rigid_body(loader *L, cnode *b, const ancf_body *body,
   ANCF_CALL(read_frame(L, b, axes));
   if ((v = cn_get(b, "size")))
     ANCF_CALL(case_read_positive(L, v, "size", &P.size));
-  ANCF_CALL(cn_check_unused(b, "a rigid_body body",
-                            "name, type, material, mass, inertia, "
-                            "center_of_mass, shape, density, origin, axes, "
-                            "rotation, size, element",
-                            L->err));
+  /* its keys are checked by the loader (case_bodies.c, the body-type
+   * table) */
   /* J = Int X X^T dm about the origin = (tr I / 2) 1 - I + m c c^T */
   double tr = P.inertia[0] + P.inertia[4] + P.inertia[8];
   p->mass = P.mass;

@@ -62,7 +62,7 @@ static int probe_direction(loader *L, cnode *v, ancf_probe *p) {
     ANCF_CALL(case_read_point(L, v, "a probe", &p->point));
     int need = p->kind == ANCF_PROBE_NORMAL ? 2 : 1;
     const ancf_element_type *T = m->bodies[p->point.body].type;
-    if (T->dim == 3 || p->point.nframe < need)
+    if ((T->kind & ANCF_ELEMENT_RIGID) || p->point.nframe < need)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: probe '%s': a %s needs a %s node (this one is "
                        "of a %s body)",
@@ -83,7 +83,8 @@ static int probe_direction(loader *L, cnode *v, ancf_probe *p) {
   for (int i = 0; i < xn->n && i < 2; i++)
     ANCF_CALL(case_read_number(L, xn->items[i], &xi[i]));
   const ancf_element_type *T = m->bodies[body].type;
-  if (T->dim == 3 || (p->kind == ANCF_PROBE_NORMAL && T->dim != 2))
+  if (!(T->kind & (ANCF_ELEMENT_LINE | ANCF_ELEMENT_SURFACE)) ||
+      (p->kind == ANCF_PROBE_NORMAL && !(T->kind & ANCF_ELEMENT_SURFACE)))
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: probe '%s': a %s is a direction of a %s; body "
                      "'%s' is a %s (a gradient-deficient beam has no "

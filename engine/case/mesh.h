@@ -6,13 +6,18 @@
 /* Reference nodal coordinates of a generated body. */
 typedef struct ancf_mesh {
   int nnodes, nelements;
-  int coords_per_node;   /* 6 (beam: r, r_x) */
+  int coords_per_node;   /* 6 (lines: r, r_x), 9 (surfaces: r, r_x, r_y),
+                            12 (a rigid body: r, a, b, c) */
   int nodes_per_element;
   double *q;             /* [nnodes * coords_per_node]                       */
   int *connectivity;     /* [nelements * nodes_per_element]                  */
   double length_scale;   /* element size                                    */
   int nx, ny;            /* shells: grid of nx x ny elements, node (i, j) is
                             j (nx + 1) + i; beams: nx = elements, ny = 0     */
+  /* the body's radius of curvature (0: straight), smallest span and
+   * shortest element edge, for the thin-body checks (set by the loader's
+   * body types, engine/case/case_bodies.c; 0 where they do not apply) */
+  double thin_radius, thin_span, thin_edge;
 } ancf_mesh;
 
 /* Straight beam from a to b, n elements; r_x = unit tangent. */

@@ -84,7 +84,8 @@ static const char *const scene_rigid_component[12] = {
 void ancf_scene_describe_coordinate(const ancf_scene *s, int coord, char *buf,
                                     size_t size) {
   int node = s->coord_node[coord], k = coord - s->node_offset[node];
-  int rigid = s->node_ncoord[node] == 12;
+  int rigid =
+      (s->bodies[s->node_body[node]].type->kind & ANCF_ELEMENT_RIGID) != 0;
   const char *name = k < 0                ? "a coordinate"
                      : rigid && k < 12    ? scene_rigid_component[k]
                      : !rigid && k < 9    ? scene_component[k]

@@ -1,16 +1,19 @@
 /* vtk.c - the VTU file of one output step and its line in the PVD series
  * (ParaView, VTK, meshio).
  *
- * Geometry, sampled inside each element so that curvature shows:
- *   - beams: vtk_samples + 1 points along each element, joined by
+ * Geometry, sampled inside each element so that curvature shows, as its
+ * element type declares (output_cell, elements/element.h):
+ *   - ANCF_CELL_LINE (beams, trusses; a rigid body: a segment along its
+ *     first axis): vtk_samples + 1 points along each element, joined by
  *     VTK_LINE cells (poly-lines are dropped by meshio);
- *   - shells: a (g + 1)^2 grid of points per element, g = vtk_samples / 2,
- *     as VTK_QUAD cells; with output.vtk_shells: surface, one continuous
- *     grid per shell body (points shared across element edges);
- *   - rigid bodies: a segment of lines along the body's first axis.
+ *   - ANCF_CELL_QUAD (shells): a (g + 1)^2 grid of points per element, g =
+ *     vtk_samples / 2, as VTK_QUAD cells; with output.vtk_shells: surface,
+ *     one continuous grid per body of a surface kind (points shared across
+ *     element edges);
+ *   - ANCF_CELL_NONE: nothing.
  * Cell data: body_id, element_id (the scene's element index), element_type
- * (1 beam, 2 shell, 3 rigid body: the element type's parametric
- * dimension). Point data: displacement from the reference configuration,
+ * (the type's 1-based position in the element registry: 1 beam, 2 shell, 3
+ * rigid body, 4 truss). Point data: displacement from the reference configuration,
  * velocity (dynamic runs), and each element type's strain measures and its
  * strain energy density (the element's strains op; 0 at points of types
  * that do not have that measure); with contacts, contact_pressure (normal
@@ -52,14 +55,20 @@ typedef struct vtk_frame {
   int element;                  /* the element e, e0, ev hold (-1: none) */
 } vtk_frame;
 
+static int cell_of(const ancf_scene *m, int k) {
+  return m->element_type[k]->output_cell;
+}
+
 static int grid_of(const ancf_case *cs, int k) {
   int ns = cs->output.vtk_samples;
-  return cs->scene->element_type[k]->dim != 2 ? ns : (ns / 2 > 1 ? ns / 2 : 1);
+  return cell_of(cs->scene, k) != ANCF_CELL_QUAD ? ns
+                                                 : (ns / 2 > 1 ? ns / 2 : 1);
 }
 
 static int surface_body(const ancf_case *cs, const ancf_body *b) {
   return cs->output.vtk_shells_surface && b->nelements > 0 && b->ny > 0 &&
-         cs->scene->element_type[b->first_element]->dim == 2;
+         cell_of(cs->scene, b->first_element) == ANCF_CELL_QUAD &&
+         (b->type->kind & ANCF_ELEMENT_SURFACE);
 }
 
 /* Points and cells of the frame. */
@@ -77,9 +86,13 @@ static void count(vtk_frame *F) {
     for (int k = body->first_element;
          k < body->first_element + body->nelements; k++) {
       long g = grid_of(F->cs, k);
-      int shell = m->element_type[k]->dim == 2;
-      F->npts += shell ? (g + 1) * (g + 1) : g + 1;
-      F->ncells += shell ? g * g : g;
+      int cell = cell_of(m, k);
+      F->npts += cell == ANCF_CELL_QUAD   ? (g + 1) * (g + 1)
+                 : cell == ANCF_CELL_LINE ? g + 1
+                                          : 0;
+      F->ncells += cell == ANCF_CELL_QUAD   ? g * g
+                   : cell == ANCF_CELL_LINE ? g
+                                            : 0;
     }
   }
 }
@@ -202,14 +215,16 @@ static void add_cell(vtk_frame *F, int k, int type, const long *pts, int n) {
   F->types[c] = (uint8_t)type;
   F->element_id[c] = k;
   F->body_id[c] = ancf_scene_body_of_element(F->m, k);
-  F->element_type[c] = F->m->element_type[k]->dim;
+  F->element_type[c] = ancf_element_type_index(F->m->element_type[k]);
 }
 
 /* One element on its own points: a line of g + 1 points or a quad grid. */
 static void fill_element(vtk_frame *F, int k) {
   int g = grid_of(F->cs, k);
   long base = F->ip;
-  if (F->m->element_type[k]->dim != 2) {
+  if (cell_of(F->m, k) == ANCF_CELL_NONE)
+    return;
+  if (cell_of(F->m, k) == ANCF_CELL_LINE) {
     for (int s = 0; s <= g; s++) {
       double xi[3] = {(double)s / g, 0.0, 0.0};
       sample(F, F->ip++, k, xi);

@@ -93,7 +93,8 @@ static int add_bodies(ancf_beam_set *B, const ancf_scene *s, const int *bodies,
     for (int k = bd->first_element; k < bd->first_element + bd->nelements;
          k++) {
       const ancf_element_type *T = s->element_type[k];
-      if (T->dim != 1 || T->ndof / 3 != ANCF_BEAM_MAX_BLOCKS)
+      if (!(T->kind & ANCF_ELEMENT_LINE) ||
+          T->ndof / 3 != ANCF_BEAM_MAX_BLOCKS)
         return ancf_fail(err, ANCF_ERR_INPUT,
                          "beam against beam: body '%s' is not a beam",
                          bd->name);

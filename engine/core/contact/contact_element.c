@@ -144,7 +144,8 @@ int ancf_contact_element_build(ancf_force_element *fe, const ancf_scene *s,
   D->dim = T->dim;
   D->nblocks = T->ndof / 3;
   D->npts = T->dim > 1 ? pair->points * pair->points : pair->points;
-  if (T->dim > 2 || D->nblocks > CE_MAX_BLOCKS || !T->material_point)
+  if (!(T->kind & (ANCF_ELEMENT_LINE | ANCF_ELEMENT_SURFACE)) ||
+      D->nblocks > CE_MAX_BLOCKS || !T->material_point)
     return ancf_fail(err, ANCF_ERR_INPUT,
                      "contact is for beams and shells, not for element type "
                      "'%s'",
@@ -464,7 +465,7 @@ void ancf_contact_sample(const ancf_scene *s, int k, const double *xi,
   const void *data = ancf_scene_element_data(s, k);
   for (int p = 0; p < s->ncontacts; p++) {
     if (s->contacts[p].beams) {
-      if (T->dim == 1)
+      if (T->kind & ANCF_ELEMENT_LINE)
         ancf_beam_contact_sample(s, &s->contacts[p], k, xi[0], q, pressure);
       continue;
     }

@@ -34,7 +34,7 @@
 
 int ancf_rigid_body_node(const ancf_scene *s, int b) {
   const ancf_body *bd = &s->bodies[b];
-  if (bd->type->dim != 3 || bd->nelements != 1)
+  if (!(bd->type->kind & ANCF_ELEMENT_RIGID) || bd->nelements != 1)
     return -1;
   return s->element_nodes[s->element_node_start[bd->first_element]];
 }
@@ -118,8 +118,10 @@ int ancf_body_point(const ancf_scene *s, int b, int element,
   if (element < 0 || element >= bd->nelements || !T->material_point ||
       T->ndof / 3 > ANCF_POINT_MAX_BLOCKS)
     return ANCF_ERR_INPUT;
-  for (int d = 0; d < T->dim && d < 2; d++)
-    if (T->dim < 3 && !(xi[d] >= 0.0 && xi[d] <= 1.0))
+  /* element coordinates in [0, 1]^dim; a rigid body's are body-frame
+   * coordinates */
+  for (int d = 0; d < T->dim && !(T->kind & ANCF_ELEMENT_RIGID); d++)
+    if (!(xi[d] >= 0.0 && xi[d] <= 1.0))
       return ANCF_ERR_INPUT;
   int e = bd->first_element + element, nb = 0;
   double S[ANCF_POINT_MAX_BLOCKS];
@@ -139,7 +141,7 @@ int ancf_body_point(const ancf_scene *s, int b, int element,
   P->node = -1;
   P->body = b;
   P->frame = -1;
-  if (T->dim == 3) { /* a rigid body's point carries the body's frame */
+  if (T->kind & ANCF_ELEMENT_RIGID) { /* its point carries the frame */
     int node = s->element_nodes[s->element_node_start[e]];
     P->frame = s->node_offset[node] + 3;
     P->nframe = 3;
