@@ -41,7 +41,8 @@ static int prescribed_build(ancf_constraint *c, const ancf_constraint_args *a,
                          nc,
                          nc == 12  ? "a.x ... c.z: a rigid body"
                          : nc > 6 ? "rx.x, rx.y, rx.z, ry.x, ry.y, ry.z"
-                                  : "rx.x, rx.y, rx.z");
+                         : nc > 3 ? "rx.x, rx.y, rx.z"
+                                  : "no gradients: a truss node");
       }
   ANCF_CALL(ancf_coupling_create(c, at->nnodes * comp->ncomponents, err));
   ancf_coupling *k = c->data;

@@ -107,6 +107,9 @@ static int revolute_pairing(const ancf_point_ref *at, const ancf_point_ref *to,
                                         "shell edge is the hinge joint)"
                    : odd->nframe == 1 ? "a beam node, as is the other (no "
                                         "frame carries the axis)"
+                   : odd->node >= 0   ? "a node without gradients (a "
+                                        "truss's: it carries no directions; "
+                                        "a spherical joint holds it)"
                                       : "a point inside an element (it "
                                         "carries no directions)");
 }

@@ -104,6 +104,14 @@ static int weld_check_sides(const ancf_point_ref *at, const ancf_point_ref *to,
                      "a weld joins two bodies (or a body and ground), not a "
                      "body to itself");
   }
+  if (at->nframe == 0 && at->node >= 0) {
+    *bad = at_param;
+    return ancf_fail(err, ANCF_ERR_INPUT,
+                     "a weld holds directions, and node %d carries none (its "
+                     "element type has no gradient coordinates, as a "
+                     "truss's): hold its position by a spherical joint",
+                     at->node);
+  }
   if (at->nframe == 0) {
     *bad = at_param;
     return ancf_fail(err, ANCF_ERR_INPUT,

@@ -6,10 +6,14 @@
  *   - load: build, apply or constant_force, size, follower;
  *   - solver: configure, run;
  *   - element: init_reference, energy, elastic_force, elastic_jacobian,
- *     mass, position, ndof = nodes * coords_per_node;
+ *     mass, gravity, position, material_point, ndof = nodes *
+ *     coords_per_node, and its kind flags consistent with its ops (a line,
+ *     a surface with edges, a rigid body of one 12-coordinate node), its
+ *     output cell and its case-file keys (check_kind, check_params);
  *   - force element: build, eval, report, unsymmetric, velocity_dependent.
  * The constraint, load and force registries are walked through their list
- * strings ("a, b, c") and find; the solvers through ancf_solver_at. */
+ * strings ("a, b, c") and find; the solvers and elements through their
+ * _at functions. */
 #include <stdio.h>
 #include <string.h>
 
@@ -123,32 +127,110 @@ static void test_solvers(void) {
   printf("solvers: %d\n", n);
 }
 
-static void test_elements(void) {
-  /* no list function: the types compiled in (elements/element_registry.c) */
-  static const char *const kinds[] = {"beam", "shell", "rigid"};
-  const int n = (int)(sizeof kinds / sizeof kinds[0]);
-  const char *names[MAXN];
-  for (int i = 0; i < n; i++) {
-    const ancf_element_type *T = ancf_element_type_find(kinds[i]);
-    names[i] = T ? T->name : NULL;
-    check(T != NULL, "element type not found", kinds[i]);
-    if (!T)
-      continue;
-    check(T->name && strcmp(T->name, kinds[i]) == 0, "name differs",
-          kinds[i]);
-    check(T->ndof == T->nodes * T->coords_per_node && T->ndof > 0,
-          "ndof != nodes * coords_per_node", kinds[i]);
-    check(T->init_reference != NULL, "init_reference NULL", kinds[i]);
-    check(T->energy != NULL, "energy NULL", kinds[i]);
-    check(T->elastic_force != NULL, "elastic_force NULL", kinds[i]);
-    check(T->elastic_jacobian != NULL, "elastic_jacobian NULL", kinds[i]);
-    check(T->mass != NULL, "mass NULL", kinds[i]);
-    check(T->position != NULL, "position NULL", kinds[i]);
-    check((T->strains == NULL) == (T->nstrains == 0),
-          "strains NULL iff nstrains 0", kinds[i]);
+/* An element type's kind flags against its ops (elements/element.h):
+ * exactly one kind; a line has dim 1 and a tangent along xi (material
+ * points, strains, drawn as lines); a surface has dim 2, edges
+ * (edge_load) and is drawn as quads; a rigid body has dim 3, one node of
+ * 12 coordinates [r, a, b, c] whose material point has 4 weights (1, X,
+ * Y, Z: it reads 3 body-frame coordinates), and no strains. */
+static void check_kind(const ancf_element_type *T, const char *name) {
+  unsigned all = ANCF_ELEMENT_LINE | ANCF_ELEMENT_SURFACE | ANCF_ELEMENT_RIGID;
+  unsigned k = T->kind;
+  check(k != 0 && (k & ~all) == 0 && (k & (k - 1)) == 0,
+        "kind is not exactly one of LINE, SURFACE, RIGID", name);
+  check(T->coords_per_node % 3 == 0 && T->coords_per_node >= 3,
+        "coords_per_node is not 3, 6, 9, ... (blocks of 3, position first)",
+        name);
+  check(T->material_point != NULL, "material_point NULL", name);
+  check(T->output_cell == ANCF_CELL_NONE || T->output_cell == ANCF_CELL_LINE ||
+            T->output_cell == ANCF_CELL_QUAD,
+        "output_cell out of range", name);
+  if (k & ANCF_ELEMENT_LINE) {
+    check(T->dim == 1, "a line with dim != 1", name);
+    check(T->edge_load == NULL, "a line with edge_load", name);
+    check(T->output_cell == ANCF_CELL_LINE, "a line not drawn as lines",
+          name);
+    check(T->strains != NULL, "a line without strains", name);
   }
+  if (k & ANCF_ELEMENT_SURFACE) {
+    check(T->dim == 2, "a surface with dim != 2", name);
+    check(T->edge_load != NULL, "a surface without edge_load", name);
+    check(T->output_cell == ANCF_CELL_QUAD, "a surface not drawn as quads",
+          name);
+    check(T->strains != NULL, "a surface without strains", name);
+    check(T->thickness != NULL, "a surface without a thickness", name);
+  }
+  if (k & ANCF_ELEMENT_RIGID) {
+    check(T->dim == 3, "a rigid body with dim != 3", name);
+    check(T->nodes == 1 && T->coords_per_node == 12,
+          "a rigid body not one node of 12 coordinates", name);
+    check(T->strains == NULL && T->edge_load == NULL,
+          "a rigid body with strains or edges", name);
+    double S[4] = {0, 0, 0, 0}, X[3] = {0.25, -0.5, 2.0};
+    check(T->material_point != NULL &&
+              T->material_point(NULL, X, S) == 0 && S[0] == 1.0 &&
+              S[1] == X[0] && S[2] == X[1] && S[3] == X[2],
+          "a rigid body's material point is not r + X a + Y b + Z c", name);
+  }
+}
+
+/* Its case-file keys: a table with set_params (or neither), keys unique
+ * and none of the keys every body has. */
+static void check_params(const ancf_element_type *T, const char *name) {
+  static const char *const body_keys[] = {"name", "type", "material",
+                                          "element", "elements"};
+  int n = 0;
+  while (T->params && T->params[n].key)
+    n++;
+  check((n > 0) == (T->set_params != NULL),
+        "params and set_params: both or neither", name);
+  check(n <= 16, "more than 16 parameters (CASE_MAX_PARAMS)", name);
+  for (int i = 0; i < n; i++) {
+    for (int j = i + 1; j < n; j++)
+      check(strcmp(T->params[i].key, T->params[j].key) != 0,
+            "a parameter key appears twice", name);
+    for (size_t b = 0; b < sizeof body_keys / sizeof body_keys[0]; b++)
+      check(strcmp(T->params[i].key, body_keys[b]) != 0,
+            "a parameter key is one of the body's own keys", name);
+  }
+}
+
+static void test_elements(void) {
+  /* the types compiled in, walked by ancf_element_type_at */
+  const char *names[MAXN];
+  int n = 0;
+  for (const ancf_element_type *T; n < MAXN && (T = ancf_element_type_at(n));
+       n++) {
+    const char *name = T->name;
+    names[n] = name;
+    check(name && name[0], "no name", "element");
+    if (!name)
+      continue;
+    check(ancf_element_type_find(name) == T, "find does not return it", name);
+    check(ancf_element_type_index(T) == n + 1, "index is not its position",
+          name);
+    check(T->ndof == T->nodes * T->coords_per_node && T->ndof > 0,
+          "ndof != nodes * coords_per_node", name);
+    check(T->init_reference != NULL, "init_reference NULL", name);
+    check(T->energy != NULL, "energy NULL", name);
+    check(T->elastic_force != NULL, "elastic_force NULL", name);
+    check(T->elastic_jacobian != NULL, "elastic_jacobian NULL", name);
+    check(T->mass != NULL, "mass NULL", name);
+    check(T->gravity != NULL, "gravity NULL", name);
+    check(T->position != NULL, "position NULL", name);
+    check((T->strains == NULL) == (T->nstrains == 0),
+          "strains NULL iff nstrains 0", name);
+    check(T->nstrains == 0 || T->strain_names != NULL,
+          "strains without strain_names", name);
+    check_kind(T, name);
+    check_params(T, name);
+  }
+  check(n > 0, "element registry is empty", "elements");
+  check(ancf_element_type_at(-1) == NULL, "at(-1) is not NULL", "elements");
   check(ancf_element_type_find("no_such_element") == NULL,
         "find of an unknown name is not NULL", "elements");
+  check(ancf_element_type_index(NULL) == 0, "index of NULL is not 0",
+        "elements");
   check_unique(names, n, "elements");
   printf("element types: %d\n", n);
 }

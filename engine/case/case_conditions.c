@@ -38,7 +38,8 @@ static int fix_components(loader *L, int node, const cnode *comps) {
                        cn->kind == CN_SCALAR ? cn->scalar : "?", nc,
                        nc == 12  ? "a.x, a.y, a.z, b.x ... c.z: a rigid body"
                        : nc > 6 ? "rx.x, rx.y, rx.z, ry.x, ry.y, ry.z"
-                                : "rx.x, rx.y, rx.z");
+                       : nc > 3 ? "rx.x, rx.y, rx.z"
+                                : "no gradients: a truss node");
     L->fixed[L->m->node_offset[node] + idx] = 1;
   }
   return ANCF_OK;

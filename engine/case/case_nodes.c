@@ -252,7 +252,7 @@ int case_edge_nodes(loader *L, cnode *sel, int **nodes, int *n, int *grad,
   ANCF_CALL(case_find_body(L, bn, &body));
   const ancf_body *bd = &L->m->bodies[body];
   ANCF_CALL(case_expect_kind(L, en, CN_SCALAR, "edge"));
-  if (bd->ny == 0)
+  if (!(bd->type->kind & ANCF_ELEMENT_SURFACE) || bd->ny == 0)
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: body '%s' is not a shell: only shell bodies have "
                      "edges (join beams with spherical joints)",
