@@ -9,9 +9,11 @@
 extern const ancf_element_type ancf_beam_element;
 extern const ancf_element_type ancf_shell_element;
 extern const ancf_element_type ancf_rigid_element;
+extern const ancf_element_type ancf_truss_element;
 
 static const ancf_element_type *const ancf_element_types[] = {
-    &ancf_beam_element, &ancf_shell_element, &ancf_rigid_element, NULL};
+    &ancf_beam_element, &ancf_shell_element, &ancf_rigid_element,
+    &ancf_truss_element, NULL};
 
 const ancf_element_type *ancf_element_type_find(const char *name) {
   for (int i = 0; ancf_element_types[i]; i++)

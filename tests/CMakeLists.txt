@@ -9,6 +9,13 @@ target_link_libraries(test_beam_element PRIVATE ancf)
 add_test(NAME beam_element COMMAND test_beam_element)
 set_tests_properties(beam_element PROPERTIES LABELS unit)
 
+# The truss element (elements/truss.c): central differences, rigid motion,
+# closed forms (tests/test_truss_element.c)
+add_executable(test_truss_element test_truss_element.c)
+target_link_libraries(test_truss_element PRIVATE ancf)
+add_test(NAME truss_element COMMAND test_truss_element)
+set_tests_properties(truss_element PROPERTIES LABELS unit)
+
 add_executable(test_rigid_body test_rigid_body.c)
 target_link_libraries(test_rigid_body PRIVATE ancf)
 add_test(NAME rigid_body_element COMMAND test_rigid_body)
@@ -418,6 +425,27 @@ add_test(NAME static_joints_reactions
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_propped_cantilever.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/static_joints)
 set_tests_properties(static_joints_reactions PROPERTIES LABELS "unit;reference")
+
+# The truss element in a run: the von Mises truss (two bars, apex load)
+# through both limit points by arc length against its closed form P(w)
+# (tests/reference/von_mises_truss_closed_form.csv; E x 1.05 must fail),
+# every increment to 1e-9 Pmax, nodes of 3 coordinates, its VTU cells
+# (tests/check_truss.py)
+ancf_reference_test(von_mises_truss
+  ${CASES}/benchmarks/von_mises_truss.yaml ${REF}/von_mises_truss_closed_form.csv)
+add_test(NAME reference_von_mises_truss_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3 ${ANCF} compare
+                 ${CASES}/benchmarks/von_mises_truss.yaml
+                 ${REF}/von_mises_truss_closed_form.csv
+                 -o ${OUT}/von_mises_truss_perturbed_E
+                 --set materials.steel.E=1.05*E)
+set_tests_properties(reference_von_mises_truss_perturbed_E_fails PROPERTIES
+                     LABELS reference)
+add_test(NAME truss_von_mises_closed_form
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_truss.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/truss)
+set_tests_properties(truss_von_mises_closed_form PROPERTIES
+                     LABELS "unit;reference")
 
 # Rigid bodies and mechanism joints in dynamics: the rigid double pendulum
 # (revolute joints) and the motor-driven rigid slider-crank against
