@@ -589,6 +589,7 @@ static int beam_set_params(const ancf_param_value *v, ancf_element_params *p,
                      "is a truss's: element: truss)");
   p->area = v[BEAM_SECTION].numbers[0];
   p->inertia = v[BEAM_SECTION].numbers[1];
+  p->radius = v[BEAM_SECTION].numbers[2];
   p->bending_exact = 0; /* paper: Eq. (19), the default */
   if (v[BEAM_BENDING].present) {
     *bad = BEAM_BENDING;

@@ -41,6 +41,9 @@ typedef struct ancf_element_params {
   double rho;        /* mass density                                      */
   double area;       /* beam, truss: cross-section area A                 */
   double inertia;    /* beam: second moment of area I (bending, isotropic) */
+  double radius;     /* beam, truss: the radius of the circle inscribed in
+                        the section (contact's default radius; 0: not
+                        known, a section given by A and I)                */
   double thickness;  /* shell: thickness t                                */
   int gauss_points;  /* quadrature points per direction; 0 = type default */
   /* rigid body (elements/rigid.c), in its body frame, from its origin:   */

@@ -222,6 +222,7 @@ static int truss_set_params(const ancf_param_value *v, ancf_element_params *p,
   (void)err;
   *bad = TRUSS_SECTION;
   p->area = v[TRUSS_SECTION].numbers[0];
+  p->radius = v[TRUSS_SECTION].numbers[2];
   return ANCF_OK;
 }
 

@@ -13,26 +13,6 @@
 #include "engine/core/contact/beam_contact.h"
 #include "engine/case/case_loader.h"
 
-/* The default contact radius of beam body b: half the diameter of a
- * circular section, half the side of a square one (the inscribed tube); 0
- * for a section given by A and I (the case must say radius:). */
-static int section_radius(loader *L, int b, double *R) {
-  *R = 0.0;
-  cnode *body = (cnode *)L->body_info[b].where, *sec, *shape, *v;
-  if (!body || !(sec = cn_get(body, "section")) || sec->kind != CN_MAP ||
-      !(shape = cn_get(sec, "shape")) || shape->kind != CN_SCALAR)
-    return ANCF_OK;
-  if (strcmp(shape->scalar, "circle") == 0 && (v = cn_get(sec, "diameter"))) {
-    ANCF_CALL(case_read_positive(L, v, "diameter", R));
-    *R *= 0.5;
-  } else if (strcmp(shape->scalar, "square") == 0 &&
-             (v = cn_get(sec, "side"))) {
-    ANCF_CALL(case_read_positive(L, v, "side", R));
-    *R *= 0.5;
-  }
-  return ANCF_OK;
-}
-
 /* bodies: NAME or [NAME, ...]: beams and shells only, each once. */
 static int contact_bodies(loader *L, cnode *n, int *bodies, int *nb) {
   int count = n->kind == CN_SEQ ? n->n : 1;
@@ -223,11 +203,11 @@ static int contact_radius(loader *L, cnode *e, const cnode *bn,
     return case_read_positive(L, v, key, R);
   *R = INFINITY;
   for (int i = 0; i < nb; i++) {
-    double r;
-    if (line)
-      ANCF_CALL(section_radius(L, bodies[i], &r));
-    else
-      r = 0.5 * L->body_info[bodies[i]].params.thickness;
+    /* a line's default: its section's inscribed radius (half the diameter
+     * of a circle, half the side of a square; 0 for A and I), elements/
+     * element.h; a surface's: half its thickness */
+    const ancf_element_params *ep = &L->body_info[bodies[i]].params;
+    double r = line ? ep->radius : 0.5 * ep->thickness;
     if (!(r > 0.0))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: body '%s' has no contact radius (its section is "
