@@ -698,3 +698,21 @@ add_test(NAME docs_kinds
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_docs_kinds.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} --self-test)
 set_tests_properties(docs_kinds PROPERTIES LABELS "unit")
+
+# Campaigns (`ancf sweep`, python/ancf/campaign.py, docs/campaigns.md): the
+# 40-run semicircle study with --jobs 1 and 2 (the same bits), killed and
+# restarted, stopped by SIGTERM, 3 failing runs of 10, bad campaign files at
+# their line:column (tests/check_campaign.py); `ancf bench --jobs 2` gives
+# the errors of --jobs 1 (tests/check_bench_jobs.py). Debian's python3 runs
+# the runner (ctest's python3 may be another); skipped (77) without numpy,
+# cffi or yaml, and in sanitizer builds (the runner imports the package,
+# which loads libancf.so: an ASan library cannot be loaded into python3).
+foreach(check campaign bench_jobs)
+  add_test(NAME ${check}
+           COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                   ${PROJECT_SOURCE_DIR}/tests/check_${check}.py ${ANCF}
+                   ${PROJECT_SOURCE_DIR} ${OUT}/${check})
+  set_tests_properties(${check} PROPERTIES LABELS "unit;campaign"
+    SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+endforeach()

@@ -19,7 +19,14 @@
  * case itself with solver.steps from bench.steps against bench.reference;
  * the error of a run is the largest error of the table.
  * CPU seconds by clock() around each run (one process; solver.threads=1,
- * as clock() sums the threads).
+ * as clock() sums the threads). With --jobs N > 1 the bench runs twice:
+ * a first pass only plans its runs (the case, the overrides, the folder of
+ * each), the campaign runner (runner.c, python/ancf/campaign.py `runs`)
+ * runs them N at a time as `ancf run` processes, and the second pass reads
+ * them back in the order of the first: the same probes.csv files, so the
+ * same errors to the last bit; the time of a run is then its own
+ * wall_seconds of summary.json (measured inside the run, solver.threads=1:
+ * one run per core).
  * Writes bench.csv, bench.md, and a work-precision plot bench.svg and
  * bench.png (log-log error vs CPU seconds, one line per solver
  * configuration) with gnuplot; a progress line per run on stderr.
@@ -38,6 +45,23 @@
 #include "engine/cli/csv.h"
 
 #define BENCH_MAX_RUNS 64
+/* the runs of one bench: its sweep and the reference candidates' */
+#define BENCH_MAX_PLANNED (BENCH_MAX_RUNS + 24)
+#define BENCH_MAX_EXTRA 8
+
+/* One run of a bench with --jobs: what to run, and what the runner gave. */
+typedef struct bench_planned {
+  char case_path[1100];
+  char dir[1200];
+  int nextra;
+  char extra[BENCH_MAX_EXTRA][128]; /* the overrides after the user's */
+  int exit_code;                    /* -1: no result                  */
+  double wall;
+  long steps, newton, jacobians;
+  int dofs;
+} bench_planned;
+
+enum bench_pass { BENCH_RUN, BENCH_PLAN, BENCH_READ };
 
 typedef struct bench_run {
   char series[64];   /* line of the plot: "generalized_alpha rho 0.9" ...   */
@@ -57,9 +81,58 @@ typedef struct bench {
   int nruns, total;
   char case_name[128];
   char error_label[256]; /* the error's definition, for the plot's y axis */
+  int jobs;              /* runs at a time (> 1: through the runner)      */
+  int pass;              /* enum bench_pass                               */
+  bench_planned planned[BENCH_MAX_PLANNED];
+  int nplanned;
 } bench;
 
-/* Runs case_path with the user's --set plus extra ones into r->dir. */
+/* The planned run of r->dir (BENCH_READ), or NULL. */
+static bench_planned *bench_find_planned(bench *B, const char *dir) {
+  for (int i = 0; i < B->nplanned; i++)
+    if (strcmp(B->planned[i].dir, dir) == 0)
+      return &B->planned[i];
+  return NULL;
+}
+
+/* BENCH_PLAN: notes the run for the runner; nothing runs. */
+static int bench_plan_run(bench *B, const char *case_path, const char **extra,
+                          int nextra, bench_run *r, ancf_error *err) {
+  if (B->nplanned == BENCH_MAX_PLANNED || nextra > BENCH_MAX_EXTRA)
+    return ancf_fail(err, ANCF_ERR_INTERNAL, "bench: too many runs");
+  bench_planned *p = &B->planned[B->nplanned++];
+  memset(p, 0, sizeof *p);
+  snprintf(p->case_path, sizeof p->case_path, "%s", case_path);
+  snprintf(p->dir, sizeof p->dir, "%s", r->dir);
+  p->nextra = nextra;
+  for (int i = 0; i < nextra; i++)
+    snprintf(p->extra[i], sizeof p->extra[i], "%s", extra[i]);
+  p->exit_code = -1;
+  r->ok = 0;
+  (void)err;
+  return ANCF_OK; /* what follows reads no outputs of this pass: it is
+                     done again in BENCH_READ */
+}
+
+/* BENCH_READ: the runner's result of the run into r. */
+static int bench_read_run(bench *B, bench_run *r, ancf_error *err) {
+  const bench_planned *p = bench_find_planned(B, r->dir);
+  if (!p || p->exit_code != 0) {
+    r->ok = 0;
+    return ancf_fail(err, ANCF_ERR_SOLVE, "bench: the run in %s failed",
+                     r->dir);
+  }
+  r->cpu = p->wall;
+  r->steps = p->steps;
+  r->newton = p->newton;
+  r->jacobians = p->jacobians;
+  r->dofs = p->dofs;
+  r->ok = 1;
+  return ANCF_OK;
+}
+
+/* Runs case_path with the user's --set plus extra ones into r->dir (in
+ * this process, or planned and read back with --jobs). */
 static int bench_run_case(bench *B, const char *case_path, const char **extra,
                           int nextra, bench_run *r, ancf_error *err) {
   const char *sets[64];
@@ -71,6 +144,11 @@ static int bench_run_case(bench *B, const char *case_path, const char **extra,
   sets[n++] = "solver.threads=1";
   for (int i = 0; i < nextra && n < 64; i++)
     sets[n++] = extra[i];
+  if (B->pass == BENCH_PLAN)
+    return bench_plan_run(B, case_path, sets + B->nsets, n - B->nsets, r,
+                          err);
+  if (B->pass == BENCH_READ)
+    return bench_read_run(B, r, err);
   ancf_case *m;
   ANCF_CALL(ancf_case_load(case_path, sets, n, &m, err));
   ancf_run_stats st;
@@ -89,6 +167,8 @@ static int bench_run_case(bench *B, const char *case_path, const char **extra,
 }
 
 static void bench_progress(const bench *B, const bench_run *r) {
+  if (B->pass == BENCH_PLAN)
+    return;
   if (r->ok)
     fprintf(stderr, "[%d/%d] %-28s %-18s %8.2f s  error %.3e\n", B->nruns,
             B->total, r->series, r->setting, r->cpu, r->error);
@@ -179,7 +259,8 @@ static void bench_swept_run(bench *B, bench_run *r, const ancf_bench_sweep *w,
   bench_progress(B, r);
 }
 
-/* bench.csv: one row per run (a failed run's error is NaN). */
+/* bench.csv: one row per run (a failed run's error is NaN; errors to the
+ * last bit, %.17g, so that runs can be compared exactly). */
 static int bench_write_csv(const bench *B, ancf_error *err) {
   char path[1300];
   snprintf(path, sizeof path, "%s/bench.csv", B->out);
@@ -190,7 +271,7 @@ static int bench_write_csv(const bench *B, ancf_error *err) {
              "jacobians,dofs\n");
   for (int i = 0; i < B->nruns; i++) {
     const bench_run *r = &B->runs[i];
-    fprintf(f, "%s,%s,%s,%.6g,%.6g,%ld,%ld,%ld,%d\n", B->case_name, r->series,
+    fprintf(f, "%s,%s,%s,%.6g,%.17g,%ld,%ld,%ld,%d\n", B->case_name, r->series,
             r->setting, r->cpu, r->ok ? r->error : NAN, r->steps, r->newton,
             r->jacobians, r->dofs);
   }
@@ -205,10 +286,17 @@ static int bench_write_md(const bench *B, const char *title, const char *note,
   FILE *f = fopen(path, "w");
   if (!f)
     return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", path);
-  fprintf(f, "# %s: %s\n\n%s\n\n| solver | setting | CPU s | error | steps | "
+  fprintf(f, "# %s: %s\n\n%s\n\n%s\n\n| solver | setting | %s | error | steps | "
              "Newton | Jacobians | dofs |\n| --- | --- | ---: | ---: | ---: | "
              "---: | ---: | ---: |\n",
-          B->case_name, title, note);
+          B->case_name, title, note,
+          B->jobs > 1
+              ? "Times: the wall seconds of each run measured inside it "
+                "(summary.json), with the runs taken several at a time, one "
+                "per core (ancf bench --jobs; docs/campaigns.md)."
+              : "Times: the CPU seconds of each run, one after the other in "
+                "one process (clock(), solver.threads=1).",
+          B->jobs > 1 ? "wall s" : "CPU s");
   for (int i = 0; i < B->nruns; i++) {
     const bench_run *r = &B->runs[i];
     if (r->ok)
@@ -539,7 +627,8 @@ static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
   B->total = (c->bench.reference[0] ? 0 : 6) + nplan;
   bench_reference_info R;
   ANCF_CALL(bench_reference(B, c, &R, err));
-  fprintf(stderr, "reference: %s; its estimated error %.3e m%s\n", R.what,
+  if (B->pass != BENCH_PLAN)
+    fprintf(stderr, "reference: %s; its estimated error %.3e m%s\n", R.what,
           R.error, R.accepted ? "" : " - NOT ACCEPTED: the errors below are "
                                      "distances to it, not errors");
   B->nruns = 0;
@@ -574,6 +663,8 @@ static int bench_dynamic(bench *B, ancf_case *c, ancf_error *err) {
                        : "max probe distance to the reference run / L, L = %g "
                          "m (1)",
            length);
+  if (B->pass == BENCH_PLAN)
+    return ANCF_OK;
   return bench_write(B, "work-precision (dynamics)", note, err);
 }
 
@@ -626,6 +717,8 @@ static int bench_static(bench *B, ancf_case *m, ancf_error *err) {
   fclose(null);
   snprintf(B->error_label, sizeof B->error_label,
            "largest error over the reference table (relative, 1)");
+  if (B->pass == BENCH_PLAN)
+    return ANCF_OK;
   return bench_write(B, "error against the published table (statics)",
                      "Error: the largest error over the reference table, as "
                      "the table measures it (relative to |reference| or to "
@@ -633,8 +726,121 @@ static int bench_static(bench *B, ancf_case *m, ancf_error *err) {
                      err);
 }
 
-int ancf_bench(const char *case_path, const char *const *sets, int nsets,
-               const char *out_dir, ancf_error *err) {
+/* A JSON string. */
+static void bench_json_string(FILE *f, const char *s) {
+  fputc('"', f);
+  for (; *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"' || c == '\\')
+      fprintf(f, "\\%c", c);
+    else if (c < 0x20)
+      fprintf(f, "\\u%04x", c);
+    else
+      fputc(c, f);
+  }
+  fputc('"', f);
+}
+
+/* An override "key=value" as the JSON pair ["key", "value"]. */
+static void bench_json_set(FILE *f, const char *set) {
+  const char *eq = strchr(set, '=');
+  char key[256];
+  snprintf(key, sizeof key, "%.*s", eq ? (int)(eq - set) : (int)strlen(set),
+           set);
+  fputc('[', f);
+  bench_json_string(f, key);
+  fputs(", ", f);
+  bench_json_string(f, eq ? eq + 1 : "");
+  fputc(']', f);
+}
+
+/* out/runs/plan.json: the planned runs for the runner's `runs` verb. */
+static int bench_write_plan(const bench *B, const char *plan,
+                            const char *table, ancf_error *err) {
+  FILE *f = fopen(plan, "w");
+  if (!f)
+    return ancf_fail(err, ANCF_ERR_IO, "cannot write %s", plan);
+  fputs("{\"vtk\": true, \"table\": ", f);
+  bench_json_string(f, table);
+  fputs(", \"collect\": [[\"summary\", \"steps\"], [\"summary\", "
+        "\"newton_iterations\"], [\"summary\", \"jacobian_evaluations\"], "
+        "[\"summary\", \"dofs\"]],\n \"runs\": [",
+        f);
+  for (int i = 0; i < B->nplanned; i++) {
+    const bench_planned *p = &B->planned[i];
+    fputs(i ? ",\n  {\"case\": " : "\n  {\"case\": ", f);
+    bench_json_string(f, p->case_path);
+    fputs(", \"dir\": ", f);
+    bench_json_string(f, p->dir);
+    fputs(", \"set\": [", f);
+    for (int k = 0; k < B->nsets + p->nextra; k++) {
+      if (k)
+        fputs(", ", f);
+      bench_json_set(f, k < B->nsets ? B->sets[k] : p->extra[k - B->nsets]);
+    }
+    fputs("]}", f);
+  }
+  fputs("]}\n", f);
+  return ancf_file_close(f, plan, 0, err);
+}
+
+/* The planned runs through the campaign runner, jobs at a time; their
+ * results (exit code, wall seconds, counters) into B->planned. */
+static int bench_run_planned(bench *B, ancf_error *err) {
+  char plan[1300], table[1300], jobs[32];
+  snprintf(plan, sizeof plan, "%s/runs/plan.json", B->out);
+  snprintf(table, sizeof table, "%s/runs/plan_results.csv", B->out);
+  snprintf(jobs, sizeof jobs, "%d", B->jobs);
+  ANCF_CALL(bench_write_plan(B, plan, table, err));
+  remove(table);
+  fprintf(stderr, "bench: %d runs, %d at a time (the campaign runner)\n",
+          B->nplanned, B->jobs);
+  const char *args[] = {plan, "--jobs", jobs};
+  int status = 0;
+  ANCF_CALL(cli_runner_run("runs", args, 3, &status, err));
+  if (status != 0)
+    return ancf_fail(err, status == ANCF_ERR_INPUT ? ANCF_ERR_INPUT
+                                                   : ANCF_ERR_SOLVE,
+                     "bench: the campaign runner stopped (exit %d)", status);
+  csv_table t;
+  ANCF_CALL(csv_read(table, &t, NULL, NULL, 0, err));
+  int ci = csv_column(&t, "index"), ce = csv_column(&t, "exit_code");
+  int cw = csv_column(&t, "wall_seconds");
+  int cs = csv_column(&t, "summary.steps");
+  int cn = csv_column(&t, "summary.newton_iterations");
+  int cj = csv_column(&t, "summary.jacobian_evaluations");
+  int cd = csv_column(&t, "summary.dofs");
+  if (ci < 0 || ce < 0 || cw < 0 || cs < 0 || cn < 0 || cj < 0 || cd < 0) {
+    csv_free(&t);
+    return ancf_fail(err, ANCF_ERR_IO, "%s: not the runner's table", table);
+  }
+  for (int r = 0; r < t.nrows; r++) {
+    const double *row = t.data + (size_t)r * t.ncols;
+    int i = (int)row[ci];
+    if (i < 0 || i >= B->nplanned)
+      continue;
+    bench_planned *p = &B->planned[i];
+    p->exit_code = isfinite(row[ce]) ? (int)row[ce] : -1;
+    p->wall = row[cw];
+    p->steps = isfinite(row[cs]) ? (long)row[cs] : 0;
+    p->newton = isfinite(row[cn]) ? (long)row[cn] : 0;
+    p->jacobians = isfinite(row[cj]) ? (long)row[cj] : 0;
+    p->dofs = isfinite(row[cd]) ? (int)row[cd] : 0;
+  }
+  csv_free(&t);
+  return ANCF_OK;
+}
+
+static int bench_pass(bench *B, ancf_case *m, int pass, ancf_error *err) {
+  B->pass = pass;
+  B->nruns = 0;
+  return m->solver->flags & ANCF_SOLVER_DYNAMIC ? bench_dynamic(B, m, err)
+                                                : bench_static(B, m, err);
+}
+
+int ancf_bench_jobs(const char *case_path, const char *const *sets,
+                    int nsets, const char *out_dir, int jobs,
+                    ancf_error *err) {
   bench *B = calloc(1, sizeof *B);
   if (!B)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
@@ -642,6 +848,7 @@ int ancf_bench(const char *case_path, const char *const *sets, int nsets,
   B->sets = sets;
   B->nsets = nsets;
   B->out = out_dir;
+  B->jobs = jobs > 1 ? jobs : 1;
   ancf_case *m;
   int rc = ancf_case_load(case_path, sets, nsets, &m, err);
   if (rc != ANCF_OK) {
@@ -654,11 +861,23 @@ int ancf_bench(const char *case_path, const char *const *sets, int nsets,
   snprintf(runs, sizeof runs, "%s/runs", out_dir);
   mkdir(runs, 0777);
   snprintf(B->case_name, sizeof B->case_name, "%s", m->name);
-  rc = m->solver->flags & ANCF_SOLVER_DYNAMIC ? bench_dynamic(B, m, err)
-                                              : bench_static(B, m, err);
+  if (B->jobs == 1)
+    rc = bench_pass(B, m, BENCH_RUN, err);
+  else {
+    rc = bench_pass(B, m, BENCH_PLAN, err);
+    if (rc == ANCF_OK)
+      rc = bench_run_planned(B, err);
+    if (rc == ANCF_OK)
+      rc = bench_pass(B, m, BENCH_READ, err);
+  }
   ancf_case_free(m);
   free(B);
   return rc;
+}
+
+int ancf_bench(const char *case_path, const char *const *sets, int nsets,
+               const char *out_dir, ancf_error *err) {
+  return ancf_bench_jobs(case_path, sets, nsets, out_dir, 1, err);
 }
 
 /* ---- ancf bench --kernels CASE -------------------------------------------

@@ -5,6 +5,8 @@
  *   ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] [--set ...]
  *   ancf bench CASE [-o DIR] [--set ...]
  *   ancf bench --kernels CASE [--set ...]
+ *   ancf sweep CASE|CAMPAIGN [--grid K=A,B]... [-o DIR] [--jobs N | --dask
+ *              ADDRESS | --slurm] ...   (the Python campaign runner)
  *
  * Exit codes: the library's status values (engine/base/status.h), listed
  * by exit_codes below, in `ancf --help` and in README.md.
@@ -62,12 +64,16 @@ static void usage(FILE *f) {
           "  ancf check CASE [--set KEY=VALUE]...\n"
           "  ancf compare CASE REFERENCE.csv [--results DIR | -o DIR] "
           "[--set KEY=VALUE]...\n"
-          "  ancf bench CASE [-o DIR] [--set KEY=VALUE]...   error against "
-          "run time\n"
+          "  ancf bench CASE [-o DIR] [--set KEY=VALUE]... [--jobs N]  error "
+          "against run time\n"
           "  ancf bench --kernels CASE [--set KEY=VALUE]...  us per element "
           "call: force, Jacobian, finite-difference Jacobian\n"
           "  ancf kinds [CATEGORY]   the names a case may use (element, body, "
-          "joint, load, ...)\n\n"
+          "joint, load, ...)\n"
+          "  ancf sweep CASE|CAMPAIGN [--grid KEY=A,B]... [-o DIR] [--jobs N "
+          "| --dask ADDRESS | --slurm]\n"
+          "                          a campaign of runs in parallel, one "
+          "table (docs/campaigns.md)\n\n"
           "  --set solver.steps=50   overrides any scalar of the case file\n"
           "  -o DIR                  output directory (default: the case's "
           "output.directory, else out/CASE)\n"
@@ -117,13 +123,38 @@ static const struct verb_help {
      "(docs/reference-tables.md); exit 3 if a\npoint is out of tolerance. "
      "The table is checked before the case runs.\n"},
     {"bench",
-     "usage: ancf bench CASE [-o DIR] [--set KEY=VALUE]...\n"
+     "usage: ancf bench CASE [-o DIR] [--set KEY=VALUE]... [--jobs N]\n"
      "       ancf bench --kernels CASE [--set KEY=VALUE]...\n\n"
      "Error against run time: sweeps the solver's step sizes or tolerances "
      "(dynamics)\nor the mesh sequence and load increments (statics); "
      "writes DIR/bench.csv,\nbench.md, bench.svg, bench.png (default DIR: "
      "out/bench_CASE). --kernels: us per\nelement call of the force and "
-     "Jacobian loops, one JSON line.\n"},
+     "Jacobian loops, one JSON line.\n\n"
+     "  --jobs N   N runs at a time through the campaign runner (ancf "
+     "sweep's, Python),\n             each an `ancf run` process; the time "
+     "of a run is then its own\n             wall time (summary.json), "
+     "measured inside it, one run per core:\n             N at most the "
+     "cores. Default 1: the runs one after the other in\n             this "
+     "process, CPU seconds by clock(). The errors are the same.\n"},
+    {"sweep",
+     "usage: ancf sweep CASE.yaml [--grid KEY=A,B,...]... [--zip KEY=A,B]... "
+     "[-o DIR]\n"
+     "       ancf sweep CAMPAIGN.yaml [-o DIR] [--jobs N | --dask ADDRESS | "
+     "--slurm [--chunk K]]\n"
+     "       ancf sweep --resume DIR | --table DIR\n\n"
+     "A campaign: a case plus sets of overrides (a grid, lists taken "
+     "together, seeded\nrandom samples), each run an `ancf run` process in "
+     "DIR/runs/ID/ (ID: a hash of\nits overrides), the results in one table "
+     "DIR/campaign.csv and campaign.jsonl.\nRunning it again runs only what "
+     "is missing. Executors: a local pool (--jobs N,\ndefault the cores), "
+     "Dask (--dask tcp://host:8786), a Slurm job array (--slurm).\n"
+     "Exit 0: every run ok; 1: a run failed or was interrupted, or runs are "
+     "left;\n2: bad input (nothing ran); 4: the table could not be written "
+     "or the executor\nnot reached.\n\n"
+     "ancf sweep is the campaign runner of the Python package: it runs\n"
+     "$ANCF_PYTHON (default /usr/bin/python3) on ancf.campaign, the package "
+     "of this\nbuild tree or the installed one (cmake -DANCF_PYTHON=ON), and "
+     "says so when\neither is missing. docs/campaigns.md.\n"},
     {"kinds",
      "usage: ancf kinds [CATEGORY]\n\n"
      "Prints the names a case file may use, one category per line "
@@ -160,6 +191,14 @@ static int cmd_kinds(int argc, char **argv) {
   return 0;
 }
 
+/* A status of the library is its exit code; anything else is a bug. */
+static int exit_code(int rc) {
+  for (const struct exit_code_row *r = exit_codes; r->meaning; r++)
+    if (r->status == rc)
+      return rc;
+  return ANCF_ERR_INTERNAL;
+}
+
 static int verb_help(const char *verb) {
   for (const struct verb_help *h = verb_helps; h->verb; h++)
     if (strcmp(h->verb, verb) == 0) {
@@ -170,12 +209,24 @@ static int verb_help(const char *verb) {
   return ANCF_ERR_INTERNAL;
 }
 
-/* A status of the library is its exit code; anything else is a bug. */
-static int exit_code(int rc) {
-  for (const struct exit_code_row *r = exit_codes; r->meaning; r++)
-    if (r->status == rc)
-      return rc;
-  return ANCF_ERR_INTERNAL;
+/* `ancf sweep ...`: the campaign runner (runner.c) takes over the process;
+ * --help shows this verb's text, then the runner's options. */
+static int cmd_sweep(int argc, char **argv) {
+  ancf_error err = {0, ""};
+  for (int i = 2; i < argc; i++)
+    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+      verb_help("sweep");
+      const char *help[] = {"--help"};
+      int status = 0;
+      printf("\nits options (from the runner):\n\n");
+      fflush(stdout);
+      if (cli_runner_run("sweep", help, 1, &status, &err) != ANCF_OK)
+        fprintf(stderr, "%s\n", err.message);
+      return 0;
+    }
+  cli_runner_exec("sweep", (const char *const *)argv + 2, argc - 2, &err);
+  fprintf(stderr, "%s\n", err.message);
+  return exit_code(err.code ? err.code : ANCF_ERR_INPUT);
 }
 
 enum cli_verb { VERB_RUN, VERB_CHECK, VERB_COMPARE, VERB_BENCH };
@@ -184,7 +235,7 @@ typedef struct cli_args {
   int verb;
   const char *case_path, *ref_path, *dir, *results, *restart;
   const char **sets;
-  int nsets, quiet, kernels;
+  int nsets, quiet, kernels, jobs;
 } cli_args;
 
 /* Parses argv[2..]; returns -1 to go on, else the exit code. */
@@ -208,6 +259,17 @@ static int parse_args(int argc, char **argv, cli_args *A) {
       A->quiet = 1;
     else if (strcmp(a, "--kernels") == 0 && A->verb == VERB_BENCH)
       A->kernels = 1;
+    else if ((strcmp(a, "--jobs") == 0 || strcmp(a, "-j") == 0) &&
+             i + 1 < argc && A->verb == VERB_BENCH) {
+      char *end = NULL;
+      long jobs = strtol(argv[++i], &end, 10);
+      if (!end || *end || jobs < 1 || jobs > 4096) {
+        fprintf(stderr, "ancf bench: --jobs takes a whole number of at "
+                        "least 1, got '%s'\n", argv[i]);
+        return ANCF_ERR_INPUT;
+      }
+      A->jobs = (int)jobs;
+    }
     else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
       return verb_help(cmd);
     else if (a[0] == '-') {
@@ -257,7 +319,8 @@ static int cmd_bench(const cli_args *A) {
     if (dot)
       *dot = '\0';
   }
-  int rc = ancf_bench(A->case_path, A->sets, A->nsets, bdir, &err);
+  int rc = ancf_bench_jobs(A->case_path, A->sets, A->nsets, bdir,
+                           A->jobs > 0 ? A->jobs : 1, &err);
   if (rc != ANCF_OK)
     fprintf(stderr, "%s\n", err.message);
   else
@@ -387,6 +450,8 @@ int main(int argc, char **argv) {
     printf("ancf %s\n", ANCF_VERSION);
     return 0;
   }
+  if (strcmp(cmd, "sweep") == 0)
+    return cmd_sweep(argc, argv);
   if (strcmp(cmd, "kinds") == 0)
     return argc == 3 && (strcmp(argv[2], "--help") == 0 ||
                          strcmp(argv[2], "-h") == 0)

@@ -10,6 +10,9 @@ gradient-deficient ANCF beams and shells described by YAML case files.
         sim.advance(0.5)
         sim.probes["tip"]
 
+    table = ancf.sweep("cases/paper/semicircle_beam.yaml",       # a study
+                       grid={"bodies.0.elements": [8, 16]}, jobs=2)
+
 The library is found through ANCF_LIBRARY, else the path recorded at
 installation (ancf/_config.py), else the system's library path
 (docs/python.md).
@@ -20,7 +23,18 @@ from ._kinds import kinds
 from ._run import read_probes_csv, read_results, run
 from ._simulation import Simulation
 
+
+def __getattr__(name):
+    """ancf.sweep and ancf.Campaign (ancf/campaign.py), imported when first
+    used, so that `python3 -m ancf.campaign` runs the module only once."""
+    if name in ("Campaign", "sweep"):
+        from . import campaign
+        return getattr(campaign, name)
+    raise AttributeError("module 'ancf' has no attribute %r" % name)
+
+
 AncfError.__module__ = "ancf"          # as users name it in tracebacks
 __version__ = LIBRARY_VERSION
-__all__ = ["AncfError", "Simulation", "kinds", "run", "read_results",
-           "read_probes_csv", "LIBRARY_PATH", "LIBRARY_VERSION"]
+__all__ = ["AncfError", "Campaign", "Simulation", "kinds", "run",
+           "read_results", "read_probes_csv", "sweep", "LIBRARY_PATH",
+           "LIBRARY_VERSION"]
