@@ -716,3 +716,15 @@ foreach(check campaign bench_jobs)
     SKIP_RETURN_CODE 77 TIMEOUT 600
     ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+# Campaigns through a real Dask scheduler and two workers that the test
+# starts on 127.0.0.1 and stops by their PIDs (tests/check_campaign_dask.py):
+# the 40-run study equal to --jobs 1 bit for bit, ancf.sweep with a
+# distributed.Client, an unreachable scheduler (exit 4, nothing lost).
+add_test(NAME campaign_dask
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                 ${PROJECT_SOURCE_DIR}/tests/check_campaign_dask.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/campaign_dask)
+set_tests_properties(campaign_dask PROPERTIES LABELS "campaign;dask"
+  SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")

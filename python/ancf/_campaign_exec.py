@@ -115,29 +115,34 @@ class DaskExecutor:
             future = client.submit(crun.run_one, spec, context, None,
                                    key=key, pure=False)
             futures[future] = spec
+        waiting = distributed.as_completed(list(futures), loop=client.loop)
         pending = set(futures)
         while pending:
             if control.stopped:         # the runs started finish on the
                 client.cancel(list(pending))    # workers; a resume takes them
                 return
-            if client.status not in ("running", "connecting", "newly-created"):
+            if client.status not in ("running", "connecting",
+                                     "newly-created"):
                 raise ExecutorError(
                     "lost the Dask scheduler (client %s); %d runs not "
                     "finished: run the campaign again to run them"
                     % (client.status, len(pending)))
-            try:
-                done, pending = distributed.wait(
-                    pending, timeout=0.5, return_when="FIRST_COMPLETED")
-            except (TimeoutError, distributed.TimeoutError):
+            done = waiting.next_batch(block=False) if waiting.has_ready() \
+                else []
+            if not done:
+                time.sleep(0.05)
                 continue
             for future in done:
+                pending.discard(future)
                 spec = futures[future]
                 try:
                     row = future.result()
                 except Exception as e:      # a killed worker, and the like
                     if client.status != "running":
-                        pending.add(future)
-                        continue
+                        raise ExecutorError(
+                            "lost the Dask scheduler (%s); %d runs not "
+                            "finished: run the campaign again to run them"
+                            % (e, len(pending) + 1))
                     row = crun.lost_row(spec, context, "dask: %s: %s"
                                         % (type(e).__name__, e))
                 on_row(row)

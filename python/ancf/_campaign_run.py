@@ -26,6 +26,7 @@ import shutil
 import signal
 import socket
 import subprocess
+import sys
 import threading
 import time
 
@@ -188,6 +189,17 @@ def _signal_name(number):
         return "signal %d" % number
 
 
+def _host():
+    """This machine's name, and the Dask worker's when one runs the run."""
+    host = socket.gethostname()
+    if "distributed" in sys.modules:
+        try:
+            return "%s/%s" % (host, sys.modules["distributed"].get_worker().name)
+        except (ValueError, AttributeError):
+            pass
+    return host
+
+
 def run_one(spec, context, control=None):
     """Runs one spec and returns its row; None if a stop came before it
     started. context: exe, collect, vtk, timeout (s or None), version (the
@@ -204,7 +216,7 @@ def run_one(spec, context, control=None):
         except FileNotFoundError:
             pass
     exe = resolve_executable(context["exe"])
-    host = socket.gethostname()
+    host = _host()
     started = time.monotonic()
     record = {"identity": spec["identity"], "host": host, "ancf": exe}
     try:

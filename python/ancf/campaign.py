@@ -484,6 +484,8 @@ def _parser():
                    "(default: the cores)")
     p.add_argument("--dask", metavar="ADDRESS", help="a Dask scheduler, "
                    "tcp://host:8786")
+    p.add_argument("--connect-timeout", type=float, default=10.0,
+                   metavar="S", help="seconds to reach the Dask scheduler")
     p.add_argument("--slurm", action="store_true", help="a Slurm job array")
     p.add_argument("--chunk", type=int, default=1, help="runs per Slurm "
                    "array task")
@@ -512,7 +514,8 @@ def _executor_from(args):
         raise AncfError("ancf sweep: %s: choose one executor" % " and ".join(
             chosen), 2)
     if args.dask:
-        return cexec.DaskExecutor(address=args.dask)
+        return cexec.DaskExecutor(address=args.dask,
+                                  timeout=args.connect_timeout)
     if args.slurm:
         return cexec.SlurmExecutor(
             chunk=args.chunk, partition=args.partition, time=args.time,
