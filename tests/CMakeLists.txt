@@ -728,3 +728,17 @@ add_test(NAME campaign_dask
 set_tests_properties(campaign_dask PROPERTIES LABELS "campaign;dask"
   SKIP_RETURN_CODE 77 TIMEOUT 900
   ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+
+# Campaigns through a real single-node Slurm (slurm-wlm and munge): the test
+# starts munged, slurmctld and slurmd on this host (a fresh state folder,
+# free ports, no cgroups), runs a 10-run study as a job array of 4 tasks
+# (ancf sweep --slurm --chunk 3), stops the daemons by their PIDs and
+# removes the folder (tests/check_campaign_slurm.py). Skipped (77) when not
+# root or the packages are missing (tools/install-deps.sh --test).
+add_test(NAME campaign_slurm
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                 ${PROJECT_SOURCE_DIR}/tests/check_campaign_slurm.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/campaign_slurm)
+set_tests_properties(campaign_slurm PROPERTIES LABELS "campaign;slurm"
+  SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")

@@ -190,8 +190,12 @@ def _signal_name(number):
 
 
 def _host():
-    """This machine's name, and the Dask worker's when one runs the run."""
+    """This machine's name, and the Dask worker's or the Slurm array task's
+    when one runs the run."""
     host = socket.gethostname()
+    if os.environ.get("SLURM_ARRAY_TASK_ID"):
+        return "%s/slurm %s_%s" % (host, os.environ.get("SLURM_ARRAY_JOB_ID"),
+                                   os.environ["SLURM_ARRAY_TASK_ID"])
     if "distributed" in sys.modules:
         try:
             return "%s/%s" % (host, sys.modules["distributed"].get_worker().name)
