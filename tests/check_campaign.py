@@ -120,18 +120,28 @@ while time.monotonic() < deadline:
 proc.send_signal(signal.SIGKILL)
 proc.wait()
 before = table(killed)
+# a run may have ended (its record written) after the table was last
+# written: done are the runs whose records say exit 0
+with open(os.path.join(killed, "campaign.json")) as f:
+    plan = json.load(f)
 records = {}
-for row in before:
-    path = os.path.join(killed, "runs", row["id"], "campaign-run.json")
-    records[path] = os.stat(path).st_mtime_ns
-print("killed with %d of 40 rows in its table" % len(before))
-if not 0 < len(before) < 40:
-    fail.append("the kill did not come halfway (%d rows)" % len(before))
+for run in plan["runs"]:
+    path = os.path.join(run["dir"], "campaign-run.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            if json.load(f).get("exit_code") == 0:
+                records[path] = os.stat(path).st_mtime_ns
+print("killed with %d of 40 rows in its table, %d runs done"
+      % (len(before), len(records)))
+if not 0 < len(before) < 40 or len(records) < len(before):
+    fail.append("the kill did not come halfway (%d rows, %d done)"
+                % (len(before), len(records)))
 done, _ = sweep(study, "-o", killed, "--jobs", "2")
 if done.returncode != 0:
     fail.append("restart: exit %d: %s" % (done.returncode, done.stderr[-600:]))
 line = [s for s in done.stderr.splitlines() if "already done" in s]
-want = "40 runs, %d already done, %d to run" % (len(before), 40 - len(before))
+want = "40 runs, %d already done, %d to run" % (len(records),
+                                                40 - len(records))
 if not line or want not in line[0]:
     fail.append("restart: expected '%s', got %r" % (want, line))
 for path, mtime in records.items():
