@@ -726,3 +726,47 @@ add_test(NAME docs_kinds
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_docs_kinds.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} --self-test)
 set_tests_properties(docs_kinds PROPERTIES LABELS "unit")
+
+# Campaigns (`ancf sweep`, python/ancf/campaign.py, docs/campaigns.md): the
+# 40-run semicircle study with --jobs 1 and 2 (the same bits), killed and
+# restarted, stopped by SIGTERM, 3 failing runs of 10, bad campaign files at
+# their line:column (tests/check_campaign.py); `ancf bench --jobs 2` gives
+# the errors of --jobs 1 (tests/check_bench_jobs.py). Debian's python3 runs
+# the runner (ctest's python3 may be another); skipped (77) without numpy,
+# cffi or yaml, and in sanitizer builds (the runner imports the package,
+# which loads libancf.so: an ASan library cannot be loaded into python3).
+foreach(check campaign bench_jobs)
+  add_test(NAME ${check}
+           COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                   ${PROJECT_SOURCE_DIR}/tests/check_${check}.py ${ANCF}
+                   ${PROJECT_SOURCE_DIR} ${OUT}/${check})
+  set_tests_properties(${check} PROPERTIES LABELS "unit;campaign"
+    SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+
+# Campaigns through a real Dask scheduler and two workers that the test
+# starts on 127.0.0.1 and stops by their PIDs (tests/check_campaign_dask.py):
+# the 40-run study equal to --jobs 1 bit for bit, ancf.sweep with a
+# distributed.Client, an unreachable scheduler (exit 4, nothing lost).
+add_test(NAME campaign_dask
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                 ${PROJECT_SOURCE_DIR}/tests/check_campaign_dask.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/campaign_dask)
+set_tests_properties(campaign_dask PROPERTIES LABELS "campaign;dask"
+  SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+
+# Campaigns through a real single-node Slurm (slurm-wlm and munge): the test
+# starts munged, slurmctld and slurmd on this host (a fresh state folder,
+# free ports, no cgroups), runs a 10-run study as a job array of 4 tasks
+# (ancf sweep --slurm --chunk 3), stops the daemons by their PIDs and
+# removes the folder (tests/check_campaign_slurm.py). Skipped (77) when not
+# root or the packages are missing (tools/install-deps.sh --test).
+add_test(NAME campaign_slurm
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                 ${PROJECT_SOURCE_DIR}/tests/check_campaign_slurm.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/campaign_slurm)
+set_tests_properties(campaign_slurm PROPERTIES LABELS "campaign;slurm"
+  SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
