@@ -9,6 +9,13 @@ target_link_libraries(test_beam_element PRIVATE ancf)
 add_test(NAME beam_element COMMAND test_beam_element)
 set_tests_properties(beam_element PROPERTIES LABELS unit)
 
+# The truss element (elements/truss.c): central differences, rigid motion,
+# closed forms (tests/test_truss_element.c)
+add_executable(test_truss_element test_truss_element.c)
+target_link_libraries(test_truss_element PRIVATE ancf)
+add_test(NAME truss_element COMMAND test_truss_element)
+set_tests_properties(truss_element PROPERTIES LABELS unit)
+
 add_executable(test_rigid_body test_rigid_body.c)
 target_link_libraries(test_rigid_body PRIVATE ancf)
 add_test(NAME rigid_body_element COMMAND test_rigid_body)
@@ -438,6 +445,27 @@ add_test(NAME static_joints_reactions
                  ${PROJECT_SOURCE_DIR} ${OUT}/static_joints)
 set_tests_properties(static_joints_reactions PROPERTIES LABELS "unit;reference")
 
+# The truss element in a run: the von Mises truss (two bars, apex load)
+# through both limit points by arc length against its closed form P(w)
+# (tests/reference/von_mises_truss_closed_form.csv; E x 1.05 must fail),
+# every increment to 1e-9 Pmax, nodes of 3 coordinates, its VTU cells
+# (tests/check_truss.py)
+ancf_reference_test(von_mises_truss
+  ${CASES}/benchmarks/von_mises_truss.yaml ${REF}/von_mises_truss_closed_form.csv)
+add_test(NAME reference_von_mises_truss_perturbed_E_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_exit.sh 3 ${ANCF} compare
+                 ${CASES}/benchmarks/von_mises_truss.yaml
+                 ${REF}/von_mises_truss_closed_form.csv
+                 -o ${OUT}/von_mises_truss_perturbed_E
+                 --set materials.steel.E=1.05*E)
+set_tests_properties(reference_von_mises_truss_perturbed_E_fails PROPERTIES
+                     LABELS reference)
+add_test(NAME truss_von_mises_closed_form
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_truss.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/truss)
+set_tests_properties(truss_von_mises_closed_form PROPERTIES
+                     LABELS "unit;reference")
+
 # Rigid bodies and mechanism joints in dynamics: the rigid double pendulum
 # (revolute joints) and the motor-driven rigid slider-crank against
 # minimal-coordinate references (tests/rigid_mechanisms_reference.py),
@@ -513,7 +541,9 @@ set_tests_properties(flexible_slider_crank PROPERTIES LABELS "reference;dynamics
 
 # The spin-up beam of Simo & Vu-Quoc (1986) on a motor-driven hub: mesh and
 # step convergence, bounded after the spin-up, the centrifugal stretch
-# against the rotating bar's closed form (tests/check_spin_up_beam.py)
+# against the rotating bar's closed form, the tip history against an
+# independent geometrically exact rod (tests/reference/spinup_beam_ws6.csv)
+# within its error plus ours (tests/check_spin_up_beam.py)
 add_test(NAME spin_up_beam
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_spin_up_beam.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/spin_up_beam)
@@ -696,3 +726,66 @@ add_test(NAME belt_drive
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_belt_drive.py ${ANCF}
                  ${PROJECT_SOURCE_DIR} ${OUT}/belt_drive)
 set_tests_properties(belt_drive PROPERTIES LABELS "reference;dynamics")
+
+# The loader's one place for solver capabilities (tests/test_capabilities.c,
+# engine/case/case_capability.c), and that no other loader file decides one
+# (tests/check_capabilities.py)
+add_executable(test_capabilities test_capabilities.c)
+target_link_libraries(test_capabilities PRIVATE ancf)
+add_test(NAME capabilities COMMAND test_capabilities)
+add_test(NAME capabilities_one_place
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_capabilities.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(capabilities capabilities_one_place PROPERTIES LABELS "unit")
+
+# Every registry name in docs/case-format.md's Kinds table and in its
+# sections; no split table; messages list the registries' names
+# (tests/check_docs_kinds.py)
+add_test(NAME docs_kinds
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_docs_kinds.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} --self-test)
+set_tests_properties(docs_kinds PROPERTIES LABELS "unit")
+
+# Campaigns (`ancf sweep`, python/ancf/campaign.py, docs/campaigns.md): the
+# 40-run semicircle study with --jobs 1 and 2 (the same bits), killed and
+# restarted, stopped by SIGTERM, 3 failing runs of 10, bad campaign files at
+# their line:column (tests/check_campaign.py); `ancf bench --jobs 2` gives
+# the errors of --jobs 1 (tests/check_bench_jobs.py). Debian's python3 runs
+# the runner (ctest's python3 may be another); skipped (77) without numpy,
+# cffi or yaml, and in sanitizer builds (the runner imports the package,
+# which loads libancf.so: an ASan library cannot be loaded into python3).
+foreach(check campaign bench_jobs)
+  add_test(NAME ${check}
+           COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                   ${PROJECT_SOURCE_DIR}/tests/check_${check}.py ${ANCF}
+                   ${PROJECT_SOURCE_DIR} ${OUT}/${check})
+  set_tests_properties(${check} PROPERTIES LABELS "unit;campaign"
+    SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+
+# Campaigns through a real Dask scheduler and two workers that the test
+# starts on 127.0.0.1 and stops by their PIDs (tests/check_campaign_dask.py):
+# the 40-run study equal to --jobs 1 bit for bit, ancf.sweep with a
+# distributed.Client, an unreachable scheduler (exit 4, nothing lost).
+add_test(NAME campaign_dask
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                 ${PROJECT_SOURCE_DIR}/tests/check_campaign_dask.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/campaign_dask)
+set_tests_properties(campaign_dask PROPERTIES LABELS "campaign;dask"
+  SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")
+
+# Campaigns through a real single-node Slurm (slurm-wlm and munge): the test
+# starts munged, slurmctld and slurmd on this host (a fresh state folder,
+# free ports, no cgroups), runs a 10-run study as a job array of 4 tasks
+# (ancf sweep --slurm --chunk 3), stops the daemons by their PIDs and
+# removes the folder (tests/check_campaign_slurm.py). Skipped (77) when not
+# root or the packages are missing (tools/install-deps.sh --test).
+add_test(NAME campaign_slurm
+         COMMAND sh -c "if [ '$<BOOL:${ANCF_SANITIZE}>' = 1 ]; then echo 'skipped: ASan build'; exit 77; fi; exec /usr/bin/python3 \"$0\" \"$@\""
+                 ${PROJECT_SOURCE_DIR}/tests/check_campaign_slurm.py ${ANCF}
+                 ${PROJECT_SOURCE_DIR} ${OUT}/campaign_slurm)
+set_tests_properties(campaign_slurm PROPERTIES LABELS "campaign;slurm"
+  SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "ANCF_LIBRARY=$<TARGET_FILE:ancf>;PYTHONDONTWRITEBYTECODE=1")

@@ -61,6 +61,19 @@ typedef struct loader {
 /* ---- case_read.c ---------------------------------------------------------- */
 /* "file:line:column" of n (in L's scratch: valid until the next call). */
 const char *case_where(loader *L, const cnode *n);
+/* ANCF_OK if the active solver has capability `flag` (one
+ * ANCF_SOLVER_* flag); otherwise "n: WHAT is for <the capability>, and
+ * solver S is not one (remove it, or choose one of <those that are>)",
+ * then "; HINT" if hint is not NULL (case_capability.c). */
+int case_require_solver(loader *L, const cnode *n, unsigned flag,
+                        const char *what, const char *hint);
+/* names[] (NULL-terminated) as "a, b, c" into buf (case_kinds.c), and the
+ * loader's own tables of names: body types (case_bodies.c), probe kinds
+ * (case_solver.c), contact primitives (case_contacts.c). */
+void case_name_list(const char *const *names, char *buf, int size);
+void case_body_type_list(char *buf, int size);
+void case_probe_kind_list(char *buf, int size);
+void case_contact_primitive_list(char *buf, int size);
 int case_need(loader *L, cnode *map, const char *key, const char *what,
               cnode **out);
 int case_expect_kind(loader *L, const cnode *n, cn_kind kind,
@@ -121,6 +134,15 @@ typedef struct case_params {
 int case_read_params(loader *L, cnode *map, const char *what,
                      const char *common_keys, const ancf_param *params,
                      case_params *P);
+/* The same without the check of unused keys (params may be NULL: none),
+ * for a map whose keys come from two tables (a body block: its body
+ * type's and its element type's). */
+int case_read_param_values(loader *L, cnode *map, const char *what,
+                           const ancf_param *params, case_params *P);
+/* "common_keys, key1, key2, ...": the keys of a table after common_keys
+ * (either may be empty), for cn_check_unused. */
+void case_param_keys(const char *common_keys, const ancf_param *params,
+                     char *keys, size_t size);
 void case_params_free(case_params *P);
 /* Material points (docs/case-format.md, "Points"): a selector of one node,
  * {body, local: [X, Y, Z]} (a rigid body) or {body, element, xi} (inside

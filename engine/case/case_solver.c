@@ -62,7 +62,7 @@ static int probe_direction(loader *L, cnode *v, ancf_probe *p) {
     ANCF_CALL(case_read_point(L, v, "a probe", &p->point));
     int need = p->kind == ANCF_PROBE_NORMAL ? 2 : 1;
     const ancf_element_type *T = m->bodies[p->point.body].type;
-    if (T->dim == 3 || p->point.nframe < need)
+    if ((T->kind & ANCF_ELEMENT_RIGID) || p->point.nframe < need)
       return ancf_fail(L->err, ANCF_ERR_INPUT,
                        "%s: probe '%s': a %s needs a %s node (this one is "
                        "of a %s body)",
@@ -83,7 +83,8 @@ static int probe_direction(loader *L, cnode *v, ancf_probe *p) {
   for (int i = 0; i < xn->n && i < 2; i++)
     ANCF_CALL(case_read_number(L, xn->items[i], &xi[i]));
   const ancf_element_type *T = m->bodies[body].type;
-  if (T->dim == 3 || (p->kind == ANCF_PROBE_NORMAL && T->dim != 2))
+  if (!(T->kind & (ANCF_ELEMENT_LINE | ANCF_ELEMENT_SURFACE)) ||
+      (p->kind == ANCF_PROBE_NORMAL && !(T->kind & ANCF_ELEMENT_SURFACE)))
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: probe '%s': a %s is a direction of a %s; body "
                      "'%s' is a %s (a gradient-deficient beam has no "
@@ -179,25 +180,33 @@ static int probe_contact(loader *L, cnode *v, ancf_probe *p) {
                    case_where(L, cn), p->name, cn->scalar);
 }
 
+/* the probe kinds, in the order of ancf_probe_kind */
+static const char *const probe_kinds[] = {"position",      "tangent",
+                                          "normal",        "reaction",
+                                          "force_element", "contact", NULL};
+
+void case_probe_kind_list(char *buf, int size) {
+  case_name_list(probe_kinds, buf, size);
+}
+
 /* kind: of a probe map (position when absent) */
 static int probe_kind(loader *L, cnode *v, int *kind) {
-  static const char *const names[] = {"position", "tangent", "normal",
-                                      "reaction", "force_element",
-                                      "contact"};
+  const char *const *names = probe_kinds;
   *kind = ANCF_PROBE_POSITION;
   cnode *k = v->kind == CN_MAP ? cn_get(v, "kind") : NULL;
   if (!k)
     return ANCF_OK;
   ANCF_CALL(case_expect_kind(L, k, CN_SCALAR, "a probe's kind"));
-  for (int i = 0; i < 6; i++)
+  for (int i = 0; names[i]; i++)
     if (strcmp(k->scalar, names[i]) == 0) {
       *kind = i;
       return ANCF_OK;
     }
+  char known[256];
+  case_probe_kind_list(known, sizeof known);
   return ancf_fail(L->err, ANCF_ERR_INPUT,
-                   "%s: unknown probe kind '%s' (known: position, tangent, "
-                   "normal, reaction, force_element, contact)",
-                   case_where(L, k), k->scalar);
+                   "%s: unknown probe kind '%s' (known: %s)", case_where(L, k),
+                   k->scalar, known);
 }
 
 int case_load_probes(loader *L, cnode *probes) {
@@ -542,8 +551,12 @@ int case_find_solver(loader *L, cnode *s) {
   return ANCF_OK;
 }
 
-/* Every sub-block of solver: must be a solver's; the inactive ones are
- * checked too (so that --set solver.type=... never meets a mistake). */
+/* Every sub-block of solver: must be a solver's. Then every inactive
+ * solver's configure runs on the block's shared scalars and its own
+ * sub-block, so that the values of keys only an inactive solver reads
+ * (`steps: abc` on a dynamic case) are checked too and --set
+ * solver.type=... never meets a mistake. No solver requires a key (each
+ * has a default), so this checks values only. */
 static int check_solver_blocks(loader *L, cnode *s) {
   for (int i = 0; i < s->n; i++) {
     if (s->items[i]->kind != CN_MAP)
@@ -557,6 +570,9 @@ static int check_solver_blocks(loader *L, cnode *s) {
                        case_where(L, s->keynodes[i]), s->keys[i], known);
     }
     s->used[i] = 1;
+  }
+  for (int i = 0; ancf_solver_at(i); i++) {
+    const ancf_solver_type *other = ancf_solver_at(i);
     if (other == L->c->solver)
       continue;
     ancf_options o;
@@ -567,6 +583,12 @@ static int check_solver_blocks(loader *L, cnode *s) {
     if (other->free_config)
       other->free_config(cfg);
     ancf_options_free(&o);
+    if (rc != ANCF_OK && L->err) { /* say whose key it was */
+      size_t len = strlen(L->err->message);
+      snprintf(L->err->message + len, sizeof L->err->message - len,
+               " (a key of the inactive solver %s, checked so that "
+               "--set solver.type=%s runs)", other->name, other->name);
+    }
     ANCF_CALL(rc);
   }
   return ANCF_OK;
@@ -664,30 +686,26 @@ int case_load_stability(loader *L, cnode *b) {
     if (v)
       ANCF_CALL(case_read_positive(L, v, keys[i], dst[i]));
   }
-  if (!(L->c->solver->flags & ANCF_SOLVER_DYNAMIC) &&
-      (c->energy_growth > 0 || c->energy_drift > 0 ||
-       c->constraint_position > 0 || c->constraint_velocity > 0))
-    return ancf_fail(L->err, ANCF_ERR_INPUT,
-                     "%s: energy and constraint bounds need a dynamic solver "
-                     "(a static run has no energy or constraint monitors); "
-                     "keep an empty stability: {} to check only for finite "
-                     "outputs",
-                     case_where(L, b));
+  if (c->energy_growth > 0 || c->energy_drift > 0 ||
+      c->constraint_position > 0 || c->constraint_velocity > 0)
+    ANCF_CALL(case_require_solver(
+        L, b, ANCF_SOLVER_DYNAMIC, "energy and constraint bounds are",
+        "a static run has no energy or constraint monitors: keep an empty "
+        "stability: {} to check only for finite outputs"));
   cnode *v = cn_get(b, "require_stable");
   if (v) {
     ANCF_CALL(case_read_choice(L, v, "require_stable", "true", "false",
                                &c->require_stable));
     const ancf_solver_type *S = L->c->solver;
-    if (c->require_stable &&
-        !(S->reports_inertia && S->reports_inertia(L->c->solver_config)))
+    if (c->require_stable)
+      ANCF_CALL(case_require_solver(L, v, ANCF_SOLVER_REPORTS_INERTIA,
+                                    "require_stable is", NULL));
+    if (c->require_stable && !S->reports_inertia(L->c->solver_config))
       return ancf_fail(L->err, ANCF_ERR_INPUT,
-                       "%s: require_stable needs the inertia of static "
-                       "equilibria, which only solver.type: static computes "
-                       "(with solver.inertia other than none); this case "
-                       "runs %s%s",
-                       case_where(L, v), S->name,
-                       S->reports_inertia ? " with solver.inertia: none"
-                                          : "");
+                       "%s: require_stable needs the inertia of the static "
+                       "equilibria, and this case turns it off "
+                       "(solver.inertia: none)",
+                       case_where(L, v));
   }
   return cn_check_unused(b, "stability",
                          "energy_growth, energy_drift, energy_scale, "

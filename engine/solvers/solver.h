@@ -151,7 +151,11 @@ enum ancf_solver_flags {
   ANCF_SOLVER_UNSYMMETRIC_MATRIX = 1u << 4,
   /* takes contact (engine/core/contact): calls ancf_assembly_commit after
    * every accepted step; without it a contacts: block is refused */
-  ANCF_SOLVER_HANDLES_CONTACT = 1u << 5
+  ANCF_SOLVER_HANDLES_CONTACT = 1u << 5,
+  /* solves for static equilibria and can report the inertia of their
+   * tangent (io->inertia; its reports_inertia op says whether a
+   * configuration does): stability.require_stable is accepted */
+  ANCF_SOLVER_REPORTS_INERTIA = 1u << 6
 };
 
 /* One run of `ancf bench`'s error-against-run-time sweep (bench.h). */
@@ -194,7 +198,8 @@ typedef struct ancf_solver_type {
                          int *order);
   /* 1 if a run with this configuration reports the inertia of every
    * converged step through io->inertia (the static solver unless
-   * `inertia: none`); NULL: never. The outputs read it for their columns,
+   * `inertia: none`); NULL: never (required with
+   * ANCF_SOLVER_REPORTS_INERTIA). The outputs read it for their columns,
    * the loader for `stability: {require_stable: true}`. */
   int (*reports_inertia)(const void *config);
 } ancf_solver_type;

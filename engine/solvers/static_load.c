@@ -493,7 +493,7 @@ static int static_run_model(const ancf_scene *m, const void *config,
 const ancf_solver_type ancf_static_solver = {
     .name = "static",
     .flags = ANCF_SOLVER_HANDLES_JOINTS | ANCF_SOLVER_MULTIPLIERS_IN_MATRIX |
-             ANCF_SOLVER_HANDLES_CONTACT,
+             ANCF_SOLVER_HANDLES_CONTACT | ANCF_SOLVER_REPORTS_INERTIA,
     /* 60 of the 120 bytes per entry: the inertia check's own factor of the
      * tangent (static_stability.c; measured on the 24x36 pull-out
      * cylinder, peak 116 -> 156 MiB with it) */

@@ -1,5 +1,5 @@
 # expect-where: 45:29
-# expect: only solver.type: static computes
+# expect: require_stable is for a solver of static equilibria
 # The one mistake: stability.require_stable with a dynamic solver (it has no static equilibria to judge)
 # valid_base.yaml: a straight steel cantilever, clamped at x = 0, tip force.
 # Every NN_*.yaml here is this file with exactly one mistake (see its header).

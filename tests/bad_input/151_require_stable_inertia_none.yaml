@@ -1,5 +1,5 @@
 # expect-where: 48:19
-# expect: this case runs static with solver.inertia: none
+# expect: this case turns it off (solver.inertia: none)
 # The one mistake: stability.require_stable with the static solver told not to compute the inertia (solver.inertia: none)
 # valid_base.yaml: a straight steel cantilever, clamped at x = 0, tip force.
 # Every NN_*.yaml here is this file with exactly one mistake (see its header).
