@@ -62,6 +62,7 @@ void ancf_inertia_free(ancf_inertia *I) {
   if (I->ldlt)
     inertia_ldlt_free(I->ldlt);
   ancf_lu_free(I->lu);
+  inertia_shift_invert_free(I->si);
   ancf_csc_free(&I->T);
   free(I->s);
   free(I->scaled);

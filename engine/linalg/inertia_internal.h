@@ -36,6 +36,7 @@ struct ancf_inertia {
   double *x, *y;          /* [N] work                                     */
   void *ldlt;             /* inertia_ldlt.c's state, NULL until used      */
   ancf_lu *lu;            /* inertia_shift_invert.c's LU, NULL until used */
+  void *si;               /* and its Arnoldi work space                   */
 };
 
 /* inertia_ldlt.c: the symbolic analysis of T with the rows >= n ordered
@@ -52,5 +53,6 @@ void inertia_ldlt_free(void *state);
  * S - sigma [I 0; 0 0]. */
 int inertia_shift_invert(ancf_inertia *I, ancf_inertia_result *r,
                          ancf_error *err);
+void inertia_shift_invert_free(void *state);
 
 #endif

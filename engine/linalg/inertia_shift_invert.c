@@ -200,17 +200,27 @@ int inertia_shift_invert(ancf_inertia *I, ancf_inertia_result *r,
   int ncv = 2 * nev + 1 > 20 ? 2 * nev + 1 : 20;
   if (ncv > room)
     ncv = room;
-  si_work W;
-  int nconv = 0;
-  int rc = si_alloc(&W, I->n, nev, ncv, err);
-  if (rc == ANCF_OK)
-    rc = si_arnoldi(I, &W, sigma, &nconv, err);
-  if (rc == ANCF_OK && nconv > 0) {
-    si_count(&W, nconv, room, r);
-    r->singular |= !regular;
+  if (!I->si) { /* the Arnoldi work space, once: sizes do not change */
+    I->si = calloc(1, sizeof(si_work));
+    if (!I->si)
+      return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+    ANCF_CALL(si_alloc(I->si, I->n, nev, ncv, err));
   }
-  else if (rc == ANCF_OK)
+  si_work *W = I->si;
+  int nconv = 0;
+  ANCF_CALL(si_arnoldi(I, W, sigma, &nconv, err));
+  if (nconv > 0) {
+    si_count(W, nconv, room, r);
+    r->singular |= !regular;
+  } else {
     note_add(r->note, sizeof r->note, "ARPACK found no eigenvalue near zero");
-  si_free(&W);
-  return rc;
+  }
+  return ANCF_OK;
+}
+
+void inertia_shift_invert_free(void *state) {
+  if (!state)
+    return;
+  si_free(state);
+  free(state);
 }
