@@ -133,8 +133,9 @@ endfunction()
 ancf_optional_suitesparse(ANCF_WITH_UMFPACK umfpack umfpack.h)
 ancf_optional_suitesparse(ANCF_WITH_CHOLMOD cholmod cholmod.h)
 
-add_executable(ancf_cli engine/cli/main.c engine/cli/bench.c engine/cli/compare.c
-               engine/cli/runner.c)
+add_executable(ancf_cli engine/cli/main.c engine/cli/bench.c
+               engine/cli/bench_write.c engine/cli/bench_kernels.c
+               engine/cli/compare.c engine/cli/runner.c)
 # Installed to bin/, it finds the installed libancf.so in ../lib whatever
 # the prefix (the build tree's own binary keeps CMake's build RPATH).
 file(RELATIVE_PATH ANCF_BIN_TO_LIB
