@@ -142,40 +142,9 @@
 
 #include "elements/quadrature.h"
 #include "elements/shell.h"
+#include "elements/shell_kernels.h"
 
-ANCF_INLINE void shell_sym3_apply(const double A[9], const double x[3],
-                                    double y[3]) {
-  for (int i = 0; i < 3; ++i)
-    y[i] = A[3 * i] * x[0] + A[3 * i + 1] * x[1] + A[3 * i + 2] * x[2];
-}
-
-/* Kinematics at one point; returns non-zero if r_xi x r_eta = 0. */
-ANCF_INLINE int shell_point_evaluate(const shell_point *pt, const double *e,
-                                       shell_state *s) {
-  const shell_derivs *sh = &pt->sh;
-  double t[3];
-  shell_interpolate(sh->Sx, e, s->g1);
-  shell_interpolate(sh->Sy, e, s->g2);
-  shell_interpolate(sh->Sxx, e, s->r11);
-  shell_interpolate(sh->Syy, e, s->r22);
-  shell_interpolate(sh->Sxy, e, s->r12);
-  ancf_cross3(s->g1, s->g2, t);
-  const double len = sqrt(ancf_dot3(t, t));
-  if (!(len > 0.0) || !isfinite(len)) return ANCF_ERR_SOLVE;
-  s->inv_t = 1.0 / len;
-  for (int k = 0; k < 3; ++k) s->n[k] = t[k] * s->inv_t;
-  /* Eq. (33) before the transformation T (folded into Dm) */
-  s->Ev[0] = 0.5 * (ancf_dot3(s->g1, s->g1) - pt->G0[0]);
-  s->Ev[1] = 0.5 * (ancf_dot3(s->g2, s->g2) - pt->G0[1]);
-  s->Ev[2] = ancf_dot3(s->g1, s->g2) - pt->G0[2];
-  /* Eqs. (42), (43), (56): curvature change in [11, 22, 2*12] order */
-  s->Kv[0] = ancf_dot3(s->r11, s->n) - pt->kappa0[0];
-  s->Kv[1] = ancf_dot3(s->r22, s->n) - pt->kappa0[1];
-  s->Kv[2] = 2.0 * (ancf_dot3(s->r12, s->n) - pt->kappa0[2]);
-  return ANCF_OK;
-}
-
-static int shell_energy(const void *data, const double *e, double *U) {
+static int shell_paper_energy(const void *data, const double *e, double *U) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
   double energy = 0.0;
@@ -193,18 +162,6 @@ static int shell_energy(const void *data, const double *e, double *U) {
   return isfinite(energy) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
-/* Gradient of kappa(h) = h.n for h = sum H_c e_c (see header):
- * grad_c = H_c n + Sxi_c u1 + Seta_c u2, u1 = g2 x q, u2 = q x g1,
- * q = P h / |t|. Fills q, u1, u2 and returns h.n. */
-ANCF_INLINE double shell_curvature_vectors(const shell_state *s,
-                                             const double h[3], double q[3],
-                                             double u1[3], double u2[3]) {
-  const double kappa = ancf_dot3(h, s->n);
-  for (int k = 0; k < 3; ++k) q[k] = (h[k] - kappa * s->n[k]) * s->inv_t;
-  ancf_cross3(s->g2, q, u1);
-  ancf_cross3(q, s->g1, u2);
-  return kappa;
-}
 
 /* Adds the force of one point to f; fills Nv, Mv and the bending vectors of
  * the combined h = Mv1 r11 + Mv2 r22 + 2 Mv3 r12 (H_c in Hc). */
@@ -235,7 +192,7 @@ ANCF_INLINE double shell_point_force(const shell_point *pt, double bend,
 }
 
 ANCF_KERNEL_CLONES
-static int shell_elastic_force(const void *data, const double *e, double *f) {
+static int shell_paper_force(const void *data, const double *e, double *f) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
   memset(f, 0, SHELL_NDOF * sizeof *f);
@@ -249,79 +206,12 @@ static int shell_elastic_force(const void *data, const double *e, double *f) {
   return ancf_all_finite(f, SHELL_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
-/* Fills column col of U (36 rows): U_c = A_c x + B_c y + C_c z per block. */
-ANCF_INLINE void shell_column(double *col, const double *A, const double x[3],
-                                const double *B, const double y[3],
-                                const double *C, const double z[3]) {
-  for (int c = 0; c < SHELL_NSHAPE; ++c)
-    for (int k = 0; k < 3; ++k)
-      col[3 * c + k] = A[c] * x[k] + B[c] * y[k] + (C ? C[c] * z[k] : 0.0);
-}
 
-/* Rows of U for one point (see header): B1 B2 B3 V1 V2 V3 b p1 p2. */
-ANCF_INLINE void shell_point_rank_vectors(const shell_derivs *sh,
-                                     const shell_state *s,
-                                     double (*U)[SHELL_NDOF]) {
-  double qq[3], u1[3], u2[3], w1[3], w2[3], t1[3], t2[3], v1[3], v2[3];
-  static const double zero[3] = {0.0, 0.0, 0.0};
-  shell_column(U[0], sh->Sx, s->g1, sh->Sy, zero, NULL, NULL);
-  shell_column(U[1], sh->Sx, zero, sh->Sy, s->g2, NULL, NULL);
-  shell_column(U[2], sh->Sx, s->g2, sh->Sy, s->g1, NULL, NULL);
-  const double *Sab[3] = {sh->Sxx, sh->Syy, sh->Sxy};
-  const double *rab[3] = {s->r11, s->r22, s->r12};
-  for (int i = 0; i < 3; ++i) { /* V_i = dKv_i/de */
-    shell_curvature_vectors(s, rab[i], qq, u1, u2);
-    if (i == 2)
-      for (int k = 0; k < 3; ++k) {
-        u1[k] *= 2.0;
-        u2[k] *= 2.0;
-      }
-    double nn[3] = {s->n[0], s->n[1], s->n[2]};
-    if (i == 2)
-      for (int k = 0; k < 3; ++k) nn[k] *= 2.0;
-    shell_column(U[3 + i], sh->Sx, u1, sh->Sy, u2, Sab[i], nn);
-  }
-  ancf_cross3(s->g2, s->n, w1);
-  ancf_cross3(s->n, s->g1, w2);
-  shell_column(U[6], sh->Sx, w1, sh->Sy, w2, NULL, NULL);
-  const double len1 = sqrt(ancf_dot3(s->g1, s->g1));
-  for (int k = 0; k < 3; ++k) t1[k] = s->g1[k] / len1;
-  ancf_cross3(s->n, t1, t2);
-  ancf_cross3(s->g2, t1, v1);
-  ancf_cross3(t1, s->g1, v2);
-  shell_column(U[7], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
-  ancf_cross3(s->g2, t2, v1);
-  ancf_cross3(t2, s->g1, v2);
-  shell_column(U[8], sh->Sx, v1, sh->Sy, v2, NULL, NULL);
-}
 
-/* The identity part iso_cd (geometric membrane term) and the skew part
- * z_cd of the 3x3 blocks (see header) summed over the points are bilinear
- * in (Sxi, Seta): with Hi = H / |t| and y_d = Seta_d g1 - Sxi_d g2,
- *   iso_cd = ix_c Sxi_d + iy_c Seta_d,  ix = Nv1 Sxi + Nv3 Seta,
- *                                       iy = Nv2 Seta + Nv3 Sxi,
- *   z_cd,k = M_k[c,d] - M_k[d,c],
- *   M_k = sum (g1_k Hi) Seta^T + (q_k Seta - g2_k Hi) Sxi^T,
- * so one 48 x 12 product Z = sum_p a1 Seta^T + a2 Sxi^T holds iso (rows
- * 0-11) and M_x, M_y, M_z (rows 12-47). Fills a1, a2 for one point. */
-ANCF_INLINE void shell_isoskew_rows(const shell_derivs *sh, const shell_state *s,
-                                    const double Nv[3],
-                                    const double Hc[SHELL_NSHAPE],
-                                    const double q[3], double *a1, double *a2) {
-  for (int c = 0; c < SHELL_NSHAPE; ++c) {
-    const double xc = sh->Sx[c], yc = sh->Sy[c], hi = Hc[c] * s->inv_t;
-    a1[c] = Nv[1] * yc + Nv[2] * xc;
-    a2[c] = Nv[0] * xc + Nv[2] * yc;
-    for (int k = 0; k < 3; ++k) {
-      a1[SHELL_NSHAPE * (k + 1) + c] = s->g1[k] * hi;
-      a2[SHELL_NSHAPE * (k + 1) + c] = q[k] * yc - s->g2[k] * hi;
-    }
-  }
-}
 
 ANCF_KERNEL_CLONES
-static int shell_elastic_jacobian(const void *data, const double *e, double *f,
-                                  double *K) {
+static int shell_paper_jacobian(const void *data, const double *e, double *f,
+                                double *K) {
   const shell_data *d = data;
   const int np = d->npoints * d->npoints;
   double force[SHELL_NDOF] = {0.0};
@@ -407,6 +297,26 @@ static int shell_elastic_jacobian(const void *data, const double *e, double *f,
   return ANCF_OK;
 }
 
+/* The ops: the measure the body chose (`bending: paper | exact`). */
+static int shell_energy(const void *data, const double *e, double *U) {
+  const shell_data *d = data;
+  return d->bending_exact ? ancf_shell_exact_energy(d, e, U)
+                          : shell_paper_energy(data, e, U);
+}
+
+static int shell_elastic_force(const void *data, const double *e, double *f) {
+  const shell_data *d = data;
+  return d->bending_exact ? ancf_shell_exact_force(d, e, f)
+                          : shell_paper_force(data, e, f);
+}
+
+static int shell_elastic_jacobian(const void *data, const double *e, double *f,
+                                  double *K) {
+  const shell_data *d = data;
+  return d->bending_exact ? ancf_shell_exact_jacobian(d, e, f, K)
+                          : shell_paper_jacobian(data, e, f, K);
+}
+
 static const char *const shell_strain_names[] = {
     "membrane_strain_11", "membrane_strain_22", "membrane_strain_12",
     "curvature_11",       "curvature_22",       "curvature_12"};
@@ -439,12 +349,18 @@ static int shell_strains(const void *data, const double *e, const double *xi,
   memcpy(pt.sh.Syy, sh.Syy, sizeof pt.sh.Syy);
   memset(pt.Dm, 0, sizeof pt.Dm); /* not read by shell_point_evaluate */
   shell_state s;
-  ANCF_CALL(shell_point_evaluate(&pt, e, &s));
   shell_voigt_transform(T, PT);
-  for (int r = 0; r < 3; ++r) {
-    const double *row = PT + 3 * r;
-    ev[r] = row[0] * s.Ev[0] + row[1] * s.Ev[1] + row[2] * s.Ev[2];
-    kv[r] = row[0] * s.Kv[0] + row[1] * s.Kv[1] + row[2] * s.Kv[2];
+  if (d->bending_exact) { /* the measures of shell_exact.c */
+    shell_frame fr;
+    memcpy(fr.PT, PT, sizeof fr.PT);
+    ANCF_CALL(ancf_shell_exact_measures(d, &pt, &fr, e, ev, kv));
+  } else {
+    ANCF_CALL(shell_point_evaluate(&pt, e, &s));
+    for (int r = 0; r < 3; ++r) {
+      const double *row = PT + 3 * r;
+      ev[r] = row[0] * s.Ev[0] + row[1] * s.Ev[1] + row[2] * s.Ev[2];
+      kv[r] = row[0] * s.Kv[0] + row[1] * s.Kv[1] + row[2] * s.Kv[2];
+    }
   }
   out[0] = ev[0];
   out[1] = ev[1];
@@ -546,9 +462,10 @@ static int shell_edge_load(const void *data, const double *e, int edge,
 }
 
 /* The shell's keys in a body block (docs/case-format.md, "bodies"). */
-enum { SHELL_THICKNESS, SHELL_GAUSS };
+enum { SHELL_THICKNESS, SHELL_BENDING, SHELL_GAUSS };
 static const ancf_param shell_params[] = {
     {"thickness", ANCF_PARAM_NUMBER, 1},
+    {"bending", ANCF_PARAM_WORD, 0},
     {"gauss_points", ANCF_PARAM_NUMBER, 0},
     {NULL, 0, 0}};
 
@@ -557,6 +474,20 @@ static int shell_set_params(const ancf_param_value *v, ancf_element_params *p,
   *bad = SHELL_THICKNESS;
   ANCF_CALL(ancf_element_param_positive(&v[SHELL_THICKNESS], "thickness",
                                         &p->thickness, err));
+  p->bending_exact = 0; /* paper: b_ab - B_ab of Eqs. (42)-(46), the default */
+  if (v[SHELL_BENDING].present) {
+    *bad = SHELL_BENDING;
+    if (strcmp(v[SHELL_BENDING].word, "exact") == 0)
+      p->bending_exact = 1;
+    else if (strcmp(v[SHELL_BENDING].word, "paper") != 0)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "unknown bending '%s' (paper: the curvature change "
+                       "b_ab - B_ab of Liu et al. 2012, Eqs. (42)-(46), the "
+                       "default; exact: the rotation of the normal per "
+                       "reference length, sym(U^-1 b) - B, elements/"
+                       "shell_exact.c)",
+                       v[SHELL_BENDING].word);
+  }
   p->gauss_points = 0;
   *bad = SHELL_GAUSS;
   if (v[SHELL_GAUSS].present)

@@ -45,6 +45,15 @@ typedef struct shell_point {
   double kappa0[3];   /* [k0_11, k0_22, k0_12], Eq. (43) with n0           */
 } shell_point;
 
+/* What bending: exact (elements/shell_exact.c) adds per stiffness point: it
+ * works in the reference-orthonormal frame, so it keeps P_T
+ * (shell_voigt_transform, row-major) and the weight t w |t0| (the paper's
+ * Dm = weight P_T^T D P_T). */
+typedef struct shell_frame {
+  double PT[9];
+  double weight;
+} shell_frame;
+
 /* Reference data at one Gauss point of an edge, for edge loads. */
 typedef struct shell_edge_point {
   double S[SHELL_NSHAPE];   /* shape functions                             */
@@ -67,6 +76,8 @@ typedef struct shell_data {
   double plane_modulus;                           /* E / (1 - nu^2)        */
   double nu;                                      /* Poisson's ratio       */
   shell_point point[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS];
+  shell_frame frame[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS];
+  int bending_exact;  /* 0: bending: paper (shell.c), 1: exact (shell_exact.c) */
 } shell_data;
 
 /* Kinematics at one point of the current configuration. */
@@ -112,6 +123,20 @@ ANCF_INLINE void shell_voigt_transform(const double T[4], double PT[9]) {
   PT[7] = 2 * T21 * T22;
   PT[8] = T11 * T22 + T21 * T12;
 }
+
+/* The bending: exact kernels (elements/shell_exact.c), which the element's
+ * ops call when d->bending_exact is set; same conventions as the ops. */
+int ancf_shell_exact_energy(const shell_data *d, const double *e, double *U);
+int ancf_shell_exact_force(const shell_data *d, const double *e, double *f);
+int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
+                              double *K);
+/* The measures of bending: exact at a point with the reference data pt (its
+ * sh, G0, kappa0; not Dm) and frame fr (its PT): membrane eps[3] and
+ * curvature change kap[3] in Voigt [11, 22, 2*12] of the
+ * reference-orthonormal frame. */
+int ancf_shell_exact_measures(const shell_data *d, const shell_point *pt,
+                              const shell_frame *fr, const double *e,
+                              double eps[3], double kap[3]);
 
 /* The element's init_reference op (shell_reference.c). */
 int ancf_shell_init_reference(void *data, const double *e0,

@@ -214,6 +214,7 @@ static int shell_reference_header(shell_data *d, const double *e0,
   d->thickness = p->thickness;
   d->plane_modulus = p->E / (1.0 - p->nu * p->nu);
   d->nu = p->nu;
+  d->bending_exact = p->bending_exact;
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
   return ANCF_OK;
@@ -302,6 +303,8 @@ static int shell_reference_stiffness_points(shell_data *d, const double *e0,
       double PT[9];
       shell_voigt_transform(T, PT);
       const double wj = w[i] * w[j] * jac;
+      memcpy(d->frame[i * n + j].PT, PT, sizeof PT);
+      d->frame[i * n + j].weight = p->thickness * wj;
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
           double sum = 0.0;

@@ -118,6 +118,10 @@ add_executable(test_shell_element test_shell_element.c)
 target_link_libraries(test_shell_element PRIVATE ancf)
 add_test(NAME shell_element COMMAND test_shell_element)
 set_tests_properties(shell_element PROPERTIES LABELS unit)
+add_executable(test_shell_exact test_shell_exact.c)
+target_link_libraries(test_shell_exact PRIVATE ancf)
+add_test(NAME shell_exact COMMAND test_shell_exact)
+set_tests_properties(shell_exact PROPERTIES LABELS unit)
 add_test(NAME assembly_jacobian_shell_edge_moment
          COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_shell.yaml
                  bodies.0.elements.0=6 bodies.0.elements.1=2)
