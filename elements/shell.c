@@ -484,8 +484,8 @@ static int shell_set_params(const ancf_param_value *v, ancf_element_params *p,
                        "unknown bending '%s' (paper: the curvature change "
                        "b_ab - B_ab of Liu et al. 2012, Eqs. (42)-(46), the "
                        "default; exact: the rotation of the normal per "
-                       "reference length, sym(U^-1 b) - B, elements/"
-                       "shell_exact.c)",
+                       "reference length, sym(U^-1 b) - B, which does not "
+                       "couple bending with stretch)",
                        v[SHELL_BENDING].word);
   }
   p->gauss_points = 0;

@@ -666,6 +666,15 @@ add_test(NAME reference_extensible_elastica
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/extensible_elastica)
 set_tests_properties(reference_extensible_elastica PROPERTIES LABELS reference)
 
+# The shell's bending: exact against the closed-form ring of the strip of
+# Sze et al. 2004 test 3.2, 4x1 to 32x8, observed order >= 2, and bending:
+# paper beside it at the Kirchhoff-Love strip's own limit
+# (tests/check_shell_strip_convergence.py)
+add_test(NAME reference_shell_strip_convergence
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_shell_strip_convergence.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/shell_strip_convergence)
+set_tests_properties(reference_shell_strip_convergence PROPERTIES LABELS reference)
+
 # The torque load and point_force at a material point against closed forms:
 # the torque-driven pendulum (angular acceleration, work-energy over a turn,
 # follower = dead, in generalized-alpha and IDA), a tip force following the
