@@ -23,6 +23,13 @@
  *       Voigt [11, 22, 2*12] in the cartesian frame (e1, e2), plane stress
  *       D = E/(1-nu^2) [[1,nu,0],[nu,1,0],[0,0,(1-nu)/2]],
  *       dA0 = |g1 x g2| dxi deta (errata), Gauss-Legendre in xi and eta.
+ *   This is `bending: paper` (the default; it is the Kirchhoff-Love measure
+ *   of Kiendl et al. 2009, exact for finite rotations, whose bending strain
+ *   b_ab - B_ab grows with the stretch: lambda^2 k on a strip stretched by
+ *   lambda). `bending: exact` (shell_data.bending_exact) keeps the membrane
+ *   strain and takes the rotation of the normal per reference length,
+ *   sym(U^-1 beta) - beta0 (elements/shell_exact.c); the ops below choose
+ *   the kernels, the paper kernels are those of this file unchanged.
  *
  * Strain measures for output (shell_strains, at any (xi, eta) in [0, 1]^2)
  *   In the reference-orthonormalised frame (e1, e2) of Eq. (25) at that
@@ -41,6 +48,10 @@
  *     recomputed (ancf_shell_reference_at) from the reference nodal
  *     coordinates, which the data keep for this together with t,
  *     E/(1-nu^2) and nu (+312 bytes per element).
+ *   With bending: exact the names stay and the meaning follows the option:
+ *   curvature_ab is sym(U^-1 beta) - beta0 (shell_exact.c; a plate
+ *   stretched by lambda and rolled onto radius R: lambda/R instead of
+ *   lambda^2/R) and density its energy density.
  *
  * Shape functions (derived by inverting the 12x12 interpolation system of
  * value, d/dxi and d/deta at the four corners; checked by the test):
@@ -132,9 +143,10 @@
  *     2-3 and 3-4 are scaled by the same a and b, so a quadrilateral that is
  *     not a parallelogram is interpolated with the wrong edge scale on its
  *     far edges (exact for parallelograms and the cylindrical patches).
- *   - data_size holds room for 6x6 points (~26 kB per element; 600 B per
- *     point, ~5.4 kB at the default 3x3, which is all a kernel reads; 312 B
- *     of the header, e0, t, E/(1-nu^2) and nu, serve shell_strains).
+ *   - data_size holds room for 6x6 points (~29 kB per element; 600 B per
+ *     point, ~5.4 kB at the default 3x3, which is all a paper kernel reads;
+ *     312 B of the header, e0, t, E/(1-nu^2) and nu, serve shell_strains;
+ *     80 B per point, P_T and the weight, serve bending: exact).
  */
 #include <math.h>
 #include <stddef.h>

@@ -66,8 +66,8 @@
  *     stretch is decoupled from bending, not from an axial load.
  *   - Undefined where det C <= 0 (a folded mid-surface): the kernels return
  *     non-zero there, as where r_xi x r_eta = 0.
- *   - About 2.5x the paper Jacobian's time per element (the 6x6 C_q and the
- *     jets); the force costs about as much as the paper's.
+ *   - 1.2x to 1.8x the paper Jacobian's time per element (the 6x6 C_q and
+ *     the jets), 1.0x to 1.3x its force's (docs/shell-element.md).
  */
 #include <math.h>
 #include <string.h>
