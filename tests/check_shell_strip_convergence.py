@@ -12,10 +12,9 @@ phi = 2 pi lambda. The error of a run is the largest distance of the probe
 `tip` (the corner (L, 0, 0)) from it over the ten load steps, over L.
 
 Meshes nx x ny = 4x1, 8x2, 16x4, 32x8 (the element shape kept: a/b = 3/2).
-The edge moment's consistent load has a part on the across-width gradients
-r_y of the loaded edge's nodes that a single element across the width
-cannot carry (it cups the free edge), so the width is refined with the
-length (docs/shell-element.md).
+With a single element across the width the free edge cups at large
+rotation and nx x 1 meshes do not converge with either measure, so the
+width is refined with the length (docs/shell-element.md, "Strip roll-up").
 
 Checks:
   1. bending: exact: the error falls at an observed order
