@@ -125,6 +125,10 @@ add_executable(test_shell_element test_shell_element.c)
 target_link_libraries(test_shell_element PRIVATE ancf)
 add_test(NAME shell_element COMMAND test_shell_element)
 set_tests_properties(shell_element PROPERTIES LABELS unit)
+add_executable(test_shell_exact test_shell_exact.c)
+target_link_libraries(test_shell_exact PRIVATE ancf)
+add_test(NAME shell_exact COMMAND test_shell_exact)
+set_tests_properties(shell_exact PROPERTIES LABELS unit)
 add_test(NAME assembly_jacobian_shell_edge_moment
          COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_shell.yaml
                  bodies.0.elements.0=6 bodies.0.elements.1=2)
@@ -680,6 +684,15 @@ add_test(NAME reference_extensible_elastica
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_extensible_elastica.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/extensible_elastica)
 set_tests_properties(reference_extensible_elastica PROPERTIES LABELS reference)
+
+# The shell's bending: exact against the closed-form ring of the strip of
+# Sze et al. 2004 test 3.2, 4x1 to 32x8, observed order >= 2, and bending:
+# paper beside it at the Kirchhoff-Love strip's own limit
+# (tests/check_shell_strip_convergence.py)
+add_test(NAME reference_shell_strip_convergence
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_shell_strip_convergence.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/shell_strip_convergence)
+set_tests_properties(reference_shell_strip_convergence PROPERTIES LABELS reference)
 
 # The torque load and point_force at a material point against closed forms:
 # the torque-driven pendulum (angular acceleration, work-energy over a turn,
