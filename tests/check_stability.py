@@ -7,7 +7,10 @@ equilibria (solver.inertia, probes.csv stability.*, summary.json
             stability_pendulum_planar.yaml (prescribed pivot, in a plane):
             a rod's potential +-(W L/2) cos(theta) per swing plane gives
             upright 2 (planar 1) negative eigenvalues at every converged
-            step, hanging 0; by both methods (ldlt, shift_invert);
+            step, hanging 0; by both methods (ldlt exactly; shift_invert
+            at least 1 of the double negative eigenvalue and at most 2:
+            a Krylov method may count a multiple eigenvalue once,
+            counted() below);
             stability.require_stable: exit 3 upright (every row still
             written), exit 0 hanging.
   column    tests/cases/stability_column.yaml: Euler's clamped-free column,
@@ -80,10 +83,23 @@ def counts(rows):
     return [int(r["stability.negative_eigenvalues"]) for r in rows]
 
 
-def check_rows(name, rows, want, what):
+def counted(c, want, method):
+    """A count as the method can give it: ldlt the exact inertia (Sylvester);
+    shift_invert at least one of a multiple negative eigenvalue (a Krylov
+    space from one start vector holds one direction of each eigenspace in
+    exact arithmetic; rounding usually, not always, reveals the others), so
+    a count in [1, want] where want > 0, and 0 where want is 0: the verdict
+    stable/unstable is exact either way."""
+    if method == "shift_invert" and want > 0:
+        return 1 <= c <= want
+    return c == want
+
+
+def check_rows(name, rows, want, what, method="ldlt"):
     got = counts(rows)[1:]  # row 0: the unloaded reference (not judged)
     stable = [int(r["stability.stable"]) for r in rows][1:]
-    ok = all(c == want for c in got) and all(s == (want == 0) for s in stable)
+    ok = all(counted(c, want, method) for c in got) and \
+        all(s == (want == 0) for s in stable)
     print(f"{'ok  ' if ok else 'FAIL'} {name}: {what}: counts {got} "
           f"(want {want} at every converged step)")
     if not ok:
@@ -101,7 +117,7 @@ def pendulum():
                 rows, s, _ = run(path, name, [f"parameters.up={up}",
                                               f"solver.inertia={method}"])
                 check_rows(name, rows, want, "upright" if up == "1"
-                           else "hanging")
+                           else "hanging", method)
                 st = s["stability"]
                 if st["inertia_method"] != method or \
                         st["stable"] != (want == 0) or \
@@ -146,7 +162,9 @@ def column():
                  None)
         t0 = None if k is None else \
             t[k - 1] + (t[k] - t[k - 1]) * lam[k - 1] / (lam[k - 1] - lam[k])
-        ok = c == want and t0 is not None and abs(t0 - 2 / 3) < 1e-3
+        method = sets[0].split("=")[1] if sets else "ldlt"
+        ok = all(counted(ci, wi, method) for ci, wi in zip(c, want)) and \
+            len(c) == len(want) and t0 is not None and abs(t0 - 2 / 3) < 1e-3
         print(f"{'ok  ' if ok else 'FAIL'} {name}: counts change 0 -> 2 "
               f"between t = {t[k - 1] if k else None} and "
               f"{t[k] if k else None}; nearest eigenvalue zero at t = {t0} "
