@@ -278,30 +278,7 @@ static int shell_paper_jacobian(const void *data, const double *e, double *f,
     memcpy(Bs[2 * p], sh->Sy, sizeof Bs[0]);
     memcpy(Bs[2 * p + 1], sh->Sx, sizeof Bs[0]);
   }
-  double Z[SHELL_ISOSKEW * SHELL_NSHAPE];
-  memset(Z, 0, sizeof Z);
-  ancf_low_rank_update(SHELL_ISOSKEW, SHELL_NSHAPE, 2 * np, A[0], Bs[0], Z, 0);
-  for (int dd = 0; dd < SHELL_NSHAPE; ++dd)
-    for (int c = 0; c <= dd; ++c) {
-      double *blk = K + 3 * c + SHELL_NDOF * 3 * dd; /* block (c, dd) */
-      const double v = Z[c + SHELL_ISOSKEW * dd];      /* iso_cd          */
-      for (int k = 0; k < 3; ++k) blk[k + SHELL_NDOF * k] += v;
-      if (dd == c) continue;
-      double z[3]; /* z_cd = M_k[c, dd] - M_k[dd, c] */
-      for (int k = 0; k < 3; ++k)
-        z[k] = Z[SHELL_NSHAPE * (k + 1) + c + SHELL_ISOSKEW * dd] -
-               Z[SHELL_NSHAPE * (k + 1) + dd + SHELL_ISOSKEW * c];
-      /* [z]x: (0,1) = -z2, (0,2) = z1, (1,0) = z2, (1,2) = -z0, ... */
-      blk[0 + SHELL_NDOF * 1] -= z[2];
-      blk[0 + SHELL_NDOF * 2] += z[1];
-      blk[1 + SHELL_NDOF * 0] += z[2];
-      blk[1 + SHELL_NDOF * 2] -= z[0];
-      blk[2 + SHELL_NDOF * 0] -= z[1];
-      blk[2 + SHELL_NDOF * 1] += z[0];
-    }
-  for (int j = 0; j < SHELL_NDOF; ++j)
-    for (int i = j + 1; i < SHELL_NDOF; ++i)
-      K[i + SHELL_NDOF * j] = K[j + SHELL_NDOF * i];
+  shell_jacobian_finish(np, A, Bs, K);
   if (f) memcpy(f, force, sizeof force);
   if (!ancf_all_finite(force, SHELL_NDOF) ||
       !ancf_all_finite(K, SHELL_NDOF * SHELL_NDOF))
