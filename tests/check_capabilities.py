@@ -4,7 +4,7 @@ solver can take in one place, engine/case/case_capability.c
 (case_require_solver), so that a new solver's flags (engine/solvers/
 solver.h) decide everything the loader and `ancf check` accept: no other
 loader file tests a capability flag (ANCF_SOLVER_DYNAMIC,
-ANCF_SOLVER_HANDLES_*) of a solver for acceptance. The tests that are not
+ANCF_SOLVER_HANDLES_*, ANCF_SOLVER_REPORTS_*) of a solver for acceptance. The tests that are not
 acceptance decisions are listed here with their reason; a new one fails
 this check until it goes through case_require_solver or is listed.
 `--self-test` checks that an added test is found.
@@ -13,7 +13,7 @@ import os
 import re
 import sys
 
-FLAG = re.compile(r"flags\s*&\s*(ANCF_SOLVER_(?:DYNAMIC|HANDLES_\w+))")
+FLAG = re.compile(r"flags\s*&\s*(ANCF_SOLVER_(?:DYNAMIC|HANDLES_\w+|REPORTS_\w+))")
 # (file, flag, a piece of its line): not an acceptance decision
 ALLOWED = [
     ("case_contacts.c", "ANCF_SOLVER_DYNAMIC",
