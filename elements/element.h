@@ -53,6 +53,11 @@ typedef struct ancf_element_params {
   double size;              /* a length: tolerances and drawing           */
   int bending_exact; /* beam: 0 = Eq. (19) of the paper (`bending: paper`),
                         1 = Reissner's extensible rod (`bending: exact`)  */
+  /* shell, bending: exact: 1 = the edge coupling (elements/shell_coupling.c,
+   * `edge_coupling: interior_penalty`, the default there), 0 = none; and its
+   * penalty factor beta (`edge_penalty`, default 10) */
+  int edge_coupling;
+  double edge_penalty;
 } ancf_element_params;
 
 /* Kind flags: exactly one of LINE, SURFACE, RIGID (tests/test_registries.c
@@ -150,6 +155,26 @@ typedef struct ancf_element_type {
   int (*edge_load)(const void *data, const double *e, int edge,
                    const double f_l[3], const double m_l[3], double *Q,
                    double *dQ);
+
+  /* Coupling across element edges, for element types whose cross-edge
+   * slope is not continuous between neighbours (the shell with `bending:
+   * exact`: elements/shell_coupling.c). The engine makes one coupling per
+   * edge that two elements share and per clamped edge (all coordinates of
+   * its two nodes fixed) of elements for which edge_coupling_wanted says 1;
+   * NULL pointers: never. edge_coupling_size: bytes of one coupling's data;
+   * edge_coupling_init fills them from the first element's data and local
+   * edge (data1 NULL: the edge edge2 of data2 is clamped) and the second's;
+   * reversed: the two run between their nodes in opposite directions.
+   * edge_coupling_eval: its energy U, gradient f[2 ndof] = dU/d[e1; e2] and,
+   * if K is not NULL, K = df/d[e1; e2] [(2 ndof)^2] (column-major,
+   * symmetric); e1 NULL for a clamped edge (f's first half is zero then). */
+  int (*edge_coupling_wanted)(const void *data);
+  size_t (*edge_coupling_size)(void);
+  int (*edge_coupling_init)(void *out, const void *data1, int edge1,
+                            const void *data2, int edge2, int reversed,
+                            ancf_error *err);
+  int (*edge_coupling_eval)(const void *coupling, const double *e1,
+                            const double *e2, double *U, double *f, double *K);
 
   /* Position r(xi) on the element (xi[dim] in [0,1]^dim), for output. */
   void (*position)(const void *data, const double *e, const double *xi,

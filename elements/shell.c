@@ -451,12 +451,57 @@ static int shell_edge_load(const void *data, const double *e, int edge,
 }
 
 /* The shell's keys in a body block (docs/case-format.md, "bodies"). */
-enum { SHELL_THICKNESS, SHELL_BENDING, SHELL_GAUSS };
+enum {
+  SHELL_THICKNESS,
+  SHELL_BENDING,
+  SHELL_GAUSS,
+  SHELL_EDGE_COUPLING,
+  SHELL_EDGE_PENALTY
+};
 static const ancf_param shell_params[] = {
     {"thickness", ANCF_PARAM_NUMBER, 1},
     {"bending", ANCF_PARAM_WORD, 0},
     {"gauss_points", ANCF_PARAM_NUMBER, 0},
+    {"edge_coupling", ANCF_PARAM_WORD, 0},
+    {"edge_penalty", ANCF_PARAM_NUMBER, 0},
     {NULL, 0, 0}};
+
+/* edge_coupling and edge_penalty (shell_coupling.c): only with bending:
+ * exact, where the coupling is on by default. */
+static int shell_set_coupling(const ancf_param_value *v,
+                              ancf_element_params *p, int *bad,
+                              ancf_error *err) {
+  p->edge_coupling = p->bending_exact;
+  p->edge_penalty = 10.0;
+  if (v[SHELL_EDGE_COUPLING].present) {
+    *bad = SHELL_EDGE_COUPLING;
+    const char *w = v[SHELL_EDGE_COUPLING].word;
+    if (strcmp(w, "none") == 0)
+      p->edge_coupling = 0;
+    else if (strcmp(w, "interior_penalty") != 0)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "unknown edge_coupling '%s' (interior_penalty: the "
+                       "kinks' work and a penalty across element edges, the "
+                       "default of bending: exact; none: the elements alone)",
+                       w);
+    else if (!p->bending_exact)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "edge_coupling: interior_penalty is a term of bending: "
+                       "exact (its moments are that measure's); add bending: "
+                       "exact, or remove edge_coupling");
+  }
+  if (v[SHELL_EDGE_PENALTY].present) {
+    *bad = SHELL_EDGE_PENALTY;
+    if (!p->edge_coupling)
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "edge_penalty is read only with the edge coupling "
+                       "(bending: exact, edge_coupling: interior_penalty)");
+    ANCF_CALL(ancf_element_param_positive(&v[SHELL_EDGE_PENALTY],
+                                          "edge_penalty", &p->edge_penalty,
+                                          err));
+  }
+  return ANCF_OK;
+}
 
 static int shell_set_params(const ancf_param_value *v, ancf_element_params *p,
                             int *bad, ancf_error *err) {
@@ -483,7 +528,11 @@ static int shell_set_params(const ancf_param_value *v, ancf_element_params *p,
     ANCF_CALL(ancf_element_param_count(&v[SHELL_GAUSS], "gauss_points", 1,
                                        SHELL_MAX_GAUSS_POINTS,
                                        &p->gauss_points, err));
-  return ANCF_OK;
+  return shell_set_coupling(v, p, bad, err);
+}
+
+static int shell_coupling_wanted(const void *data) {
+  return ((const shell_data *)data)->edge_coupling;
 }
 
 static double shell_thickness(const ancf_element_params *p, const char **what) {
@@ -511,6 +560,10 @@ const ancf_element_type ancf_shell_element = {
     .gravity = shell_gravity,
     .position = shell_position,
     .edge_load = shell_edge_load,
+    .edge_coupling_wanted = shell_coupling_wanted,
+    .edge_coupling_size = ancf_shell_coupling_size,
+    .edge_coupling_init = ancf_shell_coupling_init,
+    .edge_coupling_eval = ancf_shell_coupling_eval,
     .material_point = shell_material_point,
     .strains = shell_strains,
     .nstrains = 6,

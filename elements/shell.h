@@ -78,6 +78,8 @@ typedef struct shell_data {
   shell_point point[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS];
   shell_frame frame[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS];
   int bending_exact;  /* 0: bending: paper (shell.c), 1: exact (shell_exact.c) */
+  int edge_coupling;  /* 1: coupled across its edges (shell_coupling.c)   */
+  double edge_penalty; /* beta of the coupling's penalty                  */
 } shell_data;
 
 /* Kinematics at one point of the current configuration. */
@@ -134,6 +136,21 @@ int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
  * sh, G0, kappa0; not Dm) and frame fr (its PT): membrane eps[3] and
  * curvature change kap[3] in Voigt [11, 22, 2*12] of the
  * reference-orthonormal frame. */
+/* The linear functional V = sum_p c[p] . kappa(p) of the exact measure's
+ * curvature change at np points (pts, frs: sh, G0, kappa0 and PT; the
+ * weights are in c), its gradient grad = dV/de and, if hess is not NULL,
+ * its Hessian (36 x 36, symmetric). For the edge coupling's moments. */
+int ancf_shell_exact_linear(const shell_point *pts, const shell_frame *frs,
+                            const double (*c)[3], int np, const double *e,
+                            double *value, double *grad, double *hess);
+/* The edge coupling (elements/shell_coupling.c), see element.h. */
+size_t ancf_shell_coupling_size(void);
+int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
+                             const void *data2, int edge2, int reversed,
+                             ancf_error *err);
+int ancf_shell_coupling_eval(const void *data, const double *e1,
+                             const double *e2, double *U, double *f,
+                             double *K);
 int ancf_shell_exact_measures(const shell_data *d, const shell_point *pt,
                               const shell_frame *fr, const double *e,
                               double eps[3], double kap[3]);

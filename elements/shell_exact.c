@@ -268,31 +268,39 @@ ANCF_INLINE void shell_exact_hessian(const double Dm[9], const double Db[9],
     }
 }
 
-/* One point: measures, energy, resultants and (order 2) C_q. */
+/* One point: measures, energy, resultants and (order 2) C_q. With `linear`
+ * (not NULL) the point "energy" is the linear functional W = linear . kappa
+ * instead of the material's (d is not read): its gradient and Hessian are
+ * what the edge coupling (shell_coupling.c) needs of the edge moment. */
 ANCF_INLINE int shell_exact_point_eval(const shell_data *d,
                                        const shell_point *pt,
                                        const shell_frame *fr,
                                        const shell_state *s, int order,
+                                       const double *linear,
                                        shell_exact_point *out) {
   shell_jet V[3], K[3];
-  double beta[3], Dm[9], Db[9], nc[3], mc[3], ge[3], gb[3], J[9];
+  double beta[3], Dm[9] = {0}, Db[9] = {0}, nc[3], mc[3], ge[3], gb[3], J[9];
   ANCF_CALL(shell_exact_strains(pt, fr, s, out->eps, beta, V, K));
-  const double Dp = d->plane_modulus, nu = d->nu;
-  const double D[9] = {Dp, Dp * nu, 0.0, Dp * nu, Dp, 0.0,
-                       0.0, 0.0, 0.5 * Dp * (1.0 - nu)};
-  const double wm = fr->weight, wb = wm * d->bending_scale;
-  for (int k = 0; k < 9; ++k) {
-    Dm[k] = wm * D[k];
-    Db[k] = wb * D[k];
+  if (!linear) {
+    const double Dp = d->plane_modulus, nu = d->nu;
+    const double D[9] = {Dp, Dp * nu, 0.0, Dp * nu, Dp, 0.0,
+                         0.0, 0.0, 0.5 * Dp * (1.0 - nu)};
+    const double wm = fr->weight, wb = wm * d->bending_scale;
+    for (int k = 0; k < 9; ++k) {
+      Dm[k] = wm * D[k];
+      Db[k] = wb * D[k];
+    }
   }
   for (int i = 0; i < 3; ++i) out->kap[i] = K[i].v;
   for (int i = 0; i < 3; ++i) {
     nc[i] = Dm[3 * i] * out->eps[0] + Dm[3 * i + 1] * out->eps[1] +
             Dm[3 * i + 2] * out->eps[2];
-    mc[i] = Db[3 * i] * out->kap[0] + Db[3 * i + 1] * out->kap[1] +
-            Db[3 * i + 2] * out->kap[2];
+    mc[i] = linear ? linear[i]
+                   : Db[3 * i] * out->kap[0] + Db[3 * i + 1] * out->kap[1] +
+                         Db[3 * i + 2] * out->kap[2];
   }
-  out->W = 0.5 * (ancf_dot3(nc, out->eps) + ancf_dot3(mc, out->kap));
+  out->W = linear ? ancf_dot3(linear, out->kap)
+                  : 0.5 * (ancf_dot3(nc, out->eps) + ancf_dot3(mc, out->kap));
   if (order < 1) return ANCF_OK;
   shell_exact_beta_matrix(V[0].v, V[1].v, V[2].v, J);
   for (int k = 0; k < 3; ++k) {
@@ -318,7 +326,7 @@ int ancf_shell_exact_measures(const shell_data *d, const shell_point *pt,
   shell_state s;
   shell_exact_point ep;
   ANCF_CALL(shell_point_evaluate(pt, e, &s));
-  ANCF_CALL(shell_exact_point_eval(d, pt, fr, &s, 0, &ep));
+  ANCF_CALL(shell_exact_point_eval(d, pt, fr, &s, 0, NULL, &ep));
   memcpy(eps, ep.eps, sizeof ep.eps);
   memcpy(kap, ep.kap, sizeof ep.kap);
   return ANCF_OK;
@@ -331,27 +339,44 @@ int ancf_shell_exact_energy(const shell_data *d, const double *e, double *U) {
     shell_state s;
     shell_exact_point ep;
     ANCF_CALL(shell_point_evaluate(&d->point[p], e, &s));
-    ANCF_CALL(shell_exact_point_eval(d, &d->point[p], &d->frame[p], &s, 0, &ep));
+    ANCF_CALL(shell_exact_point_eval(d, &d->point[p], &d->frame[p], &s, 0, NULL,
+                                     &ep));
     energy += ep.W;
   }
   *U = energy;
   return isfinite(energy) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
-ANCF_KERNEL_CLONES
-int ancf_shell_exact_force(const shell_data *d, const double *e, double *f) {
-  const int np = d->npoints * d->npoints;
+/* f = dU/de summed over np points (pts, frs), U their energies (or, with
+ * lin, the linear functionals lin[p] . kappa). */
+ANCF_INLINE int shell_exact_points_force(const shell_data *d,
+                                         const shell_point *pts,
+                                         const shell_frame *frs,
+                                         const double (*lin)[3], int np,
+                                         const double *e, double *f,
+                                         double *U) {
+  double energy = 0.0;
   memset(f, 0, SHELL_NDOF * sizeof *f);
   for (int p = 0; p < np; ++p) {
-    const shell_point *pt = &d->point[p];
+    const shell_point *pt = &pts[p];
     shell_state s;
     shell_exact_point ep;
     double Hc[SHELL_NSHAPE], q[3];
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
-    ANCF_CALL(shell_exact_point_eval(d, pt, &d->frame[p], &s, 1, &ep));
+    ANCF_CALL(shell_exact_point_eval(d, pt, &frs[p], &s, 1,
+                                     lin ? lin[p] : NULL, &ep));
     shell_force_from_resultants(&pt->sh, &s, ep.Nv, ep.Mv, Hc, q, f);
+    energy += ep.W;
   }
-  return ancf_all_finite(f, SHELL_NDOF) ? ANCF_OK : ANCF_ERR_SOLVE;
+  if (U) *U = energy;
+  return ancf_all_finite(f, SHELL_NDOF) && isfinite(energy) ? ANCF_OK
+                                                            : ANCF_ERR_SOLVE;
+}
+
+ANCF_KERNEL_CLONES
+int ancf_shell_exact_force(const shell_data *d, const double *e, double *f) {
+  return shell_exact_points_force(d, d->point, d->frame, NULL,
+                                  d->npoints * d->npoints, e, f, NULL);
 }
 
 /* W = C U for one point's nine rows U (shell.c's header): C_q on the six
@@ -378,10 +403,13 @@ ANCF_INLINE void shell_exact_weight_rows(const shell_exact_point *ep,
   }
 }
 
-ANCF_KERNEL_CLONES
-int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
-                              double *K) {
-  const int np = d->npoints * d->npoints;
+/* f and K = df/de over np points (as shell_exact_points_force). */
+ANCF_INLINE int shell_exact_points_jacobian(const shell_data *d,
+                                            const shell_point *pts,
+                                            const shell_frame *frs,
+                                            const double (*lin)[3], int np,
+                                            const double *e, double *f,
+                                            double *K) {
   double force[SHELL_NDOF] = {0.0};
   double A[2 * SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][SHELL_ISOSKEW];
   double Bs[2 * SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][SHELL_NSHAPE];
@@ -390,13 +418,14 @@ int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
   int rows = 0;
   memset(K, 0, SHELL_NDOF * SHELL_NDOF * sizeof *K);
   for (int p = 0; p < np; ++p) {
-    const shell_point *pt = &d->point[p];
+    const shell_point *pt = &pts[p];
     const shell_derivs *sh = &pt->sh;
     shell_state s;
     shell_exact_point ep;
     double Hc[SHELL_NSHAPE], q[3];
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
-    ANCF_CALL(shell_exact_point_eval(d, pt, &d->frame[p], &s, 2, &ep));
+    ANCF_CALL(shell_exact_point_eval(d, pt, &frs[p], &s, 2,
+                                     lin ? lin[p] : NULL, &ep));
     const double kappa =
         shell_force_from_resultants(sh, &s, ep.Nv, ep.Mv, Hc, q, force);
     shell_point_rank_vectors(sh, &s, U + rows);
@@ -415,5 +444,25 @@ int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
   if (!ancf_all_finite(force, SHELL_NDOF) ||
       !ancf_all_finite(K, SHELL_NDOF * SHELL_NDOF))
     return ANCF_ERR_SOLVE;
+  return ANCF_OK;
+}
+
+ANCF_KERNEL_CLONES
+int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
+                              double *K) {
+  return shell_exact_points_jacobian(d, d->point, d->frame, NULL,
+                                     d->npoints * d->npoints, e, f, K);
+}
+
+int ancf_shell_exact_linear(const shell_point *pts, const shell_frame *frs,
+                            const double (*c)[3], int np, const double *e,
+                            double *value, double *grad, double *hess) {
+  if (np < 1 || np > SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS)
+    return ANCF_ERR_INTERNAL;
+  ANCF_CALL(shell_exact_points_force(NULL, pts, frs, c, np, e, grad, value));
+  if (hess) {
+    double g[SHELL_NDOF];
+    ANCF_CALL(shell_exact_points_jacobian(NULL, pts, frs, c, np, e, g, hess));
+  }
   return ANCF_OK;
 }

@@ -215,6 +215,8 @@ static int shell_reference_header(shell_data *d, const double *e0,
   d->plane_modulus = p->E / (1.0 - p->nu * p->nu);
   d->nu = p->nu;
   d->bending_exact = p->bending_exact;
+  d->edge_coupling = p->bending_exact && p->edge_coupling;
+  d->edge_penalty = p->edge_penalty;
   ANCF_CALL(shell_edge_length(e0, 0, 1, 1, "1-2", &d->a, err));
   ANCF_CALL(shell_edge_length(e0, 0, 3, 2, "1-4", &d->b, err));
   return ANCF_OK;

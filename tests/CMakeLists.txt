@@ -128,6 +128,9 @@ set_tests_properties(shell_element PROPERTIES LABELS unit)
 add_executable(test_shell_exact test_shell_exact.c)
 target_link_libraries(test_shell_exact PRIVATE ancf)
 add_test(NAME shell_exact COMMAND test_shell_exact)
+add_executable(test_shell_coupling test_shell_coupling.c)
+target_link_libraries(test_shell_coupling PRIVATE ancf)
+add_test(NAME shell_coupling COMMAND test_shell_coupling)
 set_tests_properties(shell_exact PROPERTIES LABELS unit)
 add_test(NAME assembly_jacobian_shell_edge_moment
          COMMAND test_assembly ${PROJECT_SOURCE_DIR}/cases/paper/semicircle_shell.yaml

@@ -123,6 +123,14 @@ int case_load_boundary_conditions(loader *L, cnode *bcs) {
     return ancf_fail(L->err, ANCF_ERR_INPUT,
                      "%s: every coordinate is fixed: nothing to compute",
                      case_where(L, bcs ? bcs : L->root));
+  /* the edge couplings of bending: exact shells (they find the clamped
+   * edges from the fixed coordinates) */
+  if (ancf_scene_add_edge_couplings(m, L->err) != ANCF_OK) {
+    char why[sizeof L->err->message];
+    memcpy(why, L->err->message, sizeof why);
+    return ancf_fail(L->err, L->err->code, "%s: %s",
+                     case_where(L, cn_get(L->root, "bodies")), why);
+  }
   return ANCF_OK;
 }
 

@@ -18,7 +18,7 @@ const char *ancf_scene_unsymmetric_reason(const ancf_scene *s,
     if (ancf_scene_force_at(s, f)->type->unsymmetric(ancf_scene_force_at(s, f)))
       return f < s->nforces
                  ? "a force element with damping or a follower direction"
-                 : "contact with friction or damping";
+                 : "contact with friction or damping"; /* couplings: never */
   if (multipliers_in_matrix && s->nmultipliers > 0)
     return "joint multipliers (a saddle-point matrix)";
   return NULL;
@@ -131,6 +131,10 @@ void ancf_scene_free(ancf_scene *s) {
     if (s->contact_elements[f].type && s->contact_elements[f].type->free_data)
       s->contact_elements[f].type->free_data(s->contact_elements[f].data);
   free(s->contact_elements);
+  for (int f = 0; f < s->ncouplings; f++)
+    if (s->couplings[f].type && s->couplings[f].type->free_data)
+      s->couplings[f].type->free_data(s->couplings[f].data);
+  free(s->couplings);
   for (int p = 0; p < s->ncontacts; p++)
     ancf_beam_contact_free(s->contacts[p].beams);
   free(s->contacts);

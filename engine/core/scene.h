@@ -76,6 +76,11 @@ typedef struct ancf_scene {
   int ncontacts;
   ancf_force_element *contact_elements;
   int ncontact_elements;
+  /* couplings across element edges that element types ask for (the
+   * shell's bending: exact; engine/core/forces/edge_coupling.c), force
+   * elements evaluated after the contact elements */
+  ancf_force_element *couplings;
+  int ncouplings;
 
   /* joints (constraints with multipliers) */
   ancf_constraint *constraints;
@@ -104,14 +109,24 @@ typedef struct ancf_scene {
 void ancf_scene_free(ancf_scene *s);
 
 /* All force elements: the case's (forces) then the contact elements. */
+/* All force elements: the case's (forces), the contact elements, then the
+ * edge couplings. */
 static inline int ancf_scene_nforce_all(const ancf_scene *s) {
-  return s->nforces + s->ncontact_elements;
+  return s->nforces + s->ncontact_elements + s->ncouplings;
 }
 static inline const ancf_force_element *ancf_scene_force_at(const ancf_scene *s,
                                                            int f) {
-  return f < s->nforces ? &s->forces[f]
-                        : &s->contact_elements[f - s->nforces];
+  if (f < s->nforces)
+    return &s->forces[f];
+  f -= s->nforces;
+  return f < s->ncontact_elements ? &s->contact_elements[f]
+                                  : &s->couplings[f - s->ncontact_elements];
 }
+
+/* Adds the edge couplings the scene's elements ask for (element.h,
+ * edge_coupling_*), once, after the boundary conditions (it recognises
+ * clamped edges by their fixed coordinates). */
+int ancf_scene_add_edge_couplings(ancf_scene *s, ancf_error *err);
 
 /* Element data and node list of element k. */
 static inline const void *ancf_scene_element_data(const ancf_scene *s, int k) {

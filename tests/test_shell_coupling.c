@@ -1,0 +1,439 @@
+/* test_shell_coupling.c - checks of the edge coupling of `bending: exact`
+ * shells (elements/shell_coupling.c): the interior-penalty energy
+ *   Pi = Int_edge [<m_nn> theta + (beta/2)(Db_nn/h) theta^2] ds
+ * across an edge two elements share, or a clamped edge.
+ *
+ * Reference values: central differences of the coupling's own energy and
+ * gradient; closed forms of a fold: two flat elements, the second turned
+ * about the shared edge by alpha, carry no moment, so Pi = beta Db/(2 h)
+ * sin^2(alpha) l (l the edge length; theta = sin(alpha) for the triple
+ * product), and a smooth state (no kink) has Pi = 0 and no penalty force.
+ *
+ * Checks (each prints its numbers and can fail):
+ *   1. reference state: Pi = 0, gradient 0;
+ *   2. gradient = central FD of Pi, Hessian = central FD of the gradient
+ *      (step 1e-5 of the element size for positions, 1e-5 for gradients;
+ *      relative Frobenius error <= 1e-8) at random large-deformation states
+ *      (a smooth map that stretches, shears, rolls and turns, plus 2% nodal
+ *      noise) on five pairings: side by side in xi, stacked in eta, the
+ *      second element turned by 180 degrees (edges running opposite ways),
+ *      a cylindrical reference, and a clamped edge; Hessian symmetric;
+ *   3. rigid motion: Pi unchanged (1e-12 relative), the gradient rotates;
+ *   4. the fold's closed form (two angles, both signs), and Pi = 0 on a
+ *      state rolled smoothly across the edge.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "elements/dense.h"
+#include "elements/element.h"
+
+extern const ancf_element_type ancf_shell_element;
+static const ancf_element_type *const shell = &ancf_shell_element;
+
+#include "test_util.h"
+
+#define NDOF 36
+#define N2 72
+
+/* A pairing: global nodes (positions and both gradients), the two
+ * elements' node lists and the coupled edges. */
+typedef struct pairing {
+  const char *name;
+  int nnodes;
+  double X[10][9];     /* reference r, r_xi, r_eta (unit) of the nodes */
+  int elem[2][4];      /* global node of each local node               */
+  int edge[2];         /* local edges; elem 0 unused when clamped      */
+  int sides;           /* 2 or 1 (clamped edge of element 1)           */
+  double size;         /* element size                                 */
+} pairing;
+
+static void set_node(pairing *P, int k, const double r[3], const double gx[3],
+                     const double gy[3]) {
+  for (int j = 0; j < 3; ++j) {
+    P->X[k][j] = r[j];
+    P->X[k][3 + j] = gx[j];
+    P->X[k][6 + j] = gy[j];
+  }
+}
+
+/* nodes on a 3 x 2 grid of (u, v) = (i a, j b), flat or rolled onto a
+ * cylinder of radius R about y (R = 0: flat) */
+static void grid(pairing *P, double a, double b, double R) {
+  P->nnodes = 6;
+  P->size = sqrt(a * b);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) {
+      double u = i * a, v = j * b, r[3], gx[3], gy[3] = {0, 1, 0};
+      if (R > 0) {
+        r[0] = R * sin(u / R), r[1] = v, r[2] = R * (1 - cos(u / R));
+        gx[0] = cos(u / R), gx[1] = 0, gx[2] = sin(u / R);
+      } else {
+        r[0] = u, r[1] = v, r[2] = 0;
+        gx[0] = 1, gx[1] = 0, gx[2] = 0;
+      }
+      set_node(P, j * 3 + i, r, gx, gy);
+    }
+}
+
+static void make_pairings(pairing P[6]) {
+  /* 1. side by side in xi: element 0 = nodes 0 1 4 3, element 1 = 1 2 5 4 */
+  memset(P, 0, 6 * sizeof *P);
+  grid(&P[0], 0.7, 0.5, 0.0);
+  P[0].name = "side by side in xi";
+  const int e0[4] = {0, 1, 4, 3}, e1[4] = {1, 2, 5, 4};
+  memcpy(P[0].elem[0], e0, sizeof e0);
+  memcpy(P[0].elem[1], e1, sizeof e1);
+  P[0].edge[0] = 1, P[0].edge[1] = 3, P[0].sides = 2;
+  /* 2. stacked in eta: the same grid read with x and y swapped */
+  P[1].name = "stacked in eta";
+  P[1].nnodes = 6;
+  P[1].size = sqrt(0.7 * 0.5);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 2; ++i) {
+      double r[3] = {0.5 * i, 0.7 * j, 0}, gx[3] = {1, 0, 0}, gy[3] = {0, 1, 0};
+      set_node(&P[1], 2 * j + i, r, gx, gy);
+    }
+  const int s0[4] = {0, 1, 3, 2}, s1[4] = {2, 3, 5, 4};
+  memcpy(P[1].elem[0], s0, sizeof s0);
+  memcpy(P[1].elem[1], s1, sizeof s1);
+  P[1].edge[0] = 2, P[1].edge[1] = 0, P[1].sides = 2;
+  /* 3. the second element turned by 180 degrees: its node 0 at (2a, b),
+   * its gradients reversed; the shared edge is its edge 1, run from (a, b)
+   * to (a, 0) */
+  P[2] = P[0];
+  P[2].name = "second turned by 180 degrees";
+  P[2].nnodes = 10; /* nodes 6..9: element 1's own copies, reversed */
+  const int src[4] = {5, 4, 1, 2};
+  for (int k = 0; k < 4; ++k) {
+    const double *x = P[0].X[src[k]];
+    double gx[3] = {-x[3], -x[4], -x[5]}, gy[3] = {-x[6], -x[7], -x[8]};
+    set_node(&P[2], 6 + k, x, gx, gy);
+  }
+  const int t1[4] = {6, 7, 8, 9};
+  memcpy(P[2].elem[1], t1, sizeof t1);
+  P[2].edge[1] = 1;
+  /* 4. cylindrical reference (radius 1.1) side by side */
+  P[3] = P[0];
+  grid(&P[3], 0.6, 0.5, 1.1);
+  P[3].name = "cylindrical reference";
+  /* 5. a clamped edge: element 1's edge 3 */
+  P[4] = P[0];
+  P[4].name = "clamped edge";
+  P[4].sides = 1;
+  /* 6. side by side, element 1 with its own copies (6, 7) of the edge
+   * nodes 1 and 4, so that its gradients there may differ (a fold) */
+  P[5] = P[0];
+  P[5].name = "side by side, own edge nodes";
+  P[5].nnodes = 8;
+  memcpy(P[5].X[6], P[0].X[1], sizeof P[5].X[6]);
+  memcpy(P[5].X[7], P[0].X[4], sizeof P[5].X[7]);
+  const int f1[4] = {6, 2, 5, 7};
+  memcpy(P[5].elem[1], f1, sizeof f1);
+}
+
+static void init_or_die(void *data, const double *e0, double t, double nu) {
+  ancf_element_params p;
+  memset(&p, 0, sizeof p);
+  p.E = 2.0e3;
+  p.nu = nu;
+  p.thickness = t;
+  p.rho = 1.0;
+  p.bending_exact = 1;
+  p.edge_coupling = 1;
+  p.edge_penalty = 10.0;
+  ancf_error err = {0, ""};
+  if (shell->init_reference(data, e0, &p, &err) != ANCF_OK) {
+    fprintf(stderr, "init_reference failed: %s\n", err.message);
+    exit(1);
+  }
+}
+
+typedef struct fixture {
+  const pairing *P;
+  void *d[2];
+  void *c;
+  int reversed;
+} fixture;
+
+/* the element vector of element s from global node values g[node][9] */
+static void gather(const pairing *P, int s, double g[][9], double *e) {
+  for (int k = 0; k < 4; ++k) memcpy(e + 9 * k, g[P->elem[s][k]], 9 * sizeof *e);
+}
+
+static void fixture_init(fixture *F, const pairing *P, double t, double nu) {
+  F->P = P;
+  double e0[NDOF];
+  for (int s = 2 - P->sides; s < 2; ++s) {
+    F->d[s] = calloc(1, shell->data_size);
+    gather(P, s, (double(*)[9])P->X, e0);
+    init_or_die(F->d[s], e0, t, nu);
+  }
+  if (P->sides == 1) F->d[0] = NULL;
+  /* reversed: the shared edge starts at different nodes */
+  static const int first[4] = {0, 1, 3, 0};
+  F->reversed = P->sides == 2 && P->elem[0][first[P->edge[0]]] !=
+                                     P->elem[1][first[P->edge[1]]];
+  if (P->sides == 2 && F->reversed) {
+    /* node 6.. are copies: compare positions instead of indices */
+    const double *a = P->X[P->elem[0][first[P->edge[0]]]];
+    const double *b = P->X[P->elem[1][first[P->edge[1]]]];
+    F->reversed = fabs(a[0] - b[0]) + fabs(a[1] - b[1]) + fabs(a[2] - b[2]) >
+                  1e-12;
+  }
+  F->c = calloc(1, shell->edge_coupling_size());
+  ancf_error err = {0, ""};
+  if (shell->edge_coupling_init(F->c, F->d[0], P->edge[0], F->d[1], P->edge[1],
+                                F->reversed, &err) != ANCF_OK) {
+    fprintf(stderr, "edge_coupling_init failed: %s\n", err.message);
+    exit(1);
+  }
+}
+
+static void fixture_free(fixture *F) {
+  free(F->d[0]);
+  free(F->d[1]);
+  free(F->c);
+}
+
+static double energy(const fixture *F, const double *E) {
+  double U, f[N2];
+  if (shell->edge_coupling_eval(F->c, F->P->sides == 2 ? E : NULL,
+                                E + NDOF, &U, f, NULL) != ANCF_OK) {
+    fprintf(stderr, "edge_coupling_eval failed\n");
+    exit(1);
+  }
+  return U;
+}
+
+static void gradient(const fixture *F, const double *E, double *f, double *K) {
+  double U;
+  if (shell->edge_coupling_eval(F->c, F->P->sides == 2 ? E : NULL, E + NDOF,
+                                &U, f, K) != ANCF_OK) {
+    fprintf(stderr, "edge_coupling_eval failed\n");
+    exit(1);
+  }
+}
+
+/* A smooth large deformation (as test_shell_exact.c): stretch, shear, roll
+ * about y onto radius rho, rotate by Q, translate by c; gradients by the
+ * chain rule through central differences of the map (step 1e-6). */
+typedef struct deformation {
+  double l1, l2, g, rho, Q[9], c[3];
+} deformation;
+
+static void deform(const deformation *m, const double X[3], double y[3]) {
+  const double u = m->l1 * X[0] + m->g * X[1], v = m->l2 * X[1];
+  const double R = m->rho - X[2];
+  const double p[3] = {R * sin(u / m->rho), v, m->rho - R * cos(u / m->rho)};
+  for (int i = 0; i < 3; ++i)
+    y[i] = m->c[i] + m->Q[3 * i] * p[0] + m->Q[3 * i + 1] * p[1] +
+           m->Q[3 * i + 2] * p[2];
+}
+
+static void deformed_nodes(const pairing *P, const deformation *m,
+                           double g[][9]) {
+  for (int k = 0; k < P->nnodes; ++k) {
+    deform(m, P->X[k], g[k]);
+    for (int gd = 1; gd <= 2; ++gd) {
+      double xp[3], xm[3], yp[3], ym[3];
+      const double h = 1e-6;
+      for (int j = 0; j < 3; ++j) {
+        xp[j] = P->X[k][j] + h * P->X[k][3 * gd + j];
+        xm[j] = P->X[k][j] - h * P->X[k][3 * gd + j];
+      }
+      deform(m, xp, yp);
+      deform(m, xm, ym);
+      for (int j = 0; j < 3; ++j) g[k][3 * gd + j] = (yp[j] - ym[j]) / (2 * h);
+    }
+  }
+}
+
+static void large_state(prng *r, const pairing *P, double *E) {
+  deformation m;
+  m.l1 = 1.05 + 0.3 * prng_uniform(r);
+  m.l2 = 1.05 + 0.3 * prng_uniform(r);
+  m.g = 0.3 * prng_uniform(r);
+  m.rho = P->size * (1.8 + 1.2 * prng_uniform(r));
+  const double axis[3] = {prng_uniform(r), prng_uniform(r),
+                          prng_uniform(r) + 0.1};
+  rotation(axis, 2.36 + 0.78 * prng_uniform(r), m.Q);
+  for (int i = 0; i < 3; ++i) m.c[i] = P->size * prng_uniform(r);
+  double g[10][9];
+  deformed_nodes(P, &m, g);
+  /* noise per global node (shared nodes stay shared); the reversed copies
+   * get their originals' noise, gradients negated */
+  double noise[10][9];
+  for (int k = 0; k < P->nnodes; ++k)
+    for (int i = 0; i < 9; ++i)
+      noise[k][i] = 0.02 * (i < 3 ? P->size : 1.0) * prng_uniform(r);
+  if (P->nnodes == 10) {
+    const int src[4] = {5, 4, 1, 2};
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 9; ++i)
+        noise[6 + k][i] = (i < 3 ? 1.0 : -1.0) * noise[src[k]][i];
+  }
+  for (int k = 0; k < P->nnodes; ++k)
+    for (int i = 0; i < 9; ++i) g[k][i] += noise[k][i];
+  memset(E, 0, N2 * sizeof *E);
+  for (int s = 2 - P->sides; s < 2; ++s) gather(P, s, g, E + s * NDOF);
+}
+
+static double step(const pairing *P, int i) {
+  return 1e-5 * ((i % 9) < 3 ? P->size : 1.0);
+}
+
+static void test_reference(const fixture *F, int *failures) {
+  double E[N2] = {0}, f[N2];
+  for (int s = 2 - F->P->sides; s < 2; ++s)
+    gather(F->P, s, (double(*)[9])F->P->X, E + s * NDOF);
+  double U = energy(F, E);
+  gradient(F, E, f, NULL);
+  check(failures, "reference: |Pi|", fabs(U), 1e-14);
+  check(failures, "reference: |gradient|", norm(f, N2), 1e-12);
+}
+
+static void test_fd(const fixture *F, int *failures) {
+  prng r = {9173};
+  static double K[N2 * N2], Kfd[N2 * N2];
+  double wf = 0, wk = 0, asym = 0;
+  const int lo = F->P->sides == 2 ? 0 : NDOF;
+  for (int it = 0; it < 6; ++it) {
+    double E[N2], f[N2], fd[N2], Ep[N2], fp[N2], fm[N2];
+    large_state(&r, F->P, E);
+    gradient(F, E, f, K);
+    memset(fd, 0, sizeof fd);
+    memset(Kfd, 0, sizeof Kfd);
+    for (int i = lo; i < N2; ++i) {
+      const double h = step(F->P, i);
+      memcpy(Ep, E, sizeof Ep);
+      Ep[i] = E[i] + h;
+      const double Up = energy(F, Ep);
+      gradient(F, Ep, fp, NULL);
+      Ep[i] = E[i] - h;
+      const double Um = energy(F, Ep);
+      gradient(F, Ep, fm, NULL);
+      fd[i] = (Up - Um) / (2 * h);
+      for (int k = 0; k < N2; ++k) Kfd[k + N2 * i] = (fp[k] - fm[k]) / (2 * h);
+    }
+    wf = fmax(wf, diff_norm(f, fd, N2) / norm(f, N2));
+    wk = fmax(wk, diff_norm(K, Kfd, N2 * N2) / norm(K, N2 * N2));
+    double a = 0;
+    for (int i = 0; i < N2; ++i)
+      for (int j = 0; j < N2; ++j)
+        a = fmax(a, fabs(K[i + N2 * j] - K[j + N2 * i]));
+    double kmax = 0;
+    for (int i = 0; i < N2 * N2; ++i) kmax = fmax(kmax, fabs(K[i]));
+    asym = fmax(asym, a / kmax);
+  }
+  check(failures, "max |f - FD(Pi)| / |f| (6 states)", wf, 1e-8);
+  check(failures, "max |K - FD(f)| / |K| (6 states)", wk, 1e-8);
+  check(failures, "max |K - K^T| / max |K|", asym, 1e-12);
+}
+
+static void test_rigid(const fixture *F, int *failures) {
+  prng r = {31};
+  double E[N2], Eq[N2], f[N2], fq[N2], Qf[N2];
+  large_state(&r, F->P, E);
+  const double axis[3] = {0.3, -1.0, 0.5}, c[3] = {1.5, -2.0, 0.7};
+  double Q[9];
+  rotation(axis, 2.5, Q);
+  for (int b = 0; b < N2 / 3; ++b)
+    for (int i = 0; i < 3; ++i) {
+      double v = 0.0;
+      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * E[3 * b + j];
+      Eq[3 * b + i] = v + (b % 3 == 0 && (F->P->sides == 2 || b >= 12) ? c[i]
+                                                                       : 0.0);
+    }
+  const double U = energy(F, E), Uq = energy(F, Eq);
+  gradient(F, E, f, NULL);
+  gradient(F, Eq, fq, NULL);
+  for (int b = 0; b < N2 / 3; ++b)
+    for (int i = 0; i < 3; ++i) {
+      double v = 0.0;
+      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * f[3 * b + j];
+      Qf[3 * b + i] = v;
+    }
+  check(failures, "rigid motion: |Pi(QE + c) - Pi(E)| / |Pi|",
+        fabs(Uq - U) / fabs(U), 1e-12);
+  check(failures, "rigid motion: |f(QE + c) - Q f(E)| / |f|",
+        diff_norm(fq, Qf, N2) / norm(f, N2), 1e-11);
+}
+
+/* Turns element 1 (its own nodes) about the shared edge (the line x = a,
+ * z = 0 of the flat pairing 6) by alpha towards +z. */
+static void fold(const pairing *P, double alpha, double *E) {
+  double g[10][9];
+  memcpy(g, P->X, sizeof g[0] * (size_t)P->nnodes);
+  const double a = P->X[1][0], ca = cos(alpha), sa = sin(alpha);
+  for (int k = 0; k < P->nnodes; ++k) {
+    int mine = 0;
+    for (int j = 0; j < 4; ++j) mine |= P->elem[1][j] == k;
+    if (!mine) continue;
+    double *x = g[k];
+    const double dx = x[0] - a, dz = x[2];
+    x[0] = a + ca * dx - sa * dz;
+    x[2] = sa * dx + ca * dz;
+    for (int gd = 1; gd <= 2; ++gd) {
+      double *v = x + 3 * gd, vx = v[0], vz = v[2];
+      v[0] = ca * vx - sa * vz;
+      v[2] = sa * vx + ca * vz;
+    }
+  }
+  memset(E, 0, N2 * sizeof *E);
+  for (int s = 0; s < 2; ++s) gather(P, s, g, E + s * NDOF);
+}
+
+static void test_closed_forms(const pairing *P, const pairing *Pfold,
+                              int *failures) {
+  const double t = 0.05, E = 2.0e3, nu = 0.3, beta = 10.0;
+  fixture F;
+  fixture_init(&F, Pfold, t, nu);
+  const double Db = E / (1 - nu * nu) * t * t * t / 12.0;
+  const double h = 0.7, l = 0.5; /* across, along the edge */
+  double worst = 0.0;
+  const double alphas[4] = {0.3, -0.3, 1.2, -1.2};
+  for (int k = 0; k < 4; ++k) {
+    double Ev[N2];
+    fold(Pfold, alphas[k], Ev);
+    const double U = energy(&F, Ev);
+    const double s = sin(alphas[k]);
+    const double want = 0.5 * beta * Db / h * s * s * l;
+    worst = fmax(worst, fabs(U - want) / want);
+  }
+  check(failures, "fold: Pi = beta Db/(2h) sin^2(alpha) l (4 angles)", worst,
+        1e-12);
+  fixture_free(&F);
+  fixture_init(&F, P, t, nu);
+  /* rolled smoothly across the edge (the same map on both sides, no
+   * noise): no kink, so Pi = 0 */
+  deformation m = {1.0, 1.0, 0.0, 1.3, {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
+  double g[10][9], Es[N2] = {0};
+  deformed_nodes(P, &m, g);
+  for (int s = 0; s < 2; ++s) gather(P, s, g, Es + s * NDOF);
+  const double Us = energy(&F, Es);
+  check(failures, "rolled smoothly across the edge: |Pi| / (Db l / h)",
+        fabs(Us) / (Db * l / h), 1e-9);
+  fixture_free(&F);
+}
+
+int main(void) {
+  int failures = 0;
+  pairing P[6];
+  make_pairings(P);
+  for (int k = 0; k < 6; ++k) {
+    printf("%d. %s\n", k + 1, P[k].name);
+    fixture F;
+    fixture_init(&F, &P[k], 0.05 * P[k].size, 0.3);
+    test_reference(&F, &failures);
+    test_fd(&F, &failures);
+    test_rigid(&F, &failures);
+    fixture_free(&F);
+  }
+  printf("7. closed forms (pairings 6 and 1)\n");
+  test_closed_forms(&P[0], &P[5], &failures);
+  printf("%s: %d failure(s)\n", failures ? "FAILED" : "passed", failures);
+  return failures ? 1 : 0;
+}
