@@ -75,6 +75,7 @@ typedef struct shell_coupling {
   double penalty;                   /* beta Db_nn / h                      */
   double sigma;                     /* orientation of theta                */
   double theta0[SC_P];              /* the reference kink                  */
+  int nz[SC_P][SC_BLOCKS], nnz[SC_P]; /* blocks A, B or C depend on       */
 } shell_coupling;
 
 size_t ancf_shell_coupling_size(void) { return sizeof(shell_coupling); }
@@ -133,16 +134,29 @@ static double coupling_kink(const double A[3], const double B[3],
   return -sigma * T * f;
 }
 
-/* A, B, C of point p from E = [e1; e2] (3-blocks). */
+/* A, B, C of point p from E = [e1; e2] (3-blocks), over the blocks they
+ * depend on (cp->nz, filled by coupling_sparsity). */
 static void coupling_vectors(const shell_coupling *cp, int p, const double *E,
                              double A[3], double B[3], double C[3]) {
   for (int q = 0; q < 3; ++q) A[q] = B[q] = C[q] = 0.0;
-  for (int k = 0; k < SC_BLOCKS; ++k)
+  for (int u = 0; u < cp->nnz[p]; ++u) {
+    const int k = cp->nz[p][u];
+    const double a = cp->a[p][k], b = cp->b[p][k], c = cp->c[p][k];
     for (int q = 0; q < 3; ++q) {
-      A[q] += cp->a[p][k] * E[3 * k + q];
-      B[q] += cp->b[p][k] * E[3 * k + q];
-      C[q] += cp->c[p][k] * E[3 * k + q];
+      A[q] += a * E[3 * k + q];
+      B[q] += b * E[3 * k + q];
+      C[q] += c * E[3 * k + q];
     }
+  }
+}
+
+static void coupling_sparsity(shell_coupling *cp) {
+  for (int p = 0; p < SC_P; ++p) {
+    cp->nnz[p] = 0;
+    for (int k = 0; k < SC_BLOCKS; ++k)
+      if (cp->a[p][k] != 0.0 || cp->b[p][k] != 0.0 || cp->c[p][k] != 0.0)
+        cp->nz[p][cp->nnz[p]++] = k;
+  }
 }
 
 /* The edge point of local edge `edge` at parameter s along it (from its
@@ -245,6 +259,7 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
   }
   /* orientation from the reference: B must point as A, and a positive
    * theta turn t towards the normal n0 (of side 2) */
+  coupling_sparsity(cp);
   double E0[SC_NDOF];
   memset(E0, 0, sizeof E0);
   if (d1) memcpy(E0, d1->ref_coords, sizeof d1->ref_coords);
@@ -270,6 +285,41 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
   return ANCF_OK;
 }
 
+/* (<m> + pen theta) d2theta of point p into K: block (kb, lb) =
+ * sum_XY ca_X cb_Y H_XY over the blocks A, B or C depend on (the upper
+ * block half, then mirrored: K is symmetric so far). */
+static void coupling_kink_hessian(const shell_coupling *cp, int p,
+                                  double scale, const double Hk[81],
+                                  double *K) {
+  const int *nz = cp->nz[p], nnz = cp->nnz[p];
+  for (int u = 0; u < nnz; ++u) {
+    const int kb = nz[u];
+    const double ca[3] = {cp->a[p][kb], cp->b[p][kb], cp->c[p][kb]};
+    double Mk[3][9]; /* scale sum_X ca_X H[(X, i), (Y, j)] */
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 9; ++c)
+        Mk[i][c] = scale * (ca[0] * Hk[9 * i + c] + ca[1] * Hk[9 * (3 + i) + c] +
+                            ca[2] * Hk[9 * (6 + i) + c]);
+    for (int v = u; v < nnz; ++v) {
+      const int lb = nz[v];
+      const double cb[3] = {cp->a[p][lb], cp->b[p][lb], cp->c[p][lb]};
+      for (int j = 0; j < 3; ++j) {
+        double *col = K + (size_t)SC_NDOF * (3 * lb + j) + 3 * kb;
+        for (int i = 0; i < 3; ++i)
+          col[i] += cb[0] * Mk[i][j] + cb[1] * Mk[i][3 + j] +
+                    cb[2] * Mk[i][6 + j];
+      }
+    }
+  }
+  for (int u = 0; u < nnz; ++u)
+    for (int v = u + 1; v < nnz; ++v)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+          K[(3 * nz[v] + j) + (size_t)SC_NDOF * (3 * nz[u] + i)] =
+              K[(3 * nz[u] + i) + (size_t)SC_NDOF * (3 * nz[v] + j)];
+}
+
+ANCF_KERNEL_CLONES
 int ancf_shell_coupling_eval(const void *data, const double *e1,
                              const double *e2, double *U, double *f,
                              double *K) {
@@ -280,80 +330,75 @@ int ancf_shell_coupling_eval(const void *data, const double *e1,
   memcpy(E + SHELL_NDOF, e2, SHELL_NDOF * sizeof *E);
   memset(f, 0, SC_NDOF * sizeof *f);
   if (K) memset(K, 0, (size_t)SC_NDOF * SC_NDOF * sizeof *K);
-  double energy = 0.0, lin[2][SC_P][3];
+  /* the kinks: theta, its gradient and (with K) Hessian at every point */
+  double th[SC_P], dth[SC_P][SC_NDOF], Hk[SC_P][81], wth[SC_P];
   for (int p = 0; p < SC_P; ++p) {
-    double A[3], B[3], C[3], g[9], Hk[81], dth[SC_NDOF];
+    double A[3], B[3], C[3], g[9];
     coupling_vectors(cp, p, E, A, B, C);
     if (!(ancf_dot3(A, A) > 0.0 && ancf_dot3(B, B) > 0.0 &&
           ancf_dot3(C, C) > 0.0))
       return ANCF_ERR_SOLVE;
-    const double th =
-        coupling_kink(A, B, C, cp->sigma, g, K ? Hk : NULL) - cp->theta0[p];
-    for (int k = 0; k < SC_BLOCKS; ++k)
+    th[p] = coupling_kink(A, B, C, cp->sigma, g, K ? Hk[p] : NULL) -
+            cp->theta0[p];
+    wth[p] = cp->w[p] * th[p];
+    memset(dth[p], 0, sizeof dth[p]);
+    for (int u = 0; u < cp->nnz[p]; ++u) {
+      const int k = cp->nz[p][u];
       for (int q = 0; q < 3; ++q)
-        dth[3 * k + q] = cp->a[p][k] * g[q] + cp->b[p][k] * g[3 + q] +
-                         cp->c[p][k] * g[6 + q];
-    /* the mean moment and its gradient, side by side */
-    double mean = 0.0, dm[2][SHELL_NDOF];
-    for (int s = 2 - cp->sides; s < 2; ++s) {
-      double m;
-      ANCF_CALL(ancf_shell_exact_linear(&cp->pt[s][p], &cp->fr[s][p],
-                                        &cp->mrow[s], 1, E + s * SHELL_NDOF,
-                                        &m, dm[s], NULL));
-      mean += m;
-      for (int q = 0; q < 3; ++q) lin[s][p][q] = cp->w[p] * th * cp->mrow[s][q];
+        dth[p][3 * k + q] = cp->a[p][k] * g[q] + cp->b[p][k] * g[3 + q] +
+                            cp->c[p][k] * g[6 + q];
     }
-    const double w = cp->w[p], coef = mean + cp->penalty * th;
-    energy += w * (mean * th + 0.5 * cp->penalty * th * th);
-    for (int i = 0; i < SC_NDOF; ++i) f[i] += w * coef * dth[i];
-    for (int s = 2 - cp->sides; s < 2; ++s)
-      for (int i = 0; i < SHELL_NDOF; ++i)
-        f[s * SHELL_NDOF + i] += w * th * dm[s][i];
-    if (!K) continue;
-    /* (<m> + pen theta) d2theta + pen dtheta dtheta^T
-     * + (dm dtheta^T + dtheta dm^T), column-major (symmetric) */
-    for (int kb = 0; kb < SC_BLOCKS; ++kb)
-      for (int lb = 0; lb < SC_BLOCKS; ++lb) {
-        const double ca[3] = {cp->a[p][kb], cp->b[p][kb], cp->c[p][kb]};
-        const double cb[3] = {cp->a[p][lb], cp->b[p][lb], cp->c[p][lb]};
-        if (ca[0] == 0.0 && ca[1] == 0.0 && ca[2] == 0.0) continue;
-        if (cb[0] == 0.0 && cb[1] == 0.0 && cb[2] == 0.0) continue;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) {
-            double h2 = 0.0;
-            for (int X = 0; X < 3; ++X)
-              for (int Y = 0; Y < 3; ++Y)
-                h2 += ca[X] * cb[Y] * Hk[9 * (3 * X + i) + 3 * Y + j];
-            K[(3 * kb + i) + (size_t)SC_NDOF * (3 * lb + j)] += w * coef * h2;
-          }
-      }
-    for (int j = 0; j < SC_NDOF; ++j) {
-      const double pj = w * cp->penalty * dth[j];
-      if (pj != 0.0)
-        for (int i = 0; i < SC_NDOF; ++i)
-          K[i + (size_t)SC_NDOF * j] += pj * dth[i];
-    }
-    for (int s = 2 - cp->sides; s < 2; ++s)
-      for (int j = 0; j < SHELL_NDOF; ++j) {
-        const int J = s * SHELL_NDOF + j;
-        for (int i = 0; i < SC_NDOF; ++i) {
-          K[i + (size_t)SC_NDOF * J] += w * dth[i] * dm[s][j];
-          K[J + (size_t)SC_NDOF * i] += w * dm[s][j] * dth[i];
-        }
-      }
   }
-  if (K)
-    /* theta times the moments' Hessians, side by side */
-    for (int s = 2 - cp->sides; s < 2; ++s) {
-      double g[SHELL_NDOF], Hs[SHELL_NDOF * SHELL_NDOF], v;
-      ANCF_CALL(ancf_shell_exact_linear(cp->pt[s], cp->fr[s],
-                                        (const double(*)[3])lin[s], SC_P,
-                                        E + s * SHELL_NDOF, &v, g, Hs));
+  /* the moments m_s(p) of each side; their gradients dm_s(p) and the
+   * Hessian of sum_p w theta m_s with K, else sum_p w theta dm_s */
+  double m[2][SC_P] = {{0.0}}, dm[2][SC_P][SHELL_NDOF];
+  for (int s = 2 - cp->sides; s < 2; ++s) {
+    const double *es = E + s * SHELL_NDOF;
+    if (K) {
+      double Hs[SHELL_NDOF * SHELL_NDOF];
+      ANCF_CALL(ancf_shell_exact_linear_points(cp->pt[s], cp->fr[s],
+                                               cp->mrow[s], wth, SC_P, es,
+                                               m[s], dm[s], Hs));
       for (int j = 0; j < SHELL_NDOF; ++j)
         for (int i = 0; i < SHELL_NDOF; ++i)
           K[(s * SHELL_NDOF + i) + (size_t)SC_NDOF * (s * SHELL_NDOF + j)] +=
               Hs[i + SHELL_NDOF * j];
+      for (int p = 0; p < SC_P; ++p)
+        for (int i = 0; i < SHELL_NDOF; ++i)
+          f[s * SHELL_NDOF + i] += wth[p] * dm[s][p][i];
+    } else {
+      double lin[SC_P][3], g[SHELL_NDOF], v;
+      for (int p = 0; p < SC_P; ++p) {
+        ANCF_CALL(ancf_shell_exact_linear(&cp->pt[s][p], &cp->fr[s][p],
+                                          &cp->mrow[s], 1, es, &m[s][p], NULL,
+                                          NULL));
+        for (int q = 0; q < 3; ++q) lin[p][q] = wth[p] * cp->mrow[s][q];
+      }
+      ANCF_CALL(ancf_shell_exact_linear(cp->pt[s], cp->fr[s],
+                                        (const double(*)[3])lin, SC_P, es, &v,
+                                        g, NULL));
+      for (int i = 0; i < SHELL_NDOF; ++i) f[s * SHELL_NDOF + i] += g[i];
     }
+  }
+  double energy = 0.0;
+  for (int p = 0; p < SC_P; ++p) {
+    const double w = cp->w[p], mean = m[0][p] + m[1][p];
+    const double coef = mean + cp->penalty * th[p];
+    energy += w * (mean * th[p] + 0.5 * cp->penalty * th[p] * th[p]);
+    for (int i = 0; i < SC_NDOF; ++i) f[i] += w * coef * dth[p][i];
+    if (!K) continue;
+    coupling_kink_hessian(cp, p, w * coef, Hk[p], K);
+    /* pen dtheta dtheta^T + dm dtheta^T + dtheta dm^T in one pass */
+    double dmv[SC_NDOF] = {0.0};
+    for (int s = 2 - cp->sides; s < 2; ++s)
+      memcpy(dmv + s * SHELL_NDOF, dm[s][p], sizeof dm[s][p]);
+    const double *u = dth[p];
+    for (int j = 0; j < SC_NDOF; ++j) {
+      const double uj = w * u[j], vj = w * (cp->penalty * u[j] + dmv[j]);
+      double *col = K + (size_t)SC_NDOF * j;
+      for (int i = 0; i < SC_NDOF; ++i) col[i] += u[i] * vj + dmv[i] * uj;
+    }
+  }
   *U = energy;
   if (!isfinite(energy) || !ancf_all_finite(f, SC_NDOF) ||
       (K && !ancf_all_finite(K, SC_NDOF * SC_NDOF)))

@@ -404,12 +404,31 @@ ANCF_INLINE void shell_exact_weight_rows(const shell_exact_point *ep,
 }
 
 /* f and K = df/de over np points (as shell_exact_points_force). */
+/* With per (not NULL; lin's linear mode): per point p also its value
+ * per->values[p] and gradient per->grads[p] of lin[p] . kappa, and K the
+ * Hessian of sum_p per->scale[p] lin[p] . kappa (f likewise scaled). */
+typedef struct shell_exact_per_point {
+  const double *scale;
+  double *values;
+  double (*grads)[SHELL_NDOF];
+} shell_exact_per_point;
+
+ANCF_INLINE void shell_exact_scale_point(shell_exact_point *ep, double c) {
+  ep->W *= c;
+  for (int k = 0; k < 3; ++k) {
+    ep->Nv[k] *= c;
+    ep->Mv[k] *= c;
+  }
+  for (int k = 0; k < 36; ++k) ep->Cq[k] *= c;
+}
+
 ANCF_INLINE int shell_exact_points_jacobian(const shell_data *d,
                                             const shell_point *pts,
                                             const shell_frame *frs,
                                             const double (*lin)[3], int np,
                                             const double *e, double *f,
-                                            double *K) {
+                                            double *K,
+                                            const shell_exact_per_point *per) {
   double force[SHELL_NDOF] = {0.0};
   double A[2 * SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][SHELL_ISOSKEW];
   double Bs[2 * SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][SHELL_NSHAPE];
@@ -426,6 +445,12 @@ ANCF_INLINE int shell_exact_points_jacobian(const shell_data *d,
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
     ANCF_CALL(shell_exact_point_eval(d, pt, &frs[p], &s, 2,
                                      lin ? lin[p] : NULL, &ep));
+    if (per) { /* linear in lin: the point's own, then scaled */
+      memset(per->grads[p], 0, sizeof per->grads[p]);
+      shell_force_from_resultants(sh, &s, ep.Nv, ep.Mv, Hc, q, per->grads[p]);
+      per->values[p] = ep.W;
+      shell_exact_scale_point(&ep, per->scale[p]);
+    }
     const double kappa =
         shell_force_from_resultants(sh, &s, ep.Nv, ep.Mv, Hc, q, force);
     shell_point_rank_vectors(sh, &s, U + rows);
@@ -451,18 +476,48 @@ ANCF_KERNEL_CLONES
 int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
                               double *K) {
   return shell_exact_points_jacobian(d, d->point, d->frame, NULL,
-                                     d->npoints * d->npoints, e, f, K);
+                                     d->npoints * d->npoints, e, f, K, NULL);
 }
 
+ANCF_KERNEL_CLONES
 int ancf_shell_exact_linear(const shell_point *pts, const shell_frame *frs,
                             const double (*c)[3], int np, const double *e,
                             double *value, double *grad, double *hess) {
   if (np < 1 || np > SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS)
     return ANCF_ERR_INTERNAL;
+  if (!grad) { /* the value only */
+    double sum = 0.0;
+    for (int p = 0; p < np; ++p) {
+      shell_state s;
+      shell_exact_point ep;
+      ANCF_CALL(shell_point_evaluate(&pts[p], e, &s));
+      ANCF_CALL(shell_exact_point_eval(NULL, &pts[p], &frs[p], &s, 0, c[p],
+                                       &ep));
+      sum += ep.W;
+    }
+    *value = sum;
+    return isfinite(sum) ? ANCF_OK : ANCF_ERR_SOLVE;
+  }
   ANCF_CALL(shell_exact_points_force(NULL, pts, frs, c, np, e, grad, value));
   if (hess) {
     double g[SHELL_NDOF];
-    ANCF_CALL(shell_exact_points_jacobian(NULL, pts, frs, c, np, e, g, hess));
+    ANCF_CALL(
+        shell_exact_points_jacobian(NULL, pts, frs, c, np, e, g, hess, NULL));
   }
   return ANCF_OK;
+}
+
+ANCF_KERNEL_CLONES
+int ancf_shell_exact_linear_points(const shell_point *pts,
+                                   const shell_frame *frs, const double c[3],
+                                   const double *scale, int np,
+                                   const double *e, double *values,
+                                   double (*grads)[SHELL_NDOF], double *hess) {
+  if (np < 1 || np > SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS)
+    return ANCF_ERR_INTERNAL;
+  double lin[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][3], g[SHELL_NDOF];
+  for (int p = 0; p < np; ++p) memcpy(lin[p], c, sizeof lin[p]);
+  const shell_exact_per_point per = {scale, values, grads};
+  return shell_exact_points_jacobian(NULL, pts, frs, (const double(*)[3])lin,
+                                     np, e, g, hess, &per);
 }

@@ -125,11 +125,15 @@ int case_load_boundary_conditions(loader *L, cnode *bcs) {
                      case_where(L, bcs ? bcs : L->root));
   /* the edge couplings of bending: exact shells (they find the clamped
    * edges from the fixed coordinates) */
-  if (ancf_scene_add_edge_couplings(m, L->err) != ANCF_OK) {
+  int bad_body;
+  if (ancf_scene_add_edge_couplings(m, &bad_body, L->err) != ANCF_OK) {
     char why[sizeof L->err->message];
     memcpy(why, L->err->message, sizeof why);
-    return ancf_fail(L->err, L->err->code, "%s: %s",
-                     case_where(L, cn_get(L->root, "bodies")), why);
+    const cnode *at = bad_body >= 0 ? L->body_info[bad_body].where
+                                    : cn_get(L->root, "bodies");
+    return ancf_fail(L->err, L->err->code, "%s: body '%s': %s",
+                     case_where(L, at),
+                     bad_body >= 0 ? m->bodies[bad_body].name : "?", why);
   }
   return ANCF_OK;
 }

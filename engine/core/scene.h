@@ -125,8 +125,10 @@ static inline const ancf_force_element *ancf_scene_force_at(const ancf_scene *s,
 
 /* Adds the edge couplings the scene's elements ask for (element.h,
  * edge_coupling_*), once, after the boundary conditions (it recognises
- * clamped edges by their fixed coordinates). */
-int ancf_scene_add_edge_couplings(ancf_scene *s, ancf_error *err);
+ * clamped edges by their fixed coordinates). On a failure *bad_body is the
+ * body it is about (-1: none). */
+int ancf_scene_add_edge_couplings(ancf_scene *s, int *bad_body,
+                                  ancf_error *err);
 
 /* Element data and node list of element k. */
 static inline const void *ancf_scene_element_data(const ancf_scene *s, int k) {

@@ -27,6 +27,7 @@ typedef struct ec_data {
   int offset[2][4];          /* x offset of each side's element nodes      */
   int nodes[2];              /* nodes per element                          */
   int ncoord[2][4];          /* coordinates of each of those nodes         */
+  int index[2][EC_MAX_NDOF]; /* x index of each side's element coordinate */
   unsigned char coupling[];  /* the element type's coupling data           */
 } ec_data;
 
@@ -66,14 +67,16 @@ static int ec_eval_energy(const ancf_force_element *fe, const double *x,
     /* Q = -dU/dx, dQ/dx = -d2U/dx2, on the sides' coordinates */
     for (int s = 2 - D->sides; s < 2; s++)
       for (int i = 0; i < nd; i++)
-        Q[ec_index(D, s, i)] -= f[s * nd + i];
+        Q[D->index[s][i]] -= f[s * nd + i];
     if (K)
       for (int s = 2 - D->sides; s < 2; s++)
-        for (int j = 0; j < nd; j++)
+        for (int j = 0; j < nd; j++) {
+          double *col = K + (size_t)n * D->index[s][j];
+          const double *kc = Kc + (size_t)2 * nd * (s * nd + j);
           for (int t = 2 - D->sides; t < 2; t++)
             for (int i = 0; i < nd; i++)
-              K[ec_index(D, t, i) + (size_t)n * ec_index(D, s, j)] -=
-                  Kc[(t * nd + i) + (size_t)2 * nd * (s * nd + j)];
+              col[D->index[t][i]] -= kc[t * nd + i];
+        }
   }
   return rc;
 }
@@ -174,14 +177,19 @@ static int ec_add(ancf_scene *s, int *cap, const ec_edge *one,
                          "edge coupling: too many nodes");
     }
   }
+  for (int t = 2 - D->sides; t < 2; t++)
+    for (int i = 0; i < T->ndof; i++)
+      D->index[t][i] = ec_index(D, t, i);
   return T->edge_coupling_init(
       D->coupling, one ? ancf_scene_element_data(s, one->element) : NULL,
       one ? one->edge : -1, ancf_scene_element_data(s, k2), two->edge,
       one ? one->first != two->first : 0, err);
 }
 
-int ancf_scene_add_edge_couplings(ancf_scene *s, ancf_error *err) {
+int ancf_scene_add_edge_couplings(ancf_scene *s, int *bad_body,
+                                  ancf_error *err) {
   int n = 0;
+  *bad_body = -1;
   for (int k = 0; k < s->nelements; k++) {
     const ancf_element_type *T = s->element_type[k];
     if (T->edge_coupling_wanted &&
@@ -222,6 +230,8 @@ int ancf_scene_add_edge_couplings(ancf_scene *s, ancf_error *err) {
       rc = ec_add(s, &cap, &edges[i], &edges[i + 1], err);
     else if (ec_node_fixed(s, edges[i].lo) && ec_node_fixed(s, edges[i].hi))
       rc = ec_add(s, &cap, NULL, &edges[i], err);
+    if (rc != ANCF_OK)
+      *bad_body = s->node_body[edges[i].lo];
     i = j;
   }
   free(edges);
