@@ -6,9 +6,10 @@
 # ring. Closed form of the inextensible strip: radius EI/M, the free end at
 # x = L sin(phi)/phi, z = L (1 - cos(phi))/phi with phi = 2 pi lambda.
 #
-# The mesh sequence 4x1, 8x2, 16x4, 32x8 with both bending measures is
-# tests/check_shell_strip_convergence.py (docs/shell-element.md, "Strip
-# roll-up"): `bending: exact` converges to the closed form, `bending:
+# The mesh sequences nx x 1 (4 ... 32) and nx x nx/4 (4x1 ... 32x8) with
+# both bending measures are tests/check_shell_strip_convergence.py
+# (docs/shell-element.md, "Strip roll-up"): `bending: exact` (with its edge
+# coupling) converges to the closed form, 6.2e-6 of L at 32x1, `bending:
 # paper` to the Kirchhoff-Love strip whose moment shortens it (4.6e-4 of L
 # at the ring). Units: consistent (the benchmark's own, no unit system).
 case: strip_roll_up_sze
