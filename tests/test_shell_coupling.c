@@ -217,50 +217,15 @@ static void gradient(const fixture *F, const double *E, double *f, double *K) {
   }
 }
 
-/* A smooth large deformation (as test_shell_exact.c): stretch, shear, roll
- * about y onto radius rho, rotate by Q, translate by c; gradients by the
- * chain rule through central differences of the map (step 1e-6). */
-typedef struct deformation {
-  double l1, l2, g, rho, Q[9], c[3];
-} deformation;
-
-static void deform(const deformation *m, const double X[3], double y[3]) {
-  const double u = m->l1 * X[0] + m->g * X[1], v = m->l2 * X[1];
-  const double R = m->rho - X[2];
-  const double p[3] = {R * sin(u / m->rho), v, m->rho - R * cos(u / m->rho)};
-  for (int i = 0; i < 3; ++i)
-    y[i] = m->c[i] + m->Q[3 * i] * p[0] + m->Q[3 * i + 1] * p[1] +
-           m->Q[3 * i + 2] * p[2];
-}
-
-static void deformed_nodes(const pairing *P, const deformation *m,
+/* The nodes deformed by test_util.h's map. */
+static void deformed_nodes(const pairing *P, const shell_deformation *m,
                            double g[][9]) {
-  for (int k = 0; k < P->nnodes; ++k) {
-    deform(m, P->X[k], g[k]);
-    for (int gd = 1; gd <= 2; ++gd) {
-      double xp[3], xm[3], yp[3], ym[3];
-      const double h = 1e-6;
-      for (int j = 0; j < 3; ++j) {
-        xp[j] = P->X[k][j] + h * P->X[k][3 * gd + j];
-        xm[j] = P->X[k][j] - h * P->X[k][3 * gd + j];
-      }
-      deform(m, xp, yp);
-      deform(m, xm, ym);
-      for (int j = 0; j < 3; ++j) g[k][3 * gd + j] = (yp[j] - ym[j]) / (2 * h);
-    }
-  }
+  for (int k = 0; k < P->nnodes; ++k) shell_deform_node(m, P->X[k], g[k]);
 }
 
 static void large_state(prng *r, const pairing *P, double *E) {
-  deformation m;
-  m.l1 = 1.05 + 0.3 * prng_uniform(r);
-  m.l2 = 1.05 + 0.3 * prng_uniform(r);
-  m.g = 0.3 * prng_uniform(r);
-  m.rho = P->size * (1.8 + 1.2 * prng_uniform(r));
-  const double axis[3] = {prng_uniform(r), prng_uniform(r),
-                          prng_uniform(r) + 0.1};
-  rotation(axis, 2.36 + 0.78 * prng_uniform(r), m.Q);
-  for (int i = 0; i < 3; ++i) m.c[i] = P->size * prng_uniform(r);
+  shell_deformation m;
+  shell_random_deformation(r, P->size, &m);
   double g[10][9];
   deformed_nodes(P, &m, g);
   /* noise per global node (shared nodes stay shared); the reversed copies
@@ -409,7 +374,8 @@ static void test_closed_forms(const pairing *P, const pairing *Pfold,
   fixture_init(&F, P, t, nu);
   /* rolled smoothly across the edge (the same map on both sides, no
    * noise): no kink, so Pi = 0 */
-  deformation m = {1.0, 1.0, 0.0, 1.3, {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
+  shell_deformation m = {1.0, 1.0, 0.0, 1.3, {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                         {0, 0, 0}};
   double g[10][9], Es[N2] = {0};
   deformed_nodes(P, &m, g);
   for (int s = 0; s < 2; ++s) gather(P, s, g, Es + s * NDOF);

@@ -100,57 +100,15 @@ static void init_or_die(void *data, const double *e0, double t, double nu,
   }
 }
 
-/* A smooth large deformation of 3-space: stretch (l1, l2) and shear g in
- * the xy plane, roll about the y axis onto radius rho (the x direction),
- * then rotate by Q and translate. */
-typedef struct deformation {
-  double l1, l2, g, rho, Q[9], c[3];
-} deformation;
-
-static void deform(const deformation *m, const double X[3], double y[3]) {
-  const double u = m->l1 * X[0] + m->g * X[1], v = m->l2 * X[1];
-  const double w = X[2];
-  const double R = m->rho - w; /* the reference normal z goes towards the axis */
-  const double p[3] = {R * sin(u / m->rho), v, m->rho - R * cos(u / m->rho)};
-  for (int i = 0; i < 3; ++i)
-    y[i] = m->c[i] + m->Q[3 * i] * p[0] + m->Q[3 * i + 1] * p[1] +
-           m->Q[3 * i + 2] * p[2];
-}
-
-/* Nodal coordinates of the deformed reference: positions mapped, gradients
- * by the map's derivative (central differences of deform, step 1e-6). */
-static void deformed_state(const deformation *m, const double *e0, double *e) {
-  for (int k = 0; k < 4; ++k) {
-    deform(m, e0 + 9 * k, e + 9 * k);
-    for (int gdir = 1; gdir <= 2; ++gdir) {
-      double xp[3], xm[3], yp[3], ym[3];
-      const double h = 1e-6;
-      for (int j = 0; j < 3; ++j) {
-        xp[j] = e0[9 * k + j] + h * e0[9 * k + 3 * gdir + j];
-        xm[j] = e0[9 * k + j] - h * e0[9 * k + 3 * gdir + j];
-      }
-      deform(m, xp, yp);
-      deform(m, xm, ym);
-      for (int j = 0; j < 3; ++j)
-        e[9 * k + 3 * gdir + j] = (yp[j] - ym[j]) / (2 * h);
-    }
-  }
-}
-
-static void random_deformation(prng *g, double size, deformation *m) {
-  m->l1 = 1.05 + 0.35 * prng_uniform(g); /* 0.7 .. 1.4 */
-  m->l2 = 1.05 + 0.35 * prng_uniform(g);
-  m->g = 0.3 * prng_uniform(g);
-  m->rho = size * (1.8 + 1.2 * prng_uniform(g)); /* 0.6 .. 3 sizes */
-  const double axis[3] = {prng_uniform(g), prng_uniform(g),
-                          prng_uniform(g) + 0.1};
-  rotation(axis, 2.36 + 0.78 * prng_uniform(g), m->Q); /* 90 .. 180 deg */
-  for (int i = 0; i < 3; ++i) m->c[i] = size * prng_uniform(g);
+/* Nodal coordinates of the deformed reference (test_util.h's map). */
+static void deformed_state(const shell_deformation *m, const double *e0,
+                           double *e) {
+  for (int k = 0; k < 4; ++k) shell_deform_node(m, e0 + 9 * k, e + 9 * k);
 }
 
 static void large_state(prng *g, const fixture *fx, double *e) {
-  deformation m;
-  random_deformation(g, fx->size, &m);
+  shell_deformation m;
+  shell_random_deformation(g, fx->size, &m);
   deformed_state(&m, fx->e0, e);
   for (int i = 0; i < NDOF; ++i)
     e[i] += 0.02 * ((i % 9) < 3 ? fx->size : 1.0) * prng_uniform(g);
@@ -314,7 +272,7 @@ static void test_patch(const fixture *fx, void *data, int *failures) {
  * wrapped onto radius rho: nodal coordinates. */
 static void stretched_cylinder(const double *e0, double lambda, double rho,
                                double *e) {
-  deformation m = {lambda, 1.0, 0.0, rho, {1, 0, 0, 0, 1, 0, 0, 0, 1},
+  shell_deformation m = {lambda, 1.0, 0.0, rho, {1, 0, 0, 0, 1, 0, 0, 0, 1},
                    {0, 0, 0}};
   deformed_state(&m, e0, e);
 }
@@ -373,7 +331,7 @@ static void test_agreement(const fixture *fx, void *data, int *failures) {
   prng g = {99};
   double e[NDOF], Up, Ux, worst = 0.0;
   /* unstretched bending: a rigid rotation of a cylindrical wrap */
-  deformation m = {1.0, 1.0, 0.0, 2.0 * fx->size, {0}, {0.1, 0.2, 0.3}};
+  shell_deformation m = {1.0, 1.0, 0.0, 2.0 * fx->size, {0}, {0.1, 0.2, 0.3}};
   const double axis[3] = {1.0, 2.0, 0.5};
   rotation(axis, 1.7, m.Q);
   deformed_state(&m, fx->e0, e);

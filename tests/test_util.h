@@ -114,4 +114,55 @@ static inline void element_kernel_times(const ancf_element_type *T,
   free(K);
 }
 
+/* A smooth large deformation of 3-space (the shell tests' states):
+ * stretch (l1, l2) and shear g in the xy plane, roll about the y axis onto
+ * radius rho (the x direction; the reference normal z goes towards the
+ * axis), then rotate by Q and translate by c. */
+typedef struct shell_deformation {
+  double l1, l2, g, rho, Q[9], c[3];
+} shell_deformation;
+
+static inline void shell_deform(const shell_deformation *m, const double X[3],
+                                double y[3]) {
+  const double u = m->l1 * X[0] + m->g * X[1], v = m->l2 * X[1];
+  const double R = m->rho - X[2];
+  const double p[3] = {R * sin(u / m->rho), v, m->rho - R * cos(u / m->rho)};
+  for (int i = 0; i < 3; ++i)
+    y[i] = m->c[i] + m->Q[3 * i] * p[0] + m->Q[3 * i + 1] * p[1] +
+           m->Q[3 * i + 2] * p[2];
+}
+
+/* A node [r, r_xi, r_eta] (9 values) mapped by the deformation: its
+ * position, and its gradients by central differences of the map (step
+ * 1e-6 along each). */
+static inline void shell_deform_node(const shell_deformation *m,
+                                     const double *x0, double *x) {
+  shell_deform(m, x0, x);
+  for (int gd = 1; gd <= 2; ++gd) {
+    double xp[3], xm[3], yp[3], ym[3];
+    const double h = 1e-6;
+    for (int j = 0; j < 3; ++j) {
+      xp[j] = x0[j] + h * x0[3 * gd + j];
+      xm[j] = x0[j] - h * x0[3 * gd + j];
+    }
+    shell_deform(m, xp, yp);
+    shell_deform(m, xm, ym);
+    for (int j = 0; j < 3; ++j) x[3 * gd + j] = (yp[j] - ym[j]) / (2 * h);
+  }
+}
+
+/* Stretch 0.7 .. 1.4, shear up to 0.3, roll radius 0.6 .. 3 sizes, a turn
+ * of 90 .. 180 degrees, a translation of up to one size. */
+static inline void shell_random_deformation(prng *g, double size,
+                                            shell_deformation *m) {
+  m->l1 = 1.05 + 0.35 * prng_uniform(g);
+  m->l2 = 1.05 + 0.35 * prng_uniform(g);
+  m->g = 0.3 * prng_uniform(g);
+  m->rho = size * (1.8 + 1.2 * prng_uniform(g));
+  const double axis[3] = {prng_uniform(g), prng_uniform(g),
+                          prng_uniform(g) + 0.1};
+  rotation(axis, 2.36 + 0.78 * prng_uniform(g), m->Q);
+  for (int i = 0; i < 3; ++i) m->c[i] = size * prng_uniform(g);
+}
+
 #endif
