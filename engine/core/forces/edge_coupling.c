@@ -28,7 +28,9 @@ typedef struct ec_data {
   int nodes[2];              /* nodes per element                          */
   int ncoord[2][4];          /* coordinates of each of those nodes         */
   int index[2][EC_MAX_NDOF]; /* x index of each side's element coordinate */
-  unsigned char coupling[];  /* the element type's coupling data           */
+  double coupling[];         /* the element type's coupling data (doubles:
+                                its alignment, which the element's struct
+                                needs)                                   */
 } ec_data;
 
 static void ec_free(void *data) { free(data); }
