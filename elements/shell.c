@@ -181,26 +181,10 @@ ANCF_INLINE double shell_point_force(const shell_point *pt, double bend,
                                        const shell_state *s, double Nv[3],
                                        double Mv[3], double Hc[SHELL_NSHAPE],
                                        double q[3], double *f) {
-  const shell_derivs *sh = &pt->sh;
-  double h[3], u1[3], u2[3], ax[3], ay[3];
   shell_sym3_apply(pt->Dm, s->Ev, Nv);
   shell_sym3_apply(pt->Dm, s->Kv, Mv);
   for (int k = 0; k < 3; ++k) Mv[k] *= bend; /* Db Kv, Db = bend Dm */
-  const double m3 = 2.0 * Mv[2];
-  for (int k = 0; k < 3; ++k)
-    h[k] = Mv[0] * s->r11[k] + Mv[1] * s->r22[k] + m3 * s->r12[k];
-  const double kappa = shell_curvature_vectors(s, h, q, u1, u2);
-  for (int k = 0; k < 3; ++k) {
-    ax[k] = Nv[0] * s->g1[k] + Nv[2] * s->g2[k] + u1[k];
-    ay[k] = Nv[1] * s->g2[k] + Nv[2] * s->g1[k] + u2[k];
-  }
-  for (int c = 0; c < SHELL_NSHAPE; ++c) {
-    Hc[c] = Mv[0] * sh->Sxx[c] + Mv[1] * sh->Syy[c] + m3 * sh->Sxy[c];
-    const double hc = Hc[c], sx = sh->Sx[c], sy = sh->Sy[c];
-    for (int k = 0; k < 3; ++k)
-      f[3 * c + k] += hc * s->n[k] + sx * ax[k] + sy * ay[k];
-  }
-  return kappa;
+  return shell_force_from_resultants(&pt->sh, s, Nv, Mv, Hc, q, f);
 }
 
 ANCF_KERNEL_CLONES

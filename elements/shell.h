@@ -136,14 +136,6 @@ int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
  * sh, G0, kappa0; not Dm) and frame fr (its PT): membrane eps[3] and
  * curvature change kap[3] in Voigt [11, 22, 2*12] of the
  * reference-orthonormal frame. */
-/* The linear functional V = sum_p c[p] . kappa(p) of the exact measure's
- * curvature change at np points (pts, frs: sh, G0, kappa0 and PT; the
- * weights are in c), its gradient grad = dV/de (grad NULL: the value only)
- * and, if hess is not NULL, its Hessian (36 x 36, symmetric). For the edge
- * coupling's moments. */
-int ancf_shell_exact_linear(const shell_point *pts, const shell_frame *frs,
-                            const double (*c)[3], int np, const double *e,
-                            double *value, double *grad, double *hess);
 /* The edge coupling (elements/shell_coupling.c), see element.h. */
 size_t ancf_shell_coupling_size(void);
 int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
@@ -152,14 +144,18 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
 int ancf_shell_coupling_eval(const void *data, const double *e1,
                              const double *e2, double *U, double *f,
                              double *K);
-/* The same functional c . kappa at each of np points: its values[p] and
- * gradients grads[p], and hess, the Hessian of sum_p scale[p] c . kappa(p),
- * in one pass over the points (the edge coupling's Jacobian). */
+/* The linear functional c . kappa of the exact measure's curvature change
+ * at np points (pts, frs: sh, G0, kappa0 and PT): its values[p], the
+ * gradient grad_sum of sum_p scale[p] c . kappa(p) and, if hess is not
+ * NULL, that sum's Hessian (36 x 36, symmetric) and each point's own
+ * gradient grads[p], in one pass over the points. For the edge coupling
+ * (shell_coupling.c). */
 int ancf_shell_exact_linear_points(const shell_point *pts,
                                    const shell_frame *frs, const double c[3],
                                    const double *scale, int np,
                                    const double *e, double *values,
-                                   double (*grads)[SHELL_NDOF], double *hess);
+                                   double (*grads)[SHELL_NDOF],
+                                   double *grad_sum, double *hess);
 int ancf_shell_exact_measures(const shell_data *d, const shell_point *pt,
                               const shell_frame *fr, const double *e,
                               double eps[3], double kap[3]);

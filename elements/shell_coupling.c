@@ -46,7 +46,7 @@
  * Numbers
  *   4 Gauss points per edge (SHELL_EDGE_LOAD_POINTS). Derivatives: the
  *   moment's gradient and Hessian from the exact measure's own kernels
- *   (ancf_shell_exact_linear), theta's from the triple product below;
+ *   (ancf_shell_exact_linear_points), theta's from the triple product below;
  *   tests/test_shell_coupling.c checks both against central differences.
  *
  * Limits: elements whose edges meet at right angles (the moment across an
@@ -349,36 +349,20 @@ int ancf_shell_coupling_eval(const void *data, const double *e1,
                             cp->c[p][k] * g[6 + q];
     }
   }
-  /* the moments m_s(p) of each side; their gradients dm_s(p) and the
-   * Hessian of sum_p w theta m_s with K, else sum_p w theta dm_s */
+  /* the moments m_s(p) of each side and the gradient of sum_p w theta m_s;
+   * with K also each point's gradient dm_s(p) and that sum's Hessian */
   double m[2][SC_P] = {{0.0}}, dm[2][SC_P][SHELL_NDOF];
   for (int s = 2 - cp->sides; s < 2; ++s) {
-    const double *es = E + s * SHELL_NDOF;
-    if (K) {
-      double Hs[SHELL_NDOF * SHELL_NDOF];
-      ANCF_CALL(ancf_shell_exact_linear_points(cp->pt[s], cp->fr[s],
-                                               cp->mrow[s], wth, SC_P, es,
-                                               m[s], dm[s], Hs));
+    double g[SHELL_NDOF], Hs[SHELL_NDOF * SHELL_NDOF];
+    ANCF_CALL(ancf_shell_exact_linear_points(
+        cp->pt[s], cp->fr[s], cp->mrow[s], wth, SC_P, E + s * SHELL_NDOF,
+        m[s], K ? dm[s] : NULL, g, K ? Hs : NULL));
+    for (int i = 0; i < SHELL_NDOF; ++i) f[s * SHELL_NDOF + i] += g[i];
+    if (K)
       for (int j = 0; j < SHELL_NDOF; ++j)
         for (int i = 0; i < SHELL_NDOF; ++i)
           K[(s * SHELL_NDOF + i) + (size_t)SC_NDOF * (s * SHELL_NDOF + j)] +=
               Hs[i + SHELL_NDOF * j];
-      for (int p = 0; p < SC_P; ++p)
-        for (int i = 0; i < SHELL_NDOF; ++i)
-          f[s * SHELL_NDOF + i] += wth[p] * dm[s][p][i];
-    } else {
-      double lin[SC_P][3], g[SHELL_NDOF], v;
-      for (int p = 0; p < SC_P; ++p) {
-        ANCF_CALL(ancf_shell_exact_linear(&cp->pt[s][p], &cp->fr[s][p],
-                                          &cp->mrow[s], 1, es, &m[s][p], NULL,
-                                          NULL));
-        for (int q = 0; q < 3; ++q) lin[p][q] = wth[p] * cp->mrow[s][q];
-      }
-      ANCF_CALL(ancf_shell_exact_linear(cp->pt[s], cp->fr[s],
-                                        (const double(*)[3])lin, SC_P, es, &v,
-                                        g, NULL));
-      for (int i = 0; i < SHELL_NDOF; ++i) f[s * SHELL_NDOF + i] += g[i];
-    }
   }
   double energy = 0.0;
   for (int p = 0; p < SC_P; ++p) {

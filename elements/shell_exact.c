@@ -347,6 +347,25 @@ int ancf_shell_exact_energy(const shell_data *d, const double *e, double *U) {
   return isfinite(energy) ? ANCF_OK : ANCF_ERR_SOLVE;
 }
 
+/* With per (not NULL; lin's linear mode): per point p also its value
+ * per->values[p] and (the Jacobian pass only) gradient per->grads[p] of
+ * lin[p] . kappa, while f, U and K are those of sum_p per->scale[p]
+ * lin[p] . kappa. */
+typedef struct shell_exact_per_point {
+  const double *scale;
+  double *values;
+  double (*grads)[SHELL_NDOF];
+} shell_exact_per_point;
+
+ANCF_INLINE void shell_exact_scale_point(shell_exact_point *ep, double c) {
+  ep->W *= c;
+  for (int k = 0; k < 3; ++k) {
+    ep->Nv[k] *= c;
+    ep->Mv[k] *= c;
+  }
+  for (int k = 0; k < 36; ++k) ep->Cq[k] *= c;
+}
+
 /* f = dU/de summed over np points (pts, frs), U their energies (or, with
  * lin, the linear functionals lin[p] . kappa). */
 ANCF_INLINE int shell_exact_points_force(const shell_data *d,
@@ -354,7 +373,8 @@ ANCF_INLINE int shell_exact_points_force(const shell_data *d,
                                          const shell_frame *frs,
                                          const double (*lin)[3], int np,
                                          const double *e, double *f,
-                                         double *U) {
+                                         double *U,
+                                         const shell_exact_per_point *per) {
   double energy = 0.0;
   memset(f, 0, SHELL_NDOF * sizeof *f);
   for (int p = 0; p < np; ++p) {
@@ -365,6 +385,10 @@ ANCF_INLINE int shell_exact_points_force(const shell_data *d,
     ANCF_CALL(shell_point_evaluate(pt, e, &s));
     ANCF_CALL(shell_exact_point_eval(d, pt, &frs[p], &s, 1,
                                      lin ? lin[p] : NULL, &ep));
+    if (per) { /* linear in lin: the point's own value, then scaled */
+      per->values[p] = ep.W;
+      shell_exact_scale_point(&ep, per->scale[p]);
+    }
     shell_force_from_resultants(&pt->sh, &s, ep.Nv, ep.Mv, Hc, q, f);
     energy += ep.W;
   }
@@ -376,7 +400,7 @@ ANCF_INLINE int shell_exact_points_force(const shell_data *d,
 ANCF_KERNEL_CLONES
 int ancf_shell_exact_force(const shell_data *d, const double *e, double *f) {
   return shell_exact_points_force(d, d->point, d->frame, NULL,
-                                  d->npoints * d->npoints, e, f, NULL);
+                                  d->npoints * d->npoints, e, f, NULL, NULL);
 }
 
 /* W = C U for one point's nine rows U (shell.c's header): C_q on the six
@@ -404,24 +428,6 @@ ANCF_INLINE void shell_exact_weight_rows(const shell_exact_point *ep,
 }
 
 /* f and K = df/de over np points (as shell_exact_points_force). */
-/* With per (not NULL; lin's linear mode): per point p also its value
- * per->values[p] and gradient per->grads[p] of lin[p] . kappa, and K the
- * Hessian of sum_p per->scale[p] lin[p] . kappa (f likewise scaled). */
-typedef struct shell_exact_per_point {
-  const double *scale;
-  double *values;
-  double (*grads)[SHELL_NDOF];
-} shell_exact_per_point;
-
-ANCF_INLINE void shell_exact_scale_point(shell_exact_point *ep, double c) {
-  ep->W *= c;
-  for (int k = 0; k < 3; ++k) {
-    ep->Nv[k] *= c;
-    ep->Mv[k] *= c;
-  }
-  for (int k = 0; k < 36; ++k) ep->Cq[k] *= c;
-}
-
 ANCF_INLINE int shell_exact_points_jacobian(const shell_data *d,
                                             const shell_point *pts,
                                             const shell_frame *frs,
@@ -480,44 +486,20 @@ int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
 }
 
 ANCF_KERNEL_CLONES
-int ancf_shell_exact_linear(const shell_point *pts, const shell_frame *frs,
-                            const double (*c)[3], int np, const double *e,
-                            double *value, double *grad, double *hess) {
-  if (np < 1 || np > SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS)
-    return ANCF_ERR_INTERNAL;
-  if (!grad) { /* the value only */
-    double sum = 0.0;
-    for (int p = 0; p < np; ++p) {
-      shell_state s;
-      shell_exact_point ep;
-      ANCF_CALL(shell_point_evaluate(&pts[p], e, &s));
-      ANCF_CALL(shell_exact_point_eval(NULL, &pts[p], &frs[p], &s, 0, c[p],
-                                       &ep));
-      sum += ep.W;
-    }
-    *value = sum;
-    return isfinite(sum) ? ANCF_OK : ANCF_ERR_SOLVE;
-  }
-  ANCF_CALL(shell_exact_points_force(NULL, pts, frs, c, np, e, grad, value));
-  if (hess) {
-    double g[SHELL_NDOF];
-    ANCF_CALL(
-        shell_exact_points_jacobian(NULL, pts, frs, c, np, e, g, hess, NULL));
-  }
-  return ANCF_OK;
-}
-
-ANCF_KERNEL_CLONES
 int ancf_shell_exact_linear_points(const shell_point *pts,
                                    const shell_frame *frs, const double c[3],
                                    const double *scale, int np,
                                    const double *e, double *values,
-                                   double (*grads)[SHELL_NDOF], double *hess) {
+                                   double (*grads)[SHELL_NDOF],
+                                   double *grad_sum, double *hess) {
   if (np < 1 || np > SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS)
     return ANCF_ERR_INTERNAL;
-  double lin[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][3], g[SHELL_NDOF];
+  double lin[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][3], U;
   for (int p = 0; p < np; ++p) memcpy(lin[p], c, sizeof lin[p]);
   const shell_exact_per_point per = {scale, values, grads};
+  if (!hess)
+    return shell_exact_points_force(NULL, pts, frs, (const double(*)[3])lin,
+                                    np, e, grad_sum, &U, &per);
   return shell_exact_points_jacobian(NULL, pts, frs, (const double(*)[3])lin,
-                                     np, e, g, hess, &per);
+                                     np, e, grad_sum, hess, &per);
 }

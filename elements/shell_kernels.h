@@ -163,9 +163,9 @@ ANCF_INLINE void shell_jacobian_finish(
 /* Adds to f the force of one point with given stress resultants: Nv, the
  * derivative of the point's energy by the covariant membrane strains Ev,
  * and Mv, by the covariant curvatures [b11, b22, 2 b12] (b_ab = r_,ab . n):
- * f += sum Nv_i dEv_i/de + sum Mv_i dKv_i/de (the lower half of
- * shell_point_force). Fills H_c in Hc and q of h = Mv1 r11 + Mv2 r22 +
- * 2 Mv3 r12 (for the Jacobian) and returns h.n. */
+ * f += sum Nv_i dEv_i/de + sum Mv_i dKv_i/de. Fills H_c in Hc and q of h = Mv1 r11 + Mv2 r22 +
+ * 2 Mv3 r12 (for the Jacobian) and returns h.n. The paper measure's
+ * shell_point_force (shell.c) calls it after forming its resultants. */
 ANCF_INLINE double shell_force_from_resultants(const shell_derivs *sh,
                                                const shell_state *s,
                                                const double Nv[3],
