@@ -15,12 +15,18 @@
  *      (step 1e-5 of the element size for positions, 1e-5 for gradients;
  *      relative Frobenius error <= 1e-8) at random large-deformation states
  *      (a smooth map that stretches, shears, rolls and turns, plus 2% nodal
- *      noise) on five pairings: side by side in xi, stacked in eta, the
+ *      noise) on seven pairings: side by side in xi, stacked in eta, the
  *      second element turned by 180 degrees (edges running opposite ways),
- *      a cylindrical reference, and a clamped edge; Hessian symmetric;
+ *      a cylindrical reference, a clamped edge, and side by side and
+ *      stacked with the second side's own edge nodes; Hessian symmetric;
  *   3. rigid motion: Pi unchanged (1e-12 relative), the gradient rotates;
  *   4. the fold's closed form (two angles, both signs), and Pi = 0 on a
- *      state rolled smoothly across the edge.
+ *      state rolled smoothly across the edge;
+ *   5. the consistency term: on a state rolled across the edge (no kink),
+ *      the gradient along a turn of the second side's edge gradients
+ *      equals Int <m_nn> ds from the sides' own curvatures (strains op),
+ *      across xi and across eta (nu = 0.3: a wrong moment row is off by
+ *      70%, a wrong share by 100%; tolerance: rounding, 1e-10).
  */
 #include <math.h>
 #include <stdio.h>
@@ -78,9 +84,9 @@ static void grid(pairing *P, double a, double b, double R) {
     }
 }
 
-static void make_pairings(pairing P[6]) {
+static void make_pairings(pairing P[7]) {
   /* 1. side by side in xi: element 0 = nodes 0 1 4 3, element 1 = 1 2 5 4 */
-  memset(P, 0, 6 * sizeof *P);
+  memset(P, 0, 7 * sizeof *P);
   grid(&P[0], 0.7, 0.5, 0.0);
   P[0].name = "side by side in xi";
   const int e0[4] = {0, 1, 4, 3}, e1[4] = {1, 2, 5, 4};
@@ -132,6 +138,22 @@ static void make_pairings(pairing P[6]) {
   memcpy(P[5].X[7], P[0].X[4], sizeof P[5].X[7]);
   const int f1[4] = {6, 2, 5, 7};
   memcpy(P[5].elem[1], f1, sizeof f1);
+  /* 7. stacked in eta with own edge nodes (copies 6, 7 of 2, 3), the
+   * layout turned by -90 degrees about z: eta along global x, xi along -y
+   * (so a roll about y bends across the shared edge) */
+  P[6] = P[1];
+  P[6].name = "stacked in eta, own edge nodes, turned";
+  P[6].nnodes = 8;
+  memcpy(P[6].X[6], P[1].X[2], sizeof P[6].X[6]);
+  memcpy(P[6].X[7], P[1].X[3], sizeof P[6].X[7]);
+  for (int k = 0; k < 8; ++k)
+    for (int b = 0; b < 3; ++b) { /* (x, y) -> (y, -x) */
+      double *v = P[6].X[k] + 3 * b, x = v[0];
+      v[0] = v[1];
+      v[1] = -x;
+    }
+  const int f2[4] = {6, 7, 5, 4};
+  memcpy(P[6].elem[1], f2, sizeof f2);
 }
 
 static void init_or_die(void *data, const double *e0, double t, double nu) {
@@ -351,6 +373,79 @@ static void fold(const pairing *P, double alpha, double *E) {
   for (int s = 0; s < 2; ++s) gather(P, s, g, E + s * NDOF);
 }
 
+/* The consistency term on a bent state without kinks: the gradient of Pi
+ * along a turn of the second side's cross-edge gradients at its own edge
+ * nodes towards the normal (theta' = 1 at every edge point: the rolled
+ * state has no bubbles in the cross-edge gradient) is Int <m_nn> ds, the
+ * mean moment across the edge, with m_nn = Db (k11 + nu k22) across xi and
+ * Db (nu k11 + k22) across eta from each side's curvature at the edge
+ * points (its strains op). Checks which moment row, share and weights the
+ * coupling uses; the pairing P is flat, rolled here onto radius R about y
+ * (across the edge for both pairings: they are laid out so). */
+static void test_consistency(const pairing *P, int across_xi, int *failures) {
+  const double t = 0.05, E = 2.0e3, nu = 0.3, R = 1.7;
+  fixture F;
+  fixture_init(&F, P, t, nu);
+  shell_deformation m = {1.0, 1.0, 0.0, R, {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                         {0, 0, 0}};
+  double g[10][9], Es[N2] = {0}, V[N2] = {0}, f[N2];
+  deformed_nodes(P, &m, g);
+  for (int s = 0; s < 2; ++s) gather(P, s, g, Es + s * NDOF);
+  /* the turn: side 2's own edge nodes (not in side 1), cross gradient
+   * (block 1: r_xi across xi, block 2: r_eta across eta) towards n */
+  const int block = across_xi ? 1 : 2;
+  for (int k = 0; k < 4; ++k) {
+    const int node = P->elem[1][k];
+    int shared_pos = 0;
+    for (int j = 0; j < 4; ++j)
+      shared_pos |= fabs(P->X[node][0] - P->X[P->elem[0][j]][0]) +
+                        fabs(P->X[node][1] - P->X[P->elem[0][j]][1]) <
+                    1e-12;
+    if (!shared_pos) continue;
+    const double *x = Es + NDOF + 9 * k;
+    double n[3], len = norm(x + 3 * block, 3);
+    const double gx[3] = {x[3], x[4], x[5]}, gy[3] = {x[6], x[7], x[8]};
+    n[0] = gx[1] * gy[2] - gx[2] * gy[1];
+    n[1] = gx[2] * gy[0] - gx[0] * gy[2];
+    n[2] = gx[0] * gy[1] - gx[1] * gy[0];
+    const double ln = norm(n, 3);
+    for (int q = 0; q < 3; ++q) V[NDOF + 9 * k + 3 * block + q] = len * n[q] / ln;
+  }
+  gradient(&F, Es, f, NULL);
+  double fV = 0.0;
+  for (int i = 0; i < N2; ++i) fV += f[i] * V[i];
+  /* Int <m_nn> ds by the 4-point Gauss rule on [0, 1] (closed form) */
+  const double r = 2.0 / 7.0 * sqrt(6.0 / 5.0);
+  const double xg[4] = {0.5 * (1 - sqrt(3.0 / 7 + r)), 0.5 * (1 - sqrt(3.0 / 7 - r)),
+                        0.5 * (1 + sqrt(3.0 / 7 - r)), 0.5 * (1 + sqrt(3.0 / 7 + r))};
+  const double wg[4] = {(18 - sqrt(30.0)) / 72, (18 + sqrt(30.0)) / 72,
+                        (18 + sqrt(30.0)) / 72, (18 - sqrt(30.0)) / 72};
+  const double Db = E / (1 - nu * nu) * t * t * t / 12.0;
+  const double l = 0.5; /* the shared edge's length in both pairings */
+  double want = 0.0;
+  for (int p = 0; p < 4; ++p) {
+    double mean = 0.0;
+    for (int s = 0; s < 2; ++s) {
+      /* side 1 at its far edge (xi or eta = 1), side 2 at its near one */
+      const double xi[2] = {across_xi ? (s == 0 ? 1.0 : 0.0) : xg[p],
+                            across_xi ? xg[p] : (s == 0 ? 1.0 : 0.0)};
+      double out[6], density;
+      if (shell->strains(F.d[s], Es + s * NDOF, xi, out, &density) != ANCF_OK) {
+        fprintf(stderr, "strains failed\n");
+        exit(1);
+      }
+      const double k11 = out[3], k22 = out[4];
+      mean += 0.5 * Db * (across_xi ? k11 + nu * k22 : nu * k11 + k22);
+    }
+    want += wg[p] * l * mean;
+  }
+  printf("  Int <m_nn> ds = %.12e (|k| R = %.4f)\n", want,
+         fabs(want) / (Db * l) * R);
+  check(failures, "consistency: |f.V - Int <m_nn> ds| / |Int <m_nn> ds|",
+        fabs(fV - want) / fabs(want), 1e-10);
+  fixture_free(&F);
+}
+
 static void test_closed_forms(const pairing *P, const pairing *Pfold,
                               int *failures) {
   const double t = 0.05, E = 2.0e3, nu = 0.3, beta = 10.0;
@@ -387,9 +482,9 @@ static void test_closed_forms(const pairing *P, const pairing *Pfold,
 
 int main(void) {
   int failures = 0;
-  pairing P[6];
+  pairing P[7];
   make_pairings(P);
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < 7; ++k) {
     printf("%d. %s\n", k + 1, P[k].name);
     fixture F;
     fixture_init(&F, &P[k], 0.05 * P[k].size, 0.3);
@@ -398,8 +493,11 @@ int main(void) {
     test_rigid(&F, &failures);
     fixture_free(&F);
   }
-  printf("7. closed forms (pairings 6 and 1)\n");
+  printf("8. closed forms (pairings 6 and 1)\n");
   test_closed_forms(&P[0], &P[5], &failures);
+  printf("9. consistency term across xi (pairing 6) and across eta (7)\n");
+  test_consistency(&P[5], 1, &failures);
+  test_consistency(&P[6], 0, &failures);
   printf("%s: %d failure(s)\n", failures ? "FAILED" : "passed", failures);
   return failures ? 1 : 0;
 }
