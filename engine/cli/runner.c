@@ -140,19 +140,31 @@ static const char *runner_python(ancf_error *err) {
   return python;
 }
 
-int cli_runner_exec(const char *verb, const char *const *args, int nargs,
-                    ancf_error *err) {
-  char self[PATH_MAX], dir[PATH_MAX];
-  if (self_dir(self, sizeof self, dir, sizeof dir) != 0)
+/* What both verbs need before they start the runner: this binary's path
+ * and folder, the interpreter and its argument vector (freed by the
+ * caller). */
+static int runner_prepare(const char *verb, const char *const *args,
+                          int nargs, char dir[PATH_MAX], const char **python,
+                          char ***argv, ancf_error *err) {
+  char self[PATH_MAX];
+  if (self_dir(self, PATH_MAX, dir, PATH_MAX) != 0)
     return ancf_fail(err, ANCF_ERR_INTERNAL,
                      "ancf: cannot read /proc/self/exe: %s", strerror(errno));
-  const char *python = runner_python(err);
-  if (!python)
+  *python = runner_python(err);
+  if (!*python)
     return ANCF_ERR_INPUT;
-  use_build_tree(dir);
-  char **argv = runner_argv(python, verb, args, nargs, self);
-  if (!argv)
+  *argv = runner_argv(*python, verb, args, nargs, self);
+  if (!*argv)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  return ANCF_OK;
+}
+
+int cli_runner_exec(const char *verb, const char *const *args, int nargs,
+                    ancf_error *err) {
+  char dir[PATH_MAX], **argv;
+  const char *python;
+  ANCF_CALL(runner_prepare(verb, args, nargs, dir, &python, &argv, err));
+  use_build_tree(dir);
   fflush(NULL);
   execv(python, argv);
   int e = errno;
@@ -163,16 +175,9 @@ int cli_runner_exec(const char *verb, const char *const *args, int nargs,
 
 int cli_runner_run(const char *verb, const char *const *args, int nargs,
                    int *exit_status, ancf_error *err) {
-  char self[PATH_MAX], dir[PATH_MAX];
-  if (self_dir(self, sizeof self, dir, sizeof dir) != 0)
-    return ancf_fail(err, ANCF_ERR_INTERNAL,
-                     "ancf: cannot read /proc/self/exe: %s", strerror(errno));
-  const char *python = runner_python(err);
-  if (!python)
-    return ANCF_ERR_INPUT;
-  char **argv = runner_argv(python, verb, args, nargs, self);
-  if (!argv)
-    return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
+  char dir[PATH_MAX], **argv;
+  const char *python;
+  ANCF_CALL(runner_prepare(verb, args, nargs, dir, &python, &argv, err));
   fflush(NULL);
   pid_t pid = fork();
   if (pid < 0) {
