@@ -262,12 +262,7 @@ static int shell_paper_jacobian(const void *data, const double *e, double *f,
     memcpy(Bs[2 * p], sh->Sy, sizeof Bs[0]);
     memcpy(Bs[2 * p + 1], sh->Sx, sizeof Bs[0]);
   }
-  shell_jacobian_finish(np, A, Bs, K);
-  if (f) memcpy(f, force, sizeof force);
-  if (!ancf_all_finite(force, SHELL_NDOF) ||
-      !ancf_all_finite(K, SHELL_NDOF * SHELL_NDOF))
-    return ANCF_ERR_SOLVE;
-  return ANCF_OK;
+  return shell_jacobian_end(np, A, Bs, K, force, f);
 }
 
 /* The ops: the measure the body chose (`bending: paper | exact`). */

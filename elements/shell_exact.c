@@ -470,12 +470,7 @@ ANCF_INLINE int shell_exact_points_jacobian(const shell_data *d,
     memcpy(Bs[2 * p], sh->Sy, sizeof Bs[0]);
     memcpy(Bs[2 * p + 1], sh->Sx, sizeof Bs[0]);
   }
-  shell_jacobian_finish(np, A, Bs, K);
-  if (f) memcpy(f, force, sizeof force);
-  if (!ancf_all_finite(force, SHELL_NDOF) ||
-      !ancf_all_finite(K, SHELL_NDOF * SHELL_NDOF))
-    return ANCF_ERR_SOLVE;
-  return ANCF_OK;
+  return shell_jacobian_end(np, A, Bs, K, force, f);
 }
 
 ANCF_KERNEL_CLONES

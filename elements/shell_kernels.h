@@ -160,6 +160,19 @@ ANCF_INLINE void shell_jacobian_finish(
       K[i + SHELL_NDOF * j] = K[j + SHELL_NDOF * i];
 }
 
+/* The end of both measures' Jacobians: shell_jacobian_finish, f (if not
+ * NULL) from the summed force, and the finiteness of both. */
+ANCF_INLINE int shell_jacobian_end(int np, double (*A)[SHELL_ISOSKEW],
+                                   double (*Bs)[SHELL_NSHAPE], double *K,
+                                   const double force[SHELL_NDOF], double *f) {
+  shell_jacobian_finish(np, A, Bs, K);
+  if (f) memcpy(f, force, SHELL_NDOF * sizeof *f);
+  if (!ancf_all_finite(force, SHELL_NDOF) ||
+      !ancf_all_finite(K, SHELL_NDOF * SHELL_NDOF))
+    return ANCF_ERR_SOLVE;
+  return ANCF_OK;
+}
+
 /* Adds to f the force of one point with given stress resultants: Nv, the
  * derivative of the point's energy by the covariant membrane strains Ev,
  * and Mv, by the covariant curvatures [b11, b22, 2 b12] (b_ab = r_,ab . n):
