@@ -25,6 +25,7 @@
  *      and with velocities, and the damping matrix against differences in
  *      the velocities. Compared as dense matrices, so an entry the
  *      pattern lacks (dropped by the scatter's bisection) fails too.
+ *   5. ancf_broad_phase against brute force on random boxes.
  * States (2, 3): two elements of one beam_line element type (length 1),
  * nodes moved by 0.1, nodal gradients turned by up to 0.4 rad and
  * stretched by up to 20 %, in four configurations: crossing at 30-90 deg
@@ -771,6 +772,49 @@ static int load_shape(ancf_error *err) {
   return ok ? 0 : -1;
 }
 
+/* 5. ancf_broad_phase against all pairs tested by brute force, on random
+ * boxes in both modes, with a fresh work each time (the first call of a
+ * scene whose boxes do not touch finds no pair: nothing allocated). */
+static void check_broad_phase(int *failures, prng *g) {
+  enum { NMAX = 40 };
+  double box[6 * NMAX];
+  int group[NMAX], bad = 0, total = 0;
+  for (int trial = 0; trial < 200; trial++) {
+    int n = 1 + trial % NMAX, cross = trial % 2;
+    double spread = trial < 20 ? 1e3 : 4.0; /* far apart: often no pair */
+    for (int i = 0; i < n; i++) {
+      group[i] = (int)(3 * u01(g)) % 3;
+      for (int k = 0; k < 3; k++) {
+        double c = spread * u01(g), h = 0.05 + 0.5 * u01(g);
+        box[6 * i + k] = c - h;
+        box[6 * i + 3 + k] = c + h;
+      }
+    }
+    ancf_broad_phase_work bw;
+    memset(&bw, 0, sizeof bw);
+    long np = ancf_broad_phase(box, group, n, cross, &bw);
+    long expect = 0, found = 0;
+    for (int i = 0; i < n; i++)
+      for (int j = i + 1; j < n; j++) {
+        const double *A = box + 6 * i, *B = box + 6 * j;
+        if ((cross && group[i] == group[j]) || A[0] > B[3] || B[0] > A[3] ||
+            A[1] > B[4] || B[1] > A[4] || A[2] > B[5] || B[2] > A[5])
+          continue;
+        expect++;
+        for (long p = 0; p < np; p++)
+          if (bw.pairs[2 * p] == i && bw.pairs[2 * p + 1] == j)
+            found++;
+      }
+    total += (int)expect;
+    if (np != expect || found != expect)
+      bad++;
+    ancf_broad_phase_free(&bw);
+  }
+  printf("broad phase: 200 random sets, %d overlapping pairs, %d sets "
+         "differ from brute force\n", total, bad);
+  check(failures, "broad phase equals brute force", (double)bad, 0.0);
+}
+
 int main(void) {
   int failures = 0;
   prng g = {20270412u};
@@ -788,6 +832,7 @@ int main(void) {
   printf("the set through the assembly\n");
   for (int hp = 0; hp < 2; hp++)
     check_assembly(&failures, &g, hp, worst);
+  check_broad_phase(&failures, &g);
   printf("worst: stationarity %.3g, K %.3g, C %.3g, Q = -dV/dx %.3g, K "
          "symmetry %.3g, rigid motion %.3g;\n  set: dR/du %.3g, dR/dw %.3g, "
          "outside the pattern %.3g\n",

@@ -104,7 +104,10 @@ long ancf_broad_phase(const double *box, const int *group, int n, int cross,
       }
     s = e;
   }
-  qsort(W->unique, (size_t)np, sizeof *W->unique, cmp_i64);
+  /* np == 0 leaves W->unique unallocated on a first call; qsort's base
+   * must not be NULL even for zero items (C11 7.22.5), so skip it. */
+  if (np > 1)
+    qsort(W->unique, (size_t)np, sizeof *W->unique, cmp_i64);
   long u = 0;
   if (grow((void **)&W->pairs, &W->pairs_cap, 2 * np + 2, sizeof *W->pairs))
     return -1;
