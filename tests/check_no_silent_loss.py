@@ -26,7 +26,9 @@ each):
      written;
   9. sizes refused up front: a 1e6-element beam (elements far below its
      section depth; with that check off, over limits.max_memory: refused
-     before anything is allocated), a shell thicker than half its radius;
+     before anything is allocated; the pull-out 24x36 under 400 MiB with
+     the paper's measure, over it with the coupled exact one: refused
+     before the solver), a shell thicker than half its radius;
      100k parameters load;
  10. `ancf check` refuses what cannot run: dynamics without rho, a joint
      repeating another, a hinge joined to itself (exit 2 with the
@@ -286,6 +288,24 @@ print(f"  (refused after {time.time() - t0:.2f} s)")
 expect("a 1e6-element beam over limits.max_memory", r, 2,
        "more than 2.0 GiB allows (limits.max_memory); nothing was allocated")
 if os.path.exists(os.path.join(d, "o")):
+    fail.append("a run refused for its memory estimate wrote its directory")
+# the edge couplings of bending: exact (found after the boundary
+# conditions) are in the estimate: the pull-out's 24x36 mesh needs 185 MiB
+# by it with the paper's measure, 603 MiB with the coupled exact one (its
+# peak, 491 MiB, in docs/case-format.md)
+PULL = os.path.join(src, "cases", "paper", "pullout_cylinder_24x36.yaml")
+lim = ["--set", "limits.max_memory=400 MiB"]
+r = run(["check", PULL] + lim)
+print(f"the pull-out 24x36, paper measure, under 400 MiB: exit {r.returncode}")
+if r.returncode != 0:
+    fail.append(f"the paper-measure pull-out under 400 MiB: {r.stderr[:300]}")
+r = run(["run", PULL, "-o", os.path.join(d, "p"), "--quiet"] + lim +
+        ["--set", "bodies.0.bending=exact"])
+expect("the pull-out 24x36, coupled exact measure, over 400 MiB", r, 2,
+       "with the edge couplings of bending: exact) needs an estimated")
+expect("  ... refused before the solver", r, 2,
+       "more than 400 MiB allows (limits.max_memory); no solver matrix")
+if os.path.exists(os.path.join(d, "p")):
     fail.append("a run refused for its memory estimate wrote its directory")
 r = run(["check", SEMI, "--set", "limits.max_memory=lots"])
 expect("limits.max_memory that is not a size", r, 2, "must be a size")

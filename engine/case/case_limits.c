@@ -8,15 +8,17 @@
  *     depth against its radius of curvature, its span and its elements.
  *
  * The estimate (bytes) is
- *   32 MiB + sum over elements of (reference data + ndof^2 * b_e * w)
- *          + ncoord * b_c,
+ *   32 MiB + sum over elements and force elements of
+ *            (reference data + ndof^2 * b_e * w) + ncoord * b_c,
  * w = max(1, log2(n_s) / 10) for the n_s surface elements (kind SURFACE,
- * elements/element.h), 1 for
- * the others,
+ * elements/element.h) and the edge couplings between them, 1 for the
+ * others; checked once before the element data are allocated and again
+ * after the boundary conditions (with the edge couplings, which need the
+ * element data to be found),
  * with b_e, b_c the solver's memory_per_entry and memory_per_coordinate
  * (solver.h). They were calibrated against the peak resident memory of
  * runs from 20 MB to 4 GB (docs/case-format.md gives the table); the
- * estimate lies 1.2 to 2 times above them, so a refused case would
+ * estimate lies 1.2 to 2.6 times above them, so a refused case would
  * really not have fitted.
  */
 #include <ctype.h>
@@ -125,6 +127,23 @@ int case_check_memory(loader *L) {
     if (t->kind & ANCF_ELEMENT_SURFACE)
       surface += e, nsurface++;
   }
+  /* force elements (none before the boundary conditions; then the edge
+   * couplings of bending: exact shells, whose 54 x 54 blocks join two
+   * elements and widen the factors' fill like the surface they lie on;
+   * their own data, 8 kB each, is 2 % of what their blocks cost) */
+  int nforce = ancf_scene_nforce_all(m);
+  for (int f = 0; f < nforce; f++) {
+    const ancf_force_element *F = ancf_scene_force_at(m, f);
+    double e = (double)F->ncoord * (double)F->ncoord;
+    if (f >= m->nforces + m->ncontact_elements) {
+      /* 28 of a coupling's 36 node pairs are its two elements' already,
+       * so an entry costs less than an element's: 3/4 of one, from the
+       * peaks of the coupled runs in docs/case-format.md */
+      e *= 0.75;
+      surface += e;
+    }
+    entries += e;
+  }
   /* the LU factors of a surface mesh fill in like n log n (nested
    * dissection), those of a chain of beams like n: surface entries weigh
    * log2(elements)/10 (1 up to 1024 elements) */
@@ -148,13 +167,16 @@ int case_check_memory(loader *L) {
              100.0 * ANCF_DEFAULT_MEMORY_FRACTION);
   return ancf_fail(
       L->err, ANCF_ERR_INPUT,
-      "%s: the %s run of this scene (%d elements, %d coordinates) needs an "
-      "estimated %s (element data %.0f MiB, matrices and factors of %.3g "
-      "element-matrix entries), more than %s allows (%s); nothing was "
-      "allocated. Use fewer elements, or raise limits.max_memory if the "
-      "machine has the memory",
-      L->path, solver->name, m->nelements, m->ncoord, need, data / 1048576.0,
-      entries, have, why);
+      "%s: the %s run of this scene (%d elements, %d coordinates%s) needs "
+      "an estimated %s (element data %.0f MiB, matrices and factors of "
+      "%.3g element-matrix entries), more than %s allows (%s); %s. Use "
+      "fewer elements, or raise limits.max_memory if the machine has the "
+      "memory",
+      L->path, solver->name, m->nelements, m->ncoord,
+      m->ncouplings ? ", with the edge couplings of bending: exact" : "",
+      need, data / 1048576.0, entries, have, why,
+      nforce ? "no solver matrix was allocated"
+             : "nothing was allocated");
 }
 
 int case_check_thin(loader *L, const cnode *where, const char *body,

@@ -108,7 +108,6 @@ typedef struct ancf_scene {
 
 void ancf_scene_free(ancf_scene *s);
 
-/* All force elements: the case's (forces) then the contact elements. */
 /* All force elements: the case's (forces), the contact elements, then the
  * edge couplings. */
 static inline int ancf_scene_nforce_all(const ancf_scene *s) {
