@@ -11,7 +11,8 @@
 #      and -O2, the instrumentation does not change the arithmetic;
 #   4. the fuzzers (libFuzzer + ASan + UBSan, tests/fuzz/run.sh): case
 #      files, --set overrides, checkpoints and compare's CSV tables, each
-#      for FUZZ_RUNS inputs (default 100000).
+#      for FUZZ_RUNS inputs (default 100000), from the seed FUZZ_SEED
+#      (default 1: a run repeats; 0 draws one).
 # Any failure stops the script with a non-zero exit code.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -9,7 +9,7 @@
 #   fuzz_compare      ancf compare's CSV tables     (seeds: tests/reference/,
 #                     tests/compare/ (malformed tables),
 #                     a probes.csv of the cantilever)
-# Usage: tests/fuzz/run.sh [RUNS]. Needs clang and libclang-rt-14-dev
+# Usage: [FUZZ_SEED=S] tests/fuzz/run.sh [RUNS]. Needs clang and libclang-rt-14-dev
 # (Debian 12) and a built `ancf` (ANCF, default build/ancf) for the seeds.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -107,9 +107,14 @@ done
 export ASAN_OPTIONS="${ASAN_OPTIONS:-malloc_context_size=4:detect_leaks=1}"
 # a crash, leak, timeout (20 s per input: a hang) or out-of-memory ends a
 # fuzzer with a non-zero status and the input in $out/<target>-crash-*
+# A fixed seed (FUZZ_SEED, default 1) makes a CI run repeatable: the same
+# commit mutates the same inputs, so a failure is the code's, not the
+# draw's. FUZZ_SEED=0 draws one (libFuzzer's own default), for the longer
+# exploratory runs that look for new defects (README.md).
+seed=${FUZZ_SEED:-1}
 fuzz() {
   local t=$1
-  "$out/fuzz_$t" -runs="$runs" -max_len=8192 -timeout=20 \
+  "$out/fuzz_$t" -seed="$seed" -runs="$runs" -max_len=8192 -timeout=20 \
     -rss_limit_mb=3000 -malloc_limit_mb=3000 -artifact_prefix="$out/$t-" \
     "$out/corpus_$t" >"$out/fuzz_$t.log" 2>&1
 }
