@@ -144,14 +144,15 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
 int ancf_shell_coupling_eval(const void *data, const double *e1,
                              const double *e2, double *U, double *f,
                              double *K);
-/* The linear functional c . kappa of the exact measure's curvature change
- * at np points (pts, frs: sh, G0, kappa0 and PT): its values[p], the
- * gradient grad_sum of sum_p scale[p] c . kappa(p) and, if hess is not
+/* The linear functionals c[p] . kappa of the exact measure's curvature
+ * change at np points (pts, frs: sh, G0, kappa0 and PT): its values[p], the
+ * gradient grad_sum of sum_p scale[p] c[p] . kappa(p) and, if hess is not
  * NULL, that sum's Hessian (36 x 36, symmetric) and each point's own
  * gradient grads[p], in one pass over the points. For the edge coupling
  * (shell_coupling.c). */
 int ancf_shell_exact_linear_points(const shell_point *pts,
-                                   const shell_frame *frs, const double c[3],
+                                   const shell_frame *frs,
+                                   const double (*c)[3],
                                    const double *scale, int np,
                                    const double *e, double *values,
                                    double (*grads)[SHELL_NDOF],

@@ -27,15 +27,19 @@
  *   on every edge two elements share and on every clamped edge (whose
  *   nodes have all their coordinates fixed; there the clamp is the other
  *   side and <m_nn> is the element's own). theta is the kink: the angle
- *   from the first side's unit cross-edge direction t1 to the second's t2
- *   about the edge tangent s, theta = -sigma s.(t1 x t2) (sigma = +-1: a
- *   positive theta turns t towards the normal, as a positive curvature),
- *   less its reference value. On a clamped edge t1 is the edge nodes'
- *   cross gradient interpolated linearly (what the clamp holds). m_nn =
- *   t^3/12 (D kappa)_nn, the bending moment across the edge of each side
- *   at the edge point, <.> the mean of the two. Db_nn = t^3/12 E/(1-nu^2),
- *   h the smaller element size across the edge, beta = edge_penalty
- *   (default 10).
+ *   from the first side's cross-edge gradient A to the second's B about
+ *   the edge tangent C, theta = -sigma C.(A x B)/(|A||B||C| s1 s2)
+ *   (sigma = +-1: a positive theta turns the surface towards the normal,
+ *   as a positive curvature; s1, s2 the reference sines of A's and B's
+ *   angles to C, 1 on rectangular meshes: a fold phi gives s1 s2 sin(phi)
+ *   before the division, on skewed edges too), less its reference value.
+ *   On a clamped edge A is the edge nodes' cross gradient interpolated
+ *   linearly (what the clamp holds). m_nn = t^3/12 n^T (D kappa) n, the
+ *   bending moment across the edge of each side at the edge point (n the
+ *   edge's unit in-plane normal in the reference frame: on a skewed
+ *   element's edges across xi the twisting moment enters), <.> the mean
+ *   of the two. Db_nn = t^3/12 E/(1-nu^2), h the smaller element height
+ *   across the edge, beta = edge_penalty (default 10).
  *   The first variation of the first term supplies the kinks' work (the
  *   consistency term); its other half, <dm> theta, makes the whole a
  *   potential (a symmetric Jacobian); the penalty keeps it positive.
@@ -49,9 +53,9 @@
  *   (ancf_shell_exact_linear_points), theta's from the triple product below;
  *   tests/test_shell_coupling.c checks both against central differences.
  *
- * Limits: elements whose edges meet at right angles (the moment across an
- *   edge is a component of the reference frame); the clamp is recognised
- *   from fixed coordinates only (a weld joint is not a clamp here).
+ * Limits: the clamp is recognised from fixed coordinates only (a weld
+ *   joint is not a clamp here); an edge shared by more than two elements
+ *   is an error (engine/core/forces/edge_coupling.c).
  */
 #include <math.h>
 #include <string.h>
@@ -71,9 +75,10 @@ typedef struct shell_coupling {
   double b[SC_P][SC_BLOCKS];        /* t2's vector B                       */
   double c[SC_P][SC_BLOCKS];        /* the edge tangent's vector C         */
   double w[SC_P];                   /* Gauss weight x reference arc length */
-  double mrow[2][3];                /* share x t^3/12 (D row nn), Voigt    */
+  double mrow[2][SC_P][3];          /* share x t^3/12 n^T D n, Voigt       */
   double penalty;                   /* beta Db_nn / h                      */
   double sigma;                     /* orientation of theta                */
+  double kink_scale[SC_P];          /* 1 / (s1 s2), the reference sines    */
   double theta0[SC_P];              /* the reference kink                  */
   int nz[SC_P][SC_BLOCKS], nnz[SC_P]; /* blocks A, B or C depend on       */
 } shell_coupling;
@@ -161,10 +166,16 @@ static void coupling_sparsity(shell_coupling *cp) {
 
 /* The edge point of local edge `edge` at parameter s along it (from its
  * first node to its second), into pt, fr; its shape rows Sn (across) and
- * St (along) and weight factor |r0_s| (per unit s). */
+ * St (along), weight factor |r0_s| (per unit s), the Voigt row w of the
+ * normal component n^T M n of a moment M across the edge (n the unit
+ * in-plane normal of the edge in the reference frame e1 = g1/|g1|,
+ * e2 = n0 x e1 of the measures, Voigt [M11, M22, M12] against
+ * [k11, k22, 2 k12]: w = [n1^2, n2^2, 2 n1 n2] before D) and the sine of
+ * the angle between the element's reference gradients. */
 static int coupling_point(const shell_data *d, int edge, double s,
                           shell_point *pt, shell_frame *fr, double *Sn,
-                          double *St, double *arc) {
+                          double *St, double *arc, double nn[3],
+                          double *sin_g) {
   const int along_xi = edge % 2 == 0;
   const double xi = along_xi ? s : (edge == 1 ? 1.0 : 0.0);
   const double eta = along_xi ? (edge == 2 ? 1.0 : 0.0) : s;
@@ -180,20 +191,26 @@ static int coupling_point(const shell_data *d, int edge, double s,
   memset(pt->Dm, 0, sizeof pt->Dm);
   shell_voigt_transform(T, fr->PT);
   fr->weight = 0.0; /* the weights are in the linear functional */
-  double g1[3], g2[3], rt[3] = {0, 0, 0};
+  double g1[3], g2[3], rt[3] = {0, 0, 0}, t[3], e1[3], e2[3];
   shell_interpolate(sh.Sx, d->ref_coords, g1);
   shell_interpolate(sh.Sy, d->ref_coords, g2);
-  /* the moment across the edge is a component of the reference frame
-   * only where the element's gradients are orthogonal */
-  if (fabs(ancf_dot3(g1, g2)) >
-      1e-8 * sqrt(ancf_dot3(g1, g1) * ancf_dot3(g2, g2)))
-    return ANCF_ERR_INPUT;
   for (int c = 0; c < SHELL_NSHAPE; ++c) {
     Sn[c] = along_xi ? sh.Sy[c] : sh.Sx[c];
     St[c] = along_xi ? sh.Sx[c] : sh.Sy[c];
     for (int q = 0; q < 3; ++q) rt[q] += St[c] * d->ref_coords[3 * c + q];
   }
   *arc = sqrt(ancf_dot3(rt, rt));
+  ancf_cross3(g1, g2, t);
+  const double l1 = sqrt(ancf_dot3(g1, g1)), area = sqrt(ancf_dot3(t, t));
+  *sin_g = area / (l1 * sqrt(ancf_dot3(g2, g2)));
+  if (!(*sin_g > 1e-6 && *arc > 0.0))
+    return ANCF_ERR_INPUT; /* degenerate reference */
+  for (int q = 0; q < 3; ++q) e1[q] = g1[q] / l1, t[q] /= area;
+  ancf_cross3(t, e1, e2);
+  const double n1 = ancf_dot3(rt, e2) / *arc, n2 = -ancf_dot3(rt, e1) / *arc;
+  nn[0] = n1 * n1;
+  nn[1] = n2 * n2;
+  nn[2] = 2.0 * n1 * n2;
   return ANCF_OK;
 }
 
@@ -208,35 +225,34 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
   cp->sides = d1 ? 2 : 1;
   double xg[SC_P], wg[SC_P];
   ancf_gauss_legendre(SC_P, xg, wg);
-  /* the moment row of each side: m_nn = t^3/12 (D kappa)_nn, n = e1 on
-   * edges across xi (1, 3), e2 on edges across eta (0, 2) */
+  /* each side's moment row at each point: m_nn = share t^3/12 n^T (D
+   * kappa) n (coupling_point's w times the plane-stress D of [k11, k22,
+   * 2 k12]); h the smaller height across the edge */
   const shell_data *ds[2] = {d1, d2};
   const int edges[2] = {edge1, edge2};
   double h = INFINITY, Dbn = 0.0;
-  for (int k = 2 - cp->sides; k < 2; ++k) {
-    const shell_data *d = ds[k];
-    const double share = cp->sides == 2 ? 0.5 : 1.0;
-    const double db = d->thickness * d->thickness * d->thickness / 12.0 *
-                      d->plane_modulus;
-    const int across_xi = edges[k] % 2 == 1;
-    cp->mrow[k][0] = share * db * (across_xi ? 1.0 : d->nu);
-    cp->mrow[k][1] = share * db * (across_xi ? d->nu : 1.0);
-    cp->mrow[k][2] = 0.0;
-    h = fmin(h, across_xi ? d->a : d->b);
-    Dbn = fmax(Dbn, db);
-  }
-  cp->penalty = d2->edge_penalty * Dbn / h;
   for (int p = 0; p < SC_P; ++p) {
     double Sn[2][SHELL_NSHAPE], St[2][SHELL_NSHAPE], arc[2];
     for (int k = 2 - cp->sides; k < 2; ++k) {
+      const shell_data *d = ds[k];
       const double s = k == 1 && reversed ? 1.0 - xg[p] : xg[p];
-      if (coupling_point(ds[k], edges[k], s, &cp->pt[k][p], &cp->fr[k][p],
-                         Sn[k], St[k], &arc[k]) != ANCF_OK)
+      double w[3], sin_g;
+      if (coupling_point(d, edges[k], s, &cp->pt[k][p], &cp->fr[k][p],
+                         Sn[k], St[k], &arc[k], w, &sin_g) != ANCF_OK)
         return ancf_fail(err, ANCF_ERR_INPUT,
-                         "the edge coupling of bending: exact needs elements "
-                         "whose edges meet at right angles (a skewed or "
-                         "degenerate element edge): use a rectangular mesh, "
-                         "or edge_coupling: none");
+                         "the edge coupling of bending: exact: a degenerate "
+                         "element edge (its reference gradients are "
+                         "parallel): mend the mesh, or edge_coupling: none");
+      const double share = cp->sides == 2 ? 0.5 : 1.0;
+      const double db = d->thickness * d->thickness * d->thickness / 12.0 *
+                        d->plane_modulus;
+      cp->mrow[k][p][0] = share * db * (w[0] + d->nu * w[1]);
+      cp->mrow[k][p][1] = share * db * (d->nu * w[0] + w[1]);
+      cp->mrow[k][p][2] = share * db * 0.5 * (1.0 - d->nu) * w[2];
+      if (p == 0) {
+        h = fmin(h, (edges[k] % 2 == 1 ? d->a : d->b) * sin_g);
+        Dbn = fmax(Dbn, db);
+      }
     }
     const int o2 = SHELL_NSHAPE; /* side 2's blocks follow side 1's */
     for (int c = 0; c < SHELL_NSHAPE; ++c) {
@@ -257,6 +273,7 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
     }
     cp->w[p] = wg[p] * arc[1];
   }
+  cp->penalty = d2->edge_penalty * Dbn / h;
   /* orientation from the reference: B must point as A, and a positive
    * theta turn t towards the normal n0 (of side 2) */
   coupling_sparsity(cp);
@@ -278,9 +295,24 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
   ancf_cross3(A, C, AxC);
   cp->sigma = ancf_dot3(n0, AxC) >= 0.0 ? 1.0 : -1.0;
   for (int p = 0; p < SC_P; ++p) {
-    double g[9];
+    /* C.(A x B)/(|A||B||C|) is s1 s2 sin(phi) for a fold phi about the
+     * edge, s the sines of A's and B's angles to the edge: 1 / (s1 s2) of
+     * the reference makes theta the fold angle on skewed edges too */
+    double g[9], AxC0[3], BxC0[3];
     coupling_vectors(cp, p, E0, A, B, C);
-    cp->theta0[p] = coupling_kink(A, B, C, cp->sigma, g, NULL);
+    ancf_cross3(A, C, AxC0);
+    ancf_cross3(B, C, BxC0);
+    const double lc = ancf_dot3(C, C);
+    const double s1 = sqrt(ancf_dot3(AxC0, AxC0) / (ancf_dot3(A, A) * lc));
+    const double s2 = sqrt(ancf_dot3(BxC0, BxC0) / (ancf_dot3(B, B) * lc));
+    if (!(s1 > 1e-6 && s2 > 1e-6))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "the edge coupling of bending: exact: a cross-edge "
+                       "gradient runs along the edge (a degenerate "
+                       "element): mend the mesh, or edge_coupling: none");
+    cp->kink_scale[p] = 1.0 / (s1 * s2);
+    cp->theta0[p] =
+        coupling_kink(A, B, C, cp->sigma * cp->kink_scale[p], g, NULL);
   }
   return ANCF_OK;
 }
@@ -338,7 +370,8 @@ int ancf_shell_coupling_eval(const void *data, const double *e1,
     if (!(ancf_dot3(A, A) > 0.0 && ancf_dot3(B, B) > 0.0 &&
           ancf_dot3(C, C) > 0.0))
       return ANCF_ERR_SOLVE;
-    th[p] = coupling_kink(A, B, C, cp->sigma, g, K ? Hk[p] : NULL) -
+    th[p] = coupling_kink(A, B, C, cp->sigma * cp->kink_scale[p], g,
+                          K ? Hk[p] : NULL) -
             cp->theta0[p];
     wth[p] = cp->w[p] * th[p];
     memset(dth[p], 0, sizeof dth[p]);
@@ -355,7 +388,8 @@ int ancf_shell_coupling_eval(const void *data, const double *e1,
   for (int s = 2 - cp->sides; s < 2; ++s) {
     double g[SHELL_NDOF], Hs[SHELL_NDOF * SHELL_NDOF];
     ANCF_CALL(ancf_shell_exact_linear_points(
-        cp->pt[s], cp->fr[s], cp->mrow[s], wth, SC_P, E + s * SHELL_NDOF,
+        cp->pt[s], cp->fr[s], (const double(*)[3])cp->mrow[s], wth, SC_P,
+        E + s * SHELL_NDOF,
         m[s], K ? dm[s] : NULL, g, K ? Hs : NULL));
     for (int i = 0; i < SHELL_NDOF; ++i) f[s * SHELL_NDOF + i] += g[i];
     if (K)

@@ -482,19 +482,19 @@ int ancf_shell_exact_jacobian(const shell_data *d, const double *e, double *f,
 
 ANCF_KERNEL_CLONES
 int ancf_shell_exact_linear_points(const shell_point *pts,
-                                   const shell_frame *frs, const double c[3],
+                                   const shell_frame *frs,
+                                   const double (*c)[3],
                                    const double *scale, int np,
                                    const double *e, double *values,
                                    double (*grads)[SHELL_NDOF],
                                    double *grad_sum, double *hess) {
   if (np < 1 || np > SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS)
     return ANCF_ERR_INTERNAL;
-  double lin[SHELL_MAX_GAUSS_POINTS * SHELL_MAX_GAUSS_POINTS][3], U;
-  for (int p = 0; p < np; ++p) memcpy(lin[p], c, sizeof lin[p]);
+  double U;
   const shell_exact_per_point per = {scale, values, grads};
   if (!hess)
-    return shell_exact_points_force(NULL, pts, frs, (const double(*)[3])lin,
-                                    np, e, grad_sum, &U, &per);
-  return shell_exact_points_jacobian(NULL, pts, frs, (const double(*)[3])lin,
-                                     np, e, grad_sum, hess, &per);
+    return shell_exact_points_force(NULL, pts, frs, c, np, e, grad_sum, &U,
+                                    &per);
+  return shell_exact_points_jacobian(NULL, pts, frs, c, np, e, grad_sum, hess,
+                                     &per);
 }

@@ -696,6 +696,13 @@ add_test(NAME reference_shell_strip_convergence
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_shell_strip_convergence.py
                  ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/shell_strip_convergence)
 set_tests_properties(reference_shell_strip_convergence PROPERTIES LABELS reference)
+# The edge coupling on a skewed mesh: the Table 1 plate with bending: exact
+# converges to the ABAQUS S4R value at order >= 2
+# (tests/check_shell_skewed_convergence.py)
+add_test(NAME reference_shell_skewed_convergence
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_shell_skewed_convergence.py
+                 ${ANCF} ${PROJECT_SOURCE_DIR} ${OUT}/shell_skewed_convergence)
+set_tests_properties(reference_shell_skewed_convergence PROPERTIES LABELS reference)
 
 # The torque load and point_force at a material point against closed forms:
 # the torque-driven pendulum (angular acceleration, work-energy over a turn,

@@ -15,18 +15,26 @@
  *      (step 1e-5 of the element size for positions, 1e-5 for gradients;
  *      relative Frobenius error <= 1e-8) at random large-deformation states
  *      (a smooth map that stretches, shears, rolls and turns, plus 2% nodal
- *      noise) on seven pairings: side by side in xi, stacked in eta, the
+ *      noise) on eleven pairings: side by side in xi, stacked in eta, the
  *      second element turned by 180 degrees (edges running opposite ways),
  *      a cylindrical reference, a clamped edge, and side by side and
- *      stacked with the second side's own edge nodes; Hessian symmetric;
+ *      stacked with the second side's own edge nodes; then parallelogram
+ *      elements (gradients at 60 degrees): side by side (shared edge along
+ *      g2), the same with own edge nodes, stacked with own edge nodes
+ *      (shared edge along g1, g2 skewed to it), a clamped edge; Hessian
+ *      symmetric;
  *   3. rigid motion: Pi unchanged (1e-12 relative), the gradient rotates;
- *   4. the fold's closed form (two angles, both signs), and Pi = 0 on a
- *      state rolled smoothly across the edge;
+ *   4. the fold's closed form (two angles, both signs; also on both
+ *      skewed directions, where theta must still be sin(fold)), and Pi = 0
+ *      on a state rolled smoothly across the edge;
  *   5. the consistency term: on a state rolled across the edge (no kink),
  *      the gradient along a turn of the second side's edge gradients
- *      equals Int <m_nn> ds from the sides' own curvatures (strains op),
- *      across xi and across eta (nu = 0.3: a wrong moment row is off by
- *      70%, a wrong share by 100%; tolerance: rounding, 1e-10).
+ *      equals Int <m_nn> ds / sin(gradient, edge) from the sides' own
+ *      curvatures (strains op) and the edge's normal, across xi and across
+ *      eta, rectangular and skewed (nu = 0.3: a wrong moment row is off by
+ *      70%, a wrong share by 100%, a missing twisting term on the skewed
+ *      edge by 26%, missing sines by 25%; tolerance 1e-10: rounding, and
+ *      on the skewed pairings the interpolation of the roll, 1e-11).
  */
 #include <math.h>
 #include <stdio.h>
@@ -84,9 +92,34 @@ static void grid(pairing *P, double a, double b, double R) {
     }
 }
 
-static void make_pairings(pairing P[7]) {
+/* nodes on an ni x nj grid i a g1 + j b g2 of unit g1, g2 in the plane
+ * z = 0 (a parallelogram mesh when g1 . g2 != 0) */
+static void skew_grid(pairing *P, int ni, int nj, double a, double b,
+                      const double g1[3], const double g2[3]) {
+  P->nnodes = ni * nj;
+  P->size = sqrt(a * b);
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      double r[3];
+      for (int q = 0; q < 3; ++q) r[q] = i * a * g1[q] + j * b * g2[q];
+      set_node(P, j * ni + i, r, g1, g2);
+    }
+}
+
+/* element 1 with its own copies (6, 7) of the shared nodes n1, n2, as
+ * element 1's nodes e1 with the copies in place */
+static void own_edge_nodes(pairing *P, int n1, int n2, const int e1[4]) {
+  P->nnodes = 8;
+  memcpy(P->X[6], P->X[n1], sizeof P->X[6]);
+  memcpy(P->X[7], P->X[n2], sizeof P->X[7]);
+  memcpy(P->elem[1], e1, 4 * sizeof *e1);
+}
+
+#define NPAIRINGS 11
+
+static void make_pairings(pairing P[NPAIRINGS]) {
   /* 1. side by side in xi: element 0 = nodes 0 1 4 3, element 1 = 1 2 5 4 */
-  memset(P, 0, 7 * sizeof *P);
+  memset(P, 0, NPAIRINGS * sizeof *P);
   grid(&P[0], 0.7, 0.5, 0.0);
   P[0].name = "side by side in xi";
   const int e0[4] = {0, 1, 4, 3}, e1[4] = {1, 2, 5, 4};
@@ -154,6 +187,43 @@ static void make_pairings(pairing P[7]) {
     }
   const int f2[4] = {6, 7, 5, 4};
   memcpy(P[6].elem[1], f2, sizeof f2);
+  /* 8-11. parallelogram elements (gradients at 60 degrees), laid out so
+   * that the shared edge runs along y (a roll about y bends across it):
+   * side by side in xi, the edge along g2 = y and g1 at 60 degrees to it;
+   * the same with own edge nodes; stacked in eta with own edge nodes, the
+   * edge along g1 = -y and g2 at 60 degrees to it; a clamped edge */
+  const double al = acos(-1.0) / 3.0;
+  const double u1[3] = {sin(al), cos(al), 0}, u2[3] = {0, 1, 0};
+  skew_grid(&P[7], 3, 2, 0.7, 0.5, u1, u2);
+  P[7].name = "skewed 60 degrees, side by side in xi";
+  memcpy(P[7].elem, P[0].elem, sizeof P[7].elem);
+  P[7].edge[0] = 1, P[7].edge[1] = 3, P[7].sides = 2;
+  P[8] = P[7];
+  P[8].name = "skewed, side by side, own edge nodes";
+  own_edge_nodes(&P[8], 1, 4, f1);
+  const double v1[3] = {0, -1, 0}, v2[3] = {sin(al), -cos(al), 0};
+  skew_grid(&P[9], 2, 3, 0.5, 0.7, v1, v2);
+  P[9].name = "skewed, stacked in eta, own edge nodes";
+  memcpy(P[9].elem, P[1].elem, sizeof P[9].elem);
+  P[9].edge[0] = 2, P[9].edge[1] = 0, P[9].sides = 2;
+  own_edge_nodes(&P[9], 2, 3, f2);
+  P[10] = P[7];
+  P[10].name = "skewed, clamped edge";
+  P[10].sides = 1;
+}
+
+/* The shared edge of the flat pairings used below runs along y: its x,
+ * length and the height of element 0 across it. */
+static void edge_geometry(const pairing *P, double *x_edge, double *length,
+                          double *height) {
+  static const int first[4] = {0, 1, 3, 0}, second[4] = {1, 2, 2, 3};
+  const double *a = P->X[P->elem[0][first[P->edge[0]]]];
+  const double *b = P->X[P->elem[0][second[P->edge[0]]]];
+  *x_edge = a[0];
+  *length = fabs(b[1] - a[1]);
+  double lo = a[0];
+  for (int k = 0; k < 4; ++k) lo = fmin(lo, P->X[P->elem[0][k]][0]);
+  *height = a[0] - lo;
 }
 
 static void init_or_die(void *data, const double *e0, double t, double nu) {
@@ -350,11 +420,12 @@ static void test_rigid(const fixture *F, int *failures) {
 }
 
 /* Turns element 1 (its own nodes) about the shared edge (the line x = a,
- * z = 0 of the flat pairing 6) by alpha towards +z. */
+ * z = 0 of a flat pairing) by alpha towards +z. */
 static void fold(const pairing *P, double alpha, double *E) {
-  double g[10][9];
+  double g[10][9], a, l, h;
   memcpy(g, P->X, sizeof g[0] * (size_t)P->nnodes);
-  const double a = P->X[1][0], ca = cos(alpha), sa = sin(alpha);
+  edge_geometry(P, &a, &l, &h);
+  const double ca = cos(alpha), sa = sin(alpha);
   for (int k = 0; k < P->nnodes; ++k) {
     int mine = 0;
     for (int j = 0; j < 4; ++j) mine |= P->elem[1][j] == k;
@@ -374,14 +445,17 @@ static void fold(const pairing *P, double alpha, double *E) {
 }
 
 /* The consistency term on a bent state without kinks: the gradient of Pi
- * along a turn of the second side's cross-edge gradients at its own edge
- * nodes towards the normal (theta' = 1 at every edge point: the rolled
- * state has no bubbles in the cross-edge gradient) is Int <m_nn> ds, the
- * mean moment across the edge, with m_nn = Db (k11 + nu k22) across xi and
- * Db (nu k11 + k22) across eta from each side's curvature at the edge
- * points (its strains op). Checks which moment row, share and weights the
- * coupling uses; the pairing P is flat, rolled here onto radius R about y
- * (across the edge for both pairings: they are laid out so). */
+ * along a turn of the second side's cross-edge gradients c at its own edge
+ * nodes towards the normal by |c| is Int <m_nn> ds / sin(c, edge), the
+ * mean moment across the edge times the turn of the surface about the
+ * edge (theta' = 1/sin(c, edge) at every edge point: the rolled state has
+ * no bubbles in the cross-edge gradient, and a roll keeps angles). m_nn =
+ * n^T M n with M = Db [[k11 + nu k22, (1 - nu) k12], [., nu k11 + k22]]
+ * from each side's curvature at the edge points (its strains op), n the
+ * edge's unit in-plane normal in the strains' frame (e1 = r_xi/|r_xi|,
+ * e2 = e3 x e1). Checks which moment row, share and weights the coupling
+ * uses; the pairing P is flat with its shared edge along y, rolled here
+ * onto radius R about y. */
 static void test_consistency(const pairing *P, int across_xi, int *failures) {
   const double t = 0.05, E = 2.0e3, nu = 0.3, R = 1.7;
   fixture F;
@@ -394,6 +468,14 @@ static void test_consistency(const pairing *P, int across_xi, int *failures) {
   /* the turn: side 2's own edge nodes (not in side 1), cross gradient
    * (block 1: r_xi across xi, block 2: r_eta across eta) towards n */
   const int block = across_xi ? 1 : 2;
+  double x_edge, l, h;
+  edge_geometry(P, &x_edge, &l, &h);
+  const double *X0 = P->X[P->elem[0][0]];
+  const double len1 = norm(X0 + 3, 3), *c = X0 + 3 * block;
+  /* the edge normal x in the frame (e1, e2 = z x e1), and the turn of the
+   * surface about the edge (y) per unit turn of c */
+  const double n1 = X0[3] / len1, n2 = -X0[4] / len1;
+  const double turn = norm(c, 3) / sqrt(c[0] * c[0] + c[2] * c[2]);
   for (int k = 0; k < 4; ++k) {
     const int node = P->elem[1][k];
     int shared_pos = 0;
@@ -421,7 +503,6 @@ static void test_consistency(const pairing *P, int across_xi, int *failures) {
   const double wg[4] = {(18 - sqrt(30.0)) / 72, (18 + sqrt(30.0)) / 72,
                         (18 + sqrt(30.0)) / 72, (18 - sqrt(30.0)) / 72};
   const double Db = E / (1 - nu * nu) * t * t * t / 12.0;
-  const double l = 0.5; /* the shared edge's length in both pairings */
   double want = 0.0;
   for (int p = 0; p < 4; ++p) {
     double mean = 0.0;
@@ -434,10 +515,12 @@ static void test_consistency(const pairing *P, int across_xi, int *failures) {
         fprintf(stderr, "strains failed\n");
         exit(1);
       }
-      const double k11 = out[3], k22 = out[4];
-      mean += 0.5 * Db * (across_xi ? k11 + nu * k22 : nu * k11 + k22);
+      const double k11 = out[3], k22 = out[4], k12 = out[5];
+      mean += 0.5 * Db *
+              (n1 * n1 * (k11 + nu * k22) + n2 * n2 * (nu * k11 + k22) +
+               2.0 * n1 * n2 * (1.0 - nu) * k12);
     }
-    want += wg[p] * l * mean;
+    want += wg[p] * l * mean * turn;
   }
   printf("  Int <m_nn> ds = %.12e (|k| R = %.4f)\n", want,
          fabs(want) / (Db * l) * R);
@@ -452,7 +535,8 @@ static void test_closed_forms(const pairing *P, const pairing *Pfold,
   fixture F;
   fixture_init(&F, Pfold, t, nu);
   const double Db = E / (1 - nu * nu) * t * t * t / 12.0;
-  const double h = 0.7, l = 0.5; /* across, along the edge */
+  double x_edge, l, h; /* h: the height across the edge, l: its length */
+  edge_geometry(Pfold, &x_edge, &l, &h);
   double worst = 0.0;
   const double alphas[4] = {0.3, -0.3, 1.2, -1.2};
   for (int k = 0; k < 4; ++k) {
@@ -477,14 +561,15 @@ static void test_closed_forms(const pairing *P, const pairing *Pfold,
   const double Us = energy(&F, Es);
   check(failures, "rolled smoothly across the edge: |Pi| / (Db l / h)",
         fabs(Us) / (Db * l / h), 1e-9);
+  (void)x_edge;
   fixture_free(&F);
 }
 
 int main(void) {
   int failures = 0;
-  pairing P[7];
+  pairing P[NPAIRINGS];
   make_pairings(P);
-  for (int k = 0; k < 7; ++k) {
+  for (int k = 0; k < NPAIRINGS; ++k) {
     printf("%d. %s\n", k + 1, P[k].name);
     fixture F;
     fixture_init(&F, &P[k], 0.05 * P[k].size, 0.3);
@@ -493,11 +578,16 @@ int main(void) {
     test_rigid(&F, &failures);
     fixture_free(&F);
   }
-  printf("8. closed forms (pairings 6 and 1)\n");
+  printf("12. closed forms (pairings 6 and 1; skewed: 9, 9 and 10 and 8)\n");
   test_closed_forms(&P[0], &P[5], &failures);
-  printf("9. consistency term across xi (pairing 6) and across eta (7)\n");
+  test_closed_forms(&P[7], &P[8], &failures);
+  test_closed_forms(&P[7], &P[9], &failures);
+  printf("13. consistency term across xi (pairing 6) and across eta (7); "
+         "skewed: 9, 10\n");
   test_consistency(&P[5], 1, &failures);
   test_consistency(&P[6], 0, &failures);
+  test_consistency(&P[8], 1, &failures);
+  test_consistency(&P[9], 0, &failures);
   printf("%s: %d failure(s)\n", failures ? "FAILED" : "passed", failures);
   return failures ? 1 : 0;
 }
