@@ -397,22 +397,14 @@ static void test_rigid(const fixture *F, int *failures) {
   const double axis[3] = {0.3, -1.0, 0.5}, c[3] = {1.5, -2.0, 0.7};
   double Q[9];
   rotation(axis, 2.5, Q);
-  for (int b = 0; b < N2 / 3; ++b)
-    for (int i = 0; i < 3; ++i) {
-      double v = 0.0;
-      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * E[3 * b + j];
-      Eq[3 * b + i] = v + (b % 3 == 0 && (F->P->sides == 2 || b >= 12) ? c[i]
-                                                                       : 0.0);
-    }
+  turn_blocks(Q, E, N2 / 3, Eq);
+  for (int b = 0; b < N2 / 3; b += 3) /* the nodes' positions move by c */
+    if (F->P->sides == 2 || b >= 12)
+      for (int i = 0; i < 3; ++i) Eq[3 * b + i] += c[i];
   const double U = energy(F, E), Uq = energy(F, Eq);
   gradient(F, E, f, NULL);
   gradient(F, Eq, fq, NULL);
-  for (int b = 0; b < N2 / 3; ++b)
-    for (int i = 0; i < 3; ++i) {
-      double v = 0.0;
-      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * f[3 * b + j];
-      Qf[3 * b + i] = v;
-    }
+  turn_blocks(Q, f, N2 / 3, Qf);
   check(failures, "rigid motion: |Pi(QE + c) - Pi(E)| / |Pi|",
         fabs(Uq - U) / fabs(U), 1e-12);
   check(failures, "rigid motion: |f(QE + c) - Q f(E)| / |f|",

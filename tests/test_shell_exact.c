@@ -180,23 +180,15 @@ static void test_rigid(const fixture *fx, void *data, int *failures) {
   const double axis[3] = {0.3, -1.0, 0.5}, c[3] = {1.5, -2.0, 0.7};
   double Q[9];
   rotation(axis, 2.5, Q);
-  for (int b = 0; b < NDOF / 3; ++b)
-    for (int i = 0; i < 3; ++i) {
-      double v = 0.0;
-      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * e[3 * b + j];
-      eq[3 * b + i] = v + (b % 3 == 0 ? c[i] : 0.0);
-    }
+  turn_blocks(Q, e, NDOF / 3, eq);
+  for (int b = 0; b < NDOF / 3; b += 3) /* the nodes' positions move by c */
+    for (int i = 0; i < 3; ++i) eq[3 * b + i] += c[i];
   double U, Uq;
   shell->energy(data, e, &U);
   shell->energy(data, eq, &Uq);
   shell->elastic_jacobian(data, e, f, K);
   shell->elastic_jacobian(data, eq, fq, Kq);
-  for (int b = 0; b < NDOF / 3; ++b)
-    for (int i = 0; i < 3; ++i) {
-      double v = 0.0;
-      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * f[3 * b + j];
-      Qf[3 * b + i] = v;
-    }
+  turn_blocks(Q, f, NDOF / 3, Qf);
   for (int cb = 0; cb < NDOF; ++cb) /* QKQ = blockdiag(Q) K blockdiag(Q)^T */
     for (int r = 0; r < NDOF; ++r) {
       double v = 0.0;

@@ -67,6 +67,18 @@ static inline void rotation(const double axis[3], double t, double Q[9]) {
   Q[6] -= s * n[1]; Q[7] += s * n[0];
 }
 
+/* y = blockdiag(Q) x over n 3-blocks (a rigid turn of coordinates or
+ * forces); y and x may not overlap. */
+static inline void turn_blocks(const double Q[9], const double *x, int n,
+                               double *y) {
+  for (int b = 0; b < n; ++b)
+    for (int i = 0; i < 3; ++i) {
+      double v = 0.0;
+      for (int j = 0; j < 3; ++j) v += Q[3 * i + j] * x[3 * b + j];
+      y[3 * b + i] = v;
+    }
+}
+
 static inline double seconds_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
