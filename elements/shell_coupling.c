@@ -60,6 +60,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "elements/dense.h"
 #include "elements/quadrature.h"
 #include "elements/shell.h"
 
@@ -87,7 +88,7 @@ size_t ancf_shell_coupling_size(void) { return sizeof(shell_coupling); }
 
 /* theta = -sigma C.(A x B)/(|A||B||C|) with gradient g[9] (A, B, C) and,
  * if H, Hessian H[81] (row-major). */
-static double coupling_kink(const double A[3], const double B[3],
+ANCF_INLINE double coupling_kink(const double A[3], const double B[3],
                             const double C[3], double sigma, double g[9],
                             double *H) {
   const double *v[3] = {A, B, C};
@@ -141,7 +142,7 @@ static double coupling_kink(const double A[3], const double B[3],
 
 /* A, B, C of point p from E = [e1; e2] (3-blocks), over the blocks they
  * depend on (cp->nz, filled by coupling_sparsity). */
-static void coupling_vectors(const shell_coupling *cp, int p, const double *E,
+ANCF_INLINE void coupling_vectors(const shell_coupling *cp, int p, const double *E,
                              double A[3], double B[3], double C[3]) {
   for (int q = 0; q < 3; ++q) A[q] = B[q] = C[q] = 0.0;
   for (int u = 0; u < cp->nnz[p]; ++u) {
@@ -320,7 +321,7 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
 /* (<m> + pen theta) d2theta of point p into K: block (kb, lb) =
  * sum_XY ca_X cb_Y H_XY over the blocks A, B or C depend on (the upper
  * block half, then mirrored: K is symmetric so far). */
-static void coupling_kink_hessian(const shell_coupling *cp, int p,
+ANCF_INLINE void coupling_kink_hessian(const shell_coupling *cp, int p,
                                   double scale, const double Hk[81],
                                   double *K) {
   const int *nz = cp->nz[p], nnz = cp->nnz[p];

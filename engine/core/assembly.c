@@ -590,25 +590,27 @@ static int element_jacobians_parallel(ancf_assembly *a, double *values,
 }
 
 /* Threads pay off once a loop has more work than waking them costs (at
- * least ASSEMBLY_BATCH elements, each costlier than the wake-up). That is
- * measured per loop (0 forces, 1 Jacobians): its first two calls run on
- * one thread, the next two on all (the first of each pair warms caches
- * and buffers, the second is timed), and the faster way is kept (on 2
- * cores the 128- and 512-element cables, 0.1 us per beam force, were 3
- * times slower on two threads; the shells, 1 us, faster). The choice
- * changes the time, never the bits. assembly_tuned gets each call's time. */
-static int assembly_parallel(ancf_assembly *a, int loop) {
-  if (!a->pool || ancf_pool_threads(a->pool) < 2 ||
-      a->scene->nelements < ASSEMBLY_BATCH)
+ * least min_items items, ASSEMBLY_BATCH elements, each costlier than the
+ * wake-up). That is measured per loop: its first two calls run on one
+ * thread, the next two on all (the first of each pair warms caches and
+ * buffers, the second is timed), and the faster way is kept (on 2 cores
+ * the 128- and 512-element cables, 0.1 us per beam force, were 3 times
+ * slower on two threads; the shells, 1 us, faster). The choice changes
+ * the time, never the bits. ancf_assembly_threads_timed gets each call's
+ * time. */
+int ancf_assembly_threads_pay(const ancf_assembly *a, int loop, int items,
+                              int min_items) {
+  if (!a->pool || ancf_pool_threads(a->pool) < 2 || items < min_items)
     return 0;
   if (a->use_threads[loop] >= 0)
     return a->use_threads[loop];
   return a->tune_calls[loop] >= 2; /* calls 0, 1: one thread; 2, 3: all */
 }
 
-static void assembly_tuned(ancf_assembly *a, int loop, double seconds) {
-  if (!a->pool || ancf_pool_threads(a->pool) < 2 ||
-      a->scene->nelements < ASSEMBLY_BATCH || a->use_threads[loop] >= 0)
+void ancf_assembly_threads_timed(ancf_assembly *a, int loop, int items,
+                                 int min_items, double seconds) {
+  if (!a->pool || ancf_pool_threads(a->pool) < 2 || items < min_items ||
+      a->use_threads[loop] >= 0)
     return;
   int call = a->tune_calls[loop]++;
   if (call == 1)
@@ -630,6 +632,7 @@ static void assembly_free_threads(ancf_assembly *a) {
   free(a->work);
   free(a->chunk_f);
   free(a->chunk_K);
+  ancf_force_free_threads(a);
   a->work = NULL;
   a->chunk_f = a->chunk_K = NULL;
   a->nwork = 0;
@@ -645,7 +648,7 @@ int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
   if (!a->work)
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   a->nwork = nthreads;
-  for (int loop = 0; loop < 2; loop++) {
+  for (int loop = 0; loop < ANCF_NLOOPS; loop++) {
     a->tune_calls[loop] = 0;
     a->tune_serial[loop] = 0.0;
     a->use_threads[loop] = -1;
@@ -666,7 +669,7 @@ int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
   }
   a->chunk_f = malloc(ASSEMBLY_BATCH * nd * sizeof(double));
   a->chunk_K = malloc(ASSEMBLY_BATCH * nd * nd * sizeof(double));
-  if (!a->chunk_f || !a->chunk_K)
+  if (!a->chunk_f || !a->chunk_K || !ancf_force_alloc_threads(a, nthreads))
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   return ancf_pool_create(nthreads, &a->pool, err);
 }
@@ -683,11 +686,14 @@ int ancf_assembly_residual(ancf_assembly *a, const double *u, const double *w,
   ancf_scene_expand(m, u, a->q);
   memset(R, 0, (size_t)a->n * sizeof *R);
   double t_elements = ancf_clock();
-  int bad = assembly_parallel(a, 0) ? element_forces_parallel(a, R)
-                                    : element_forces_serial(a, R);
+  int bad = ancf_assembly_threads_pay(a, ANCF_LOOP_ELEMENT_FORCES,
+                                      m->nelements, ASSEMBLY_BATCH)
+                ? element_forces_parallel(a, R)
+                : element_forces_serial(a, R);
   if (bad >= 0)
     return element_failure(m, bad, t, err);
-  assembly_tuned(a, 0, ancf_clock() - t_elements);
+  ancf_assembly_threads_timed(a, ANCF_LOOP_ELEMENT_FORCES, m->nelements,
+                              ASSEMBLY_BATCH, ancf_clock() - t_elements);
   ancf_timer_add(&a->timings.element_forces, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, NULL, err);
   if (rc == ANCF_OK)
@@ -716,11 +722,14 @@ int ancf_assembly_jacobian(ancf_assembly *a, const double *u, const double *w,
   if (R)
     memset(R, 0, (size_t)a->n * sizeof *R);
   double t_elements = ancf_clock();
-  int bad = assembly_parallel(a, 1) ? element_jacobians_parallel(a, values, R)
-                                    : element_jacobians_serial(a, values, R);
+  int bad = ancf_assembly_threads_pay(a, ANCF_LOOP_ELEMENT_JACOBIANS,
+                                      m->nelements, ASSEMBLY_BATCH)
+                ? element_jacobians_parallel(a, values, R)
+                : element_jacobians_serial(a, values, R);
   if (bad >= 0)
     return element_failure(m, bad, t, err);
-  assembly_tuned(a, 1, ancf_clock() - t_elements);
+  ancf_assembly_threads_timed(a, ANCF_LOOP_ELEMENT_JACOBIANS, m->nelements,
+                              ASSEMBLY_BATCH, ancf_clock() - t_elements);
   ancf_timer_add(&a->timings.element_jacobians, t_elements, m->nelements);
   int rc = add_external_loads(a, t, R, values, err);
   if (damping)

@@ -22,6 +22,16 @@
 #include "engine/base/status.h"
 #include "engine/base/timing.h"
 
+/* The loops that may run on the pool's threads: the element forces and
+ * Jacobians, and the edge couplings' (force_assembly.c). */
+enum {
+  ANCF_LOOP_ELEMENT_FORCES,
+  ANCF_LOOP_ELEMENT_JACOBIANS,
+  ANCF_LOOP_COUPLING_FORCES,
+  ANCF_LOOP_COUPLING_JACOBIANS,
+  ANCF_NLOOPS
+};
+
 /* The scratch of one thread's element evaluations, sized for the largest
  * element. */
 typedef struct ancf_assembly_work {
@@ -74,12 +84,18 @@ typedef struct ancf_assembly {
   ancf_assembly_work *work;   /* [nwork]: one per pool thread                */
   int nwork;
   double *chunk_f, *chunk_K;  /* [batch x max ndof], [batch x max ndof^2]    */
-  /* whether the threads pay off, per loop (forces, Jacobians): decided by
+  /* whether the threads pay off, per loop (ANCF_LOOP_*): decided by
    * timing the loop's second call on one thread against its fourth on all
-   * (the bits are the same either way; assembly.c, assembly_parallel) */
-  int tune_calls[2];
-  double tune_serial[2];
-  int use_threads[2];         /* -1: undecided                               */
+   * (the bits are the same either way; assembly.c,
+   * ancf_assembly_threads_pay) */
+  int tune_calls[ANCF_NLOOPS];
+  double tune_serial[ANCF_NLOOPS];
+  int use_threads[ANCF_NLOOPS]; /* -1: undecided                             */
+  /* the edge couplings' loop on the pool's threads (force_assembly.c):
+   * per thread the gathered coordinates, per slot of a batch Q and dQ/dq
+   * (coupling_ncoord + its square doubles) */
+  double *coupling_x, *coupling_chunk;
+  int coupling_ncoord;
   /* the force elements (force_assembly.c): each block entry's position
    * (or -1), element f's entries from force_map_start[f]; scratch; the
    * full velocities of a dynamic evaluation and a zero vector (statics) */
@@ -96,6 +112,14 @@ void ancf_assembly_free(ancf_assembly *a);
  * default); the results are the same bits for any nthreads. */
 int ancf_assembly_set_threads(ancf_assembly *a, int nthreads,
                               ancf_error *err);
+
+/* Whether loop (ANCF_LOOP_*) over `items` items runs on the pool's
+ * threads this call (never below min_items), and its time afterwards (the
+ * tuning of the choice). */
+int ancf_assembly_threads_pay(const ancf_assembly *a, int loop, int items,
+                              int min_items);
+void ancf_assembly_threads_timed(ancf_assembly *a, int loop, int items,
+                                 int min_items, double seconds);
 
 /* R[n] = F(q) - Q(q,t). On an element failure (degenerate state, NaN)
  * returns ANCF_ERR_SOLVE naming the element. */

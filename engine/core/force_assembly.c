@@ -3,7 +3,8 @@
  * pair of its nodes' free coordinates: those entries are structural (kept
  * at 0 when the element gives nothing), so the pattern, and KLU's analysis,
  * never change. The elements are few; they are evaluated on the caller's
- * thread after the element loops. */
+ * thread after the element loops, the edge couplings on the pool's threads
+ * when that is measured to pay (below). */
 #include "engine/core/force_assembly.h"
 
 #include "engine/core/contact/beam_contact.h"
@@ -118,10 +119,178 @@ static void force_scatter_matrix(const ancf_assembly *a, int f, const double *B,
       values[map[k]] -= B[k];
 }
 
+/* Force element f at the full coordinates a->q and velocities v (NULL:
+ * statics) into Q and, when K / C are not NULL, dQ/dq and dQ/dv, on the
+ * gather scratch x, xv; non-zero: it cannot be evaluated (why says why,
+ * if it can). */
+static int force_eval(const ancf_assembly *a, int f, const double *v,
+                      double t, double *x, double *xv, double *Q, double *K,
+                      double *C, char *why, size_t why_size) {
+  const ancf_scene *m = a->scene;
+  const ancf_force_element *fe = ancf_scene_force_at(m, f);
+  const size_t n = (size_t)fe->ncoord;
+  force_gather(m, fe, a->q, x);
+  force_gather(m, fe, v ? v : a->force_zero, xv);
+  memset(Q, 0, n * sizeof *Q);
+  if (K)
+    memset(K, 0, n * n * sizeof *K);
+  if (C)
+    memset(C, 0, n * n * sizeof *C);
+  ancf_force_eval ev = {x, xv, t, v == NULL, Q, K, C, why, why_size};
+  return fe->type->eval(fe, &ev);
+}
+
+static int force_failure(const ancf_scene *m, int f, double t,
+                         const char *why, ancf_error *err) {
+  const ancf_force_element *fe = ancf_scene_force_at(m, f);
+  return ancf_fail(err, ANCF_ERR_SOLVE,
+                   "at t = %.6g: force element '%s' (%s) cannot be "
+                   "evaluated at this state: %s",
+                   t, fe->name, fe->type->name,
+                   why[0] ? why
+                          : "coincident points, or a value that is not "
+                            "finite");
+}
+
+/* R -= Q, vals -= K, damp -= C of force element f (each when not NULL). */
+static void force_scatter(const ancf_assembly *a, int f, const double *Q,
+                          const double *K, const double *C, double *R,
+                          double *vals, double *damp) {
+  const ancf_scene *m = a->scene;
+  const ancf_force_element *fe = ancf_scene_force_at(m, f);
+  for (int i = 0; R && i < fe->ncoord; i++) {
+    int d = m->dof_of_coord[force_coord(m, fe, i)];
+    if (d >= 0)
+      R[d] -= Q[i];
+  }
+  if (vals)
+    force_scatter_matrix(a, f, K, vals);
+  if (damp)
+    force_scatter_matrix(a, f, C, damp);
+}
+
+/* ---- the edge couplings on the pool's threads -------------------------------
+ * Batches of COUPLING_BATCH couplings are evaluated in parallel into their
+ * own slots, then scattered in order on the caller's thread: the same sums
+ * in the same order as on one thread, so the same bits. The couplings are
+ * pure functions of the coordinates (no state, no damping), which is what
+ * makes this safe; the case's force elements and the contact elements stay
+ * on the caller's thread. Whether it pays is timed per loop
+ * (ancf_assembly_threads_pay). On 2 cores, the pull-out cylinder 8 x 12
+ * with bending: exact (172 couplings, 53% of its time in them): see
+ * docs/performance.md. */
+#define COUPLING_BATCH 32
+
+int ancf_force_alloc_threads(ancf_assembly *a, int nthreads) {
+  const ancf_scene *m = a->scene;
+  int n = 0;
+  for (int c = 0; c < m->ncouplings; c++)
+    if (m->couplings[c].ncoord > n)
+      n = m->couplings[c].ncoord;
+  a->coupling_ncoord = n;
+  if (n == 0)
+    return 1;
+  const size_t slot = (size_t)n + (size_t)n * (size_t)n;
+  a->coupling_x = malloc((size_t)nthreads * 2 * (size_t)n * sizeof(double));
+  a->coupling_chunk = malloc(COUPLING_BATCH * slot * sizeof(double));
+  return a->coupling_x && a->coupling_chunk;
+}
+
+void ancf_force_free_threads(ancf_assembly *a) {
+  free(a->coupling_x);
+  free(a->coupling_chunk);
+  a->coupling_x = a->coupling_chunk = NULL;
+  a->coupling_ncoord = 0;
+}
+
+typedef struct coupling_batch {
+  ancf_assembly *a;
+  int f0;       /* the batch's first force element index  */
+  double t;
+  int jacobian;
+} coupling_batch;
+
+static void coupling_batch_job(void *ctx, int worker, int begin, int end) {
+  const coupling_batch *B = ctx;
+  ancf_assembly *a = B->a;
+  const size_t n = (size_t)a->coupling_ncoord, slot = n + n * n;
+  double *x = a->coupling_x + (size_t)worker * 2 * n, *xv = x + n;
+  for (int i = begin; i < end; i++) {
+    double *Q = a->coupling_chunk + (size_t)i * slot;
+    char why[8]; /* the reason is found again on one thread */
+    if (force_eval(a, B->f0 + i, NULL, B->t, x, xv, Q,
+                   B->jacobian ? Q + n : NULL, NULL, why, sizeof why) != 0 &&
+        (a->work[worker].bad < 0 || B->f0 + i < a->work[worker].bad))
+      a->work[worker].bad = B->f0 + i;
+  }
+}
+
+/* The couplings [f0, f1) on the pool's threads (statics and dynamics
+ * alike: they do not depend on v); the first that fails, or -1. */
+static int couplings_parallel(ancf_assembly *a, int f0, int f1, double t,
+                              double *R, double *vals) {
+  const size_t n = (size_t)a->coupling_ncoord, slot = n + n * n;
+  const int nt = ancf_pool_threads(a->pool);
+  for (int b0 = f0; b0 < f1; b0 += COUPLING_BATCH) {
+    const int b1 = b0 + COUPLING_BATCH < f1 ? b0 + COUPLING_BATCH : f1;
+    coupling_batch B = {a, b0, t, vals != NULL};
+    for (int w = 0; w < nt; w++)
+      a->work[w].bad = -1;
+    ancf_pool_run(a->pool, b1 - b0, coupling_batch_job, &B);
+    for (int w = 0; w < nt; w++)
+      if (a->work[w].bad >= 0)
+        return a->work[w].bad; /* blocks are in order: the lowest first */
+    for (int f = b0; f < b1; f++) {
+      const double *Q = a->coupling_chunk + (size_t)(f - b0) * slot;
+      force_scatter(a, f, Q, Q + n, NULL, R, vals, NULL);
+    }
+  }
+  return -1;
+}
+
+/* The loop of ancf_force_assemble (timed there). */
 static int force_assemble_all(ancf_assembly *a, const double *v, double t,
                               double *R, double *vals, double *damp, double *x,
                               double *xv, double *Q, double *K, double *C,
-                              ancf_error *err);
+                              ancf_error *err) {
+  const ancf_scene *m = a->scene;
+  const int nall = ancf_scene_nforce_all(m);
+  const int f_couplings = nall - m->ncouplings;
+  const int loop =
+      vals ? ANCF_LOOP_COUPLING_JACOBIANS : ANCF_LOOP_COUPLING_FORCES;
+  const int threads = ancf_assembly_threads_pay(a, loop, m->ncouplings,
+                                                2 * COUPLING_BATCH);
+  double t_couplings = 0.0;
+  int bad = -1;
+  for (int f = 0; f < nall && bad < 0; f++) {
+    if (f == f_couplings) {
+      t_couplings = ancf_clock();
+      if (threads) {
+        bad = couplings_parallel(a, f_couplings, nall, t, R, vals);
+        break;
+      }
+    }
+    char why[200] = "";
+    if (force_eval(a, f, v, t, x, xv, Q, vals ? K : NULL, damp ? C : NULL,
+                   why, sizeof why) != 0)
+      return force_failure(m, f, t, why, err);
+    force_scatter(a, f, Q, K, C, R, vals, damp);
+  }
+  if (bad >= 0) { /* its reason, found again on this thread */
+    char why[200] = "";
+    force_eval(a, bad, v, t, x, xv, Q, NULL, NULL, why, sizeof why);
+    return force_failure(m, bad, t, why, err);
+  }
+  if (m->ncouplings)
+    ancf_assembly_threads_timed(a, loop, m->ncouplings, 2 * COUPLING_BATCH,
+                                ancf_clock() - t_couplings);
+  for (int p = 0; p < m->ncontacts; p++)
+    if (m->contacts[p].beams)
+      ANCF_CALL(ancf_beam_contact_assemble(m, &m->contacts[p], a->q, v,
+                                           a->colptr, a->rowind, R, vals, damp,
+                                           err));
+  return ANCF_OK;
+}
 
 int ancf_force_assemble(ancf_assembly *a, const double *v, double t, double *R,
                         double *vals, double *damp, ancf_error *err) {
@@ -135,52 +304,6 @@ int ancf_force_assemble(ancf_assembly *a, const double *v, double t, double *R,
   int rc = force_assemble_all(a, v, t, R, vals, damp, x, xv, Q, K, C, err);
   ancf_timer_add(&a->timings.force_elements, t_start, 1);
   return rc;
-}
-
-/* The loop of ancf_force_assemble (timed there). */
-static int force_assemble_all(ancf_assembly *a, const double *v, double t,
-                              double *R, double *vals, double *damp, double *x,
-                              double *xv, double *Q, double *K, double *C,
-                              ancf_error *err) {
-  const ancf_scene *m = a->scene;
-  for (int f = 0; f < ancf_scene_nforce_all(m); f++) {
-    const ancf_force_element *fe = ancf_scene_force_at(m, f);
-    int n = fe->ncoord;
-    force_gather(m, fe, a->q, x);
-    force_gather(m, fe, v ? v : a->force_zero, xv);
-    memset(Q, 0, (size_t)n * sizeof *Q);
-    if (vals)
-      memset(K, 0, (size_t)n * (size_t)n * sizeof *K);
-    if (damp)
-      memset(C, 0, (size_t)n * (size_t)n * sizeof *C);
-    char why[200] = "";
-    ancf_force_eval ev = {
-        x,   xv,        t, v == NULL, Q, vals ? K : NULL, damp ? C : NULL,
-        why, sizeof why};
-    if (fe->type->eval(fe, &ev) != 0)
-      return ancf_fail(err, ANCF_ERR_SOLVE,
-                       "at t = %.6g: force element '%s' (%s) cannot be "
-                       "evaluated at this state: %s",
-                       t, fe->name, fe->type->name,
-                       why[0] ? why
-                              : "coincident points, or a value that is not "
-                                "finite");
-    for (int i = 0; R && i < n; i++) {
-      int d = m->dof_of_coord[force_coord(m, fe, i)];
-      if (d >= 0)
-        R[d] -= Q[i];
-    }
-    if (vals)
-      force_scatter_matrix(a, f, K, vals);
-    if (damp)
-      force_scatter_matrix(a, f, C, damp);
-  }
-  for (int p = 0; p < m->ncontacts; p++)
-    if (m->contacts[p].beams)
-      ANCF_CALL(ancf_beam_contact_assemble(m, &m->contacts[p], a->q, v,
-                                           a->colptr, a->rowind, R, vals, damp,
-                                           err));
-  return ANCF_OK;
 }
 
 int ancf_assembly_velocity_dependent(const ancf_assembly *a) {

@@ -21,6 +21,10 @@ void ancf_force_remap(ancf_assembly *a, const int64_t *pos);
 /* Scratch of the evaluations; 1 on success. */
 int ancf_force_alloc(ancf_assembly *a);
 void ancf_force_free(ancf_assembly *a);
+/* The edge couplings' scratch for nthreads threads (none without
+ * couplings); 1 on success. */
+int ancf_force_alloc_threads(ancf_assembly *a, int nthreads);
+void ancf_force_free_threads(ancf_assembly *a);
 /* a->v_full = the full velocities of the free ones w (fixed coordinates:
  * 0); NULL for w NULL (statics). */
 const double *ancf_force_velocities(ancf_assembly *a, const double *w);
