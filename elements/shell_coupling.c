@@ -275,8 +275,10 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
     cp->w[p] = wg[p] * arc[1];
   }
   cp->penalty = d2->edge_penalty * Dbn / h;
-  /* orientation from the reference: B must point as A, and a positive
-   * theta turn t towards the normal n0 (of side 2) */
+  /* orientation from the reference: B must point across the edge as A
+   * does (their components normal to the edge, which on a skewed edge
+   * decide it, not A . B), and a positive theta turn t towards the
+   * normal n0 (of side 2) */
   coupling_sparsity(cp);
   double E0[SC_NDOF];
   memset(E0, 0, sizeof E0);
@@ -284,7 +286,10 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
   memcpy(E0 + SHELL_NDOF, d2->ref_coords, sizeof d2->ref_coords);
   double A[3], B[3], C[3], n0[3], AxC[3];
   coupling_vectors(cp, 0, E0, A, B, C);
-  if (ancf_dot3(A, B) < 0.0)
+  double BxC[3];
+  ancf_cross3(A, C, AxC);
+  ancf_cross3(B, C, BxC);
+  if (ancf_dot3(AxC, BxC) < 0.0)
     for (int p = 0; p < SC_P; ++p)
       for (int k = 0; k < SC_BLOCKS; ++k) cp->b[p][k] = -cp->b[p][k];
   {
@@ -293,7 +298,6 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
     shell_interpolate(cp->pt[1][0].sh.Sy, d2->ref_coords, g2);
     ancf_cross3(g1, g2, n0);
   }
-  ancf_cross3(A, C, AxC);
   cp->sigma = ancf_dot3(n0, AxC) >= 0.0 ? 1.0 : -1.0;
   for (int p = 0; p < SC_P; ++p) {
     /* C.(A x B)/(|A||B||C|) is s1 s2 sin(phi) for a fold phi about the

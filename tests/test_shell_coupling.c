@@ -570,10 +570,11 @@ int main(void) {
     test_rigid(&F, &failures);
     fixture_free(&F);
   }
-  printf("12. closed forms (pairings 6 and 1; skewed: 9, 9 and 10 and 8)\n");
+  printf("12. closed forms: fold of pairing 6, smooth roll of 1; skewed: "
+         "fold and roll of 9, of 10\n");
   test_closed_forms(&P[0], &P[5], &failures);
-  test_closed_forms(&P[7], &P[8], &failures);
-  test_closed_forms(&P[7], &P[9], &failures);
+  test_closed_forms(&P[8], &P[8], &failures);
+  test_closed_forms(&P[9], &P[9], &failures);
   printf("13. consistency term across xi (pairing 6) and across eta (7); "
          "skewed: 9, 10\n");
   test_consistency(&P[5], 1, &failures);

@@ -8,7 +8,7 @@
  *     depth against its radius of curvature, its span and its elements.
  *
  * The estimate (bytes) is
- *   32 MiB + sum over elements and force elements of
+ *   32 MiB + sum over elements and edge couplings of
  *            (reference data + ndof^2 * b_e * w) + ncoord * b_c,
  * w = max(1, log2(n_s) / 10) for the n_s surface elements (kind SURFACE,
  * elements/element.h) and the edge couplings between them, 1 for the

@@ -270,15 +270,19 @@ static int force_assemble_all(ancf_assembly *a, const double *v, double t,
         break;
       }
     }
+    /* a coupling has no damping: no dQ/dv to clear and scatter (as on the
+     * threads) */
+    double *Cf = damp && f < f_couplings ? C : NULL;
     char why[200] = "";
-    if (force_eval(a, f, v, t, x, xv, Q, vals ? K : NULL, damp ? C : NULL,
-                   why, sizeof why) != 0)
+    if (force_eval(a, f, v, t, x, xv, Q, vals ? K : NULL, Cf, why,
+                   sizeof why) != 0)
       return force_failure(m, f, t, why, err);
-    force_scatter(a, f, Q, K, C, R, vals, damp);
+    force_scatter(a, f, Q, K, Cf, R, vals, Cf ? damp : NULL);
   }
   if (bad >= 0) { /* its reason, found again on this thread */
     char why[200] = "";
-    force_eval(a, bad, v, t, x, xv, Q, NULL, NULL, why, sizeof why);
+    force_eval(a, bad, v, t, x, xv, Q, vals ? K : NULL, NULL, why,
+               sizeof why);
     return force_failure(m, bad, t, why, err);
   }
   if (m->ncouplings)
