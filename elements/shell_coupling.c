@@ -215,6 +215,57 @@ static int coupling_point(const shell_data *d, int edge, double s,
   return ANCF_OK;
 }
 
+/* The coupling's orientation and reference kink from the reference
+ * state: B's sign, sigma, the kink scale and theta0 (coupling init). */
+static int coupling_orient(shell_coupling *cp, const shell_data *d1,
+                           const shell_data *d2, ancf_error *err) {
+  /* orientation from the reference: B must point across the edge as A
+   * does (their components normal to the edge, which on a skewed edge
+   * decide it, not A . B), and a positive theta turn t towards the
+   * normal n0 (of side 2) */
+  coupling_sparsity(cp);
+  double E0[SC_NDOF];
+  memset(E0, 0, sizeof E0);
+  if (d1) memcpy(E0, d1->ref_coords, sizeof d1->ref_coords);
+  memcpy(E0 + SHELL_NDOF, d2->ref_coords, sizeof d2->ref_coords);
+  double A[3], B[3], C[3], n0[3], AxC[3];
+  coupling_vectors(cp, 0, E0, A, B, C);
+  double BxC[3];
+  ancf_cross3(A, C, AxC);
+  ancf_cross3(B, C, BxC);
+  if (ancf_dot3(AxC, BxC) < 0.0)
+    for (int p = 0; p < SC_P; ++p)
+      for (int k = 0; k < SC_BLOCKS; ++k) cp->b[p][k] = -cp->b[p][k];
+  {
+    double g1[3], g2[3];
+    shell_interpolate(cp->pt[1][0].sh.Sx, d2->ref_coords, g1);
+    shell_interpolate(cp->pt[1][0].sh.Sy, d2->ref_coords, g2);
+    ancf_cross3(g1, g2, n0);
+  }
+  cp->sigma = ancf_dot3(n0, AxC) >= 0.0 ? 1.0 : -1.0;
+  for (int p = 0; p < SC_P; ++p) {
+    /* C.(A x B)/(|A||B||C|) is s1 s2 sin(phi) for a fold phi about the
+     * edge, s the sines of A's and B's angles to the edge: 1 / (s1 s2) of
+     * the reference makes theta the fold angle on skewed edges too */
+    double g[9], AxC0[3], BxC0[3];
+    coupling_vectors(cp, p, E0, A, B, C);
+    ancf_cross3(A, C, AxC0);
+    ancf_cross3(B, C, BxC0);
+    const double lc = ancf_dot3(C, C);
+    const double s1 = sqrt(ancf_dot3(AxC0, AxC0) / (ancf_dot3(A, A) * lc));
+    const double s2 = sqrt(ancf_dot3(BxC0, BxC0) / (ancf_dot3(B, B) * lc));
+    if (!(s1 > 1e-6 && s2 > 1e-6))
+      return ancf_fail(err, ANCF_ERR_INPUT,
+                       "the edge coupling of bending: exact: a cross-edge "
+                       "gradient runs along the edge (a degenerate "
+                       "element): mend the mesh, or edge_coupling: none");
+    cp->kink_scale[p] = 1.0 / (s1 * s2);
+    cp->theta0[p] =
+        coupling_kink(A, B, C, cp->sigma * cp->kink_scale[p], g, NULL);
+  }
+  return ANCF_OK;
+}
+
 int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
                              const void *data2, int edge2, int reversed,
                              ancf_error *err) {
@@ -275,51 +326,7 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
     cp->w[p] = wg[p] * arc[1];
   }
   cp->penalty = d2->edge_penalty * Dbn / h;
-  /* orientation from the reference: B must point across the edge as A
-   * does (their components normal to the edge, which on a skewed edge
-   * decide it, not A . B), and a positive theta turn t towards the
-   * normal n0 (of side 2) */
-  coupling_sparsity(cp);
-  double E0[SC_NDOF];
-  memset(E0, 0, sizeof E0);
-  if (d1) memcpy(E0, d1->ref_coords, sizeof d1->ref_coords);
-  memcpy(E0 + SHELL_NDOF, d2->ref_coords, sizeof d2->ref_coords);
-  double A[3], B[3], C[3], n0[3], AxC[3];
-  coupling_vectors(cp, 0, E0, A, B, C);
-  double BxC[3];
-  ancf_cross3(A, C, AxC);
-  ancf_cross3(B, C, BxC);
-  if (ancf_dot3(AxC, BxC) < 0.0)
-    for (int p = 0; p < SC_P; ++p)
-      for (int k = 0; k < SC_BLOCKS; ++k) cp->b[p][k] = -cp->b[p][k];
-  {
-    double g1[3], g2[3];
-    shell_interpolate(cp->pt[1][0].sh.Sx, d2->ref_coords, g1);
-    shell_interpolate(cp->pt[1][0].sh.Sy, d2->ref_coords, g2);
-    ancf_cross3(g1, g2, n0);
-  }
-  cp->sigma = ancf_dot3(n0, AxC) >= 0.0 ? 1.0 : -1.0;
-  for (int p = 0; p < SC_P; ++p) {
-    /* C.(A x B)/(|A||B||C|) is s1 s2 sin(phi) for a fold phi about the
-     * edge, s the sines of A's and B's angles to the edge: 1 / (s1 s2) of
-     * the reference makes theta the fold angle on skewed edges too */
-    double g[9], AxC0[3], BxC0[3];
-    coupling_vectors(cp, p, E0, A, B, C);
-    ancf_cross3(A, C, AxC0);
-    ancf_cross3(B, C, BxC0);
-    const double lc = ancf_dot3(C, C);
-    const double s1 = sqrt(ancf_dot3(AxC0, AxC0) / (ancf_dot3(A, A) * lc));
-    const double s2 = sqrt(ancf_dot3(BxC0, BxC0) / (ancf_dot3(B, B) * lc));
-    if (!(s1 > 1e-6 && s2 > 1e-6))
-      return ancf_fail(err, ANCF_ERR_INPUT,
-                       "the edge coupling of bending: exact: a cross-edge "
-                       "gradient runs along the edge (a degenerate "
-                       "element): mend the mesh, or edge_coupling: none");
-    cp->kink_scale[p] = 1.0 / (s1 * s2);
-    cp->theta0[p] =
-        coupling_kink(A, B, C, cp->sigma * cp->kink_scale[p], g, NULL);
-  }
-  return ANCF_OK;
+  return coupling_orient(cp, d1, d2, err);
 }
 
 /* (<m> + pen theta) d2theta of point p into K: block (kb, lb) =
