@@ -168,6 +168,11 @@ static int load_all(loader *L, const char *text, size_t size,
       used += (size_t)snprintf(keys + used, sizeof keys - used, "%s%s",
                                used ? ", " : "", b->key);
   ANCF_CALL(cn_check_unused(L->root, "the case", keys, L->err));
+  /* the memory estimate once more, now with the force elements (the edge
+   * couplings found after the boundary conditions, the case's and the
+   * contact elements): still before any solver matrix (case_limits.c) */
+  if (ancf_scene_nforce_all(L->m) > 0)
+    ANCF_CALL(case_check_memory(L));
   return ANCF_OK;
 }
 

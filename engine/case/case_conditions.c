@@ -135,8 +135,8 @@ int case_load_boundary_conditions(loader *L, cnode *bcs) {
                      case_where(L, at),
                      bad_body >= 0 ? m->bodies[bad_body].name : "?", why);
   }
-  /* their blocks are in the memory estimate now (case_limits.c) */
-  return m->ncouplings ? case_check_memory(L) : ANCF_OK;
+  return ANCF_OK; /* their blocks enter the memory estimate at the end of
+                   * loading (case.c) */
 }
 
 /* initial_conditions: rigid-body velocity fields v + w x (r - c) on

@@ -8,13 +8,15 @@
  *     depth against its radius of curvature, its span and its elements.
  *
  * The estimate (bytes) is
- *   32 MiB + sum over elements and edge couplings of
+ *   32 MiB + sum over elements and force elements of
  *            (reference data + ndof^2 * b_e * w) + ncoord * b_c,
  * w = max(1, log2(n_s) / 10) for the n_s surface elements (kind SURFACE,
- * elements/element.h) and the edge couplings between them, 1 for the
- * others; checked once before the element data are allocated and again
- * after the boundary conditions (with the edge couplings, which need the
- * element data to be found),
+ * elements/element.h) and the edge couplings between them (at 3/4 of an
+ * entry), 1 for the others; checked once before the element data are
+ * allocated (elements only) and, if the scene has force elements, again
+ * once the whole case is loaded (case.c: the edge couplings need the
+ * element data and the boundary conditions to be found; the case's force
+ * elements and the contact elements load later),
  * with b_e, b_c the solver's memory_per_entry and memory_per_coordinate
  * (solver.h). They were calibrated against the peak resident memory of
  * runs from 20 MB to 4 GB (docs/case-format.md gives the table); the
@@ -127,9 +129,10 @@ int case_check_memory(loader *L) {
     if (t->kind & ANCF_ELEMENT_SURFACE)
       surface += e, nsurface++;
   }
-  /* force elements (none before the boundary conditions; then the edge
-   * couplings of bending: exact shells, whose 54 x 54 blocks join two
-   * elements and widen the factors' fill like the surface they lie on;
+  /* force elements (none at the first check; at the second, after the
+   * whole case: the edge couplings of bending: exact shells, whose 54 x 54
+   * blocks join two elements and widen the factors' fill like the surface
+   * they lie on, the case's force elements and the contact elements;
    * their own data, 8 kB each, is 2 % of what their blocks cost) */
   int nforce = ancf_scene_nforce_all(m);
   for (int f = 0; f < nforce; f++) {
