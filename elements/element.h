@@ -60,6 +60,13 @@ typedef struct ancf_element_params {
   double edge_penalty;
 } ancf_element_params;
 
+/* The local nodes at which local edge e of a 4-node surface element
+ * starts and ends (its parameter runs from the first to the second; the
+ * numbering of edge_load below): 0 = 1-2 (eta = 0), 1 = 2-3 (xi = 1),
+ * 2 = 4-3 (eta = 1), 3 = 1-4 (xi = 0), nodes counted from 0 here. */
+static const int ancf_surface_edge_nodes[4][2] = {
+    {0, 1}, {1, 2}, {3, 2}, {0, 3}};
+
 /* Kind flags: exactly one of LINE, SURFACE, RIGID (tests/test_registries.c
  * checks them against the ops). */
 enum ancf_element_kind {

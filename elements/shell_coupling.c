@@ -318,10 +318,10 @@ int ancf_shell_coupling_init(void *out, const void *data1, int edge1,
     }
     if (cp->sides == 1) {
       /* the clamp's direction: the edge nodes' cross gradients, linear */
-      static const int first[4] = {0, 1, 3, 0}, second[4] = {1, 2, 2, 3};
       const int go = edge2 % 2 == 0 ? 2 : 1;
-      cp->a[p][o2 + 3 * first[edge2] + go] = 1.0 - xg[p];
-      cp->a[p][o2 + 3 * second[edge2] + go] = xg[p];
+      const int *ends = ancf_surface_edge_nodes[edge2];
+      cp->a[p][o2 + 3 * ends[0] + go] = 1.0 - xg[p];
+      cp->a[p][o2 + 3 * ends[1] + go] = xg[p];
     }
     cp->w[p] = wg[p] * arc[1];
   }

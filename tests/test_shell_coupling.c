@@ -216,9 +216,9 @@ static void make_pairings(pairing P[NPAIRINGS]) {
  * length and the height of element 0 across it. */
 static void edge_geometry(const pairing *P, double *x_edge, double *length,
                           double *height) {
-  static const int first[4] = {0, 1, 3, 0}, second[4] = {1, 2, 2, 3};
-  const double *a = P->X[P->elem[0][first[P->edge[0]]]];
-  const double *b = P->X[P->elem[0][second[P->edge[0]]]];
+  const int *ends = ancf_surface_edge_nodes[P->edge[0]];
+  const double *a = P->X[P->elem[0][ends[0]]];
+  const double *b = P->X[P->elem[0][ends[1]]];
   *x_edge = a[0];
   *length = fabs(b[1] - a[1]);
   double lo = a[0];
@@ -265,13 +265,13 @@ static void fixture_init(fixture *F, const pairing *P, double t, double nu) {
   }
   if (P->sides == 1) F->d[0] = NULL;
   /* reversed: the shared edge starts at different nodes */
-  static const int first[4] = {0, 1, 3, 0};
-  F->reversed = P->sides == 2 && P->elem[0][first[P->edge[0]]] !=
-                                     P->elem[1][first[P->edge[1]]];
+  const int first0 = ancf_surface_edge_nodes[P->edge[0]][0];
+  const int first1 = ancf_surface_edge_nodes[P->edge[1]][0];
+  F->reversed = P->sides == 2 && P->elem[0][first0] != P->elem[1][first1];
   if (P->sides == 2 && F->reversed) {
     /* node 6.. are copies: compare positions instead of indices */
-    const double *a = P->X[P->elem[0][first[P->edge[0]]]];
-    const double *b = P->X[P->elem[1][first[P->edge[1]]]];
+    const double *a = P->X[P->elem[0][first0]];
+    const double *b = P->X[P->elem[1][first1]];
     F->reversed = fabs(a[0] - b[0]) + fabs(a[1] - b[1]) + fabs(a[2] - b[2]) >
                   1e-12;
   }

@@ -130,8 +130,6 @@ static int ec_edge_cmp(const void *pa, const void *pb) {
   return a->element < b->element ? -1 : a->element > b->element;
 }
 
-/* the local nodes at which local edge e starts and ends (element.h) */
-static const int ec_first[4] = {0, 1, 3, 0}, ec_second[4] = {1, 2, 2, 3};
 
 static int ec_node_fixed(const ancf_scene *s, int node) {
   for (int c = 0; c < s->node_ncoord[node]; c++)
@@ -211,7 +209,8 @@ int ancf_scene_add_edge_couplings(ancf_scene *s, int *bad_body,
       continue;
     const int *nodes = s->element_nodes + s->element_node_start[k];
     for (int e = 0; e < 4; e++) {
-      int a = nodes[ec_first[e]], b = nodes[ec_second[e]];
+      int a = nodes[ancf_surface_edge_nodes[e][0]],
+          b = nodes[ancf_surface_edge_nodes[e][1]];
       edges[m++] = (ec_edge){.lo = a < b ? a : b, .hi = a < b ? b : a,
                              .first = a, .element = k, .edge = e};
     }
