@@ -366,6 +366,33 @@ ANCF_INLINE void shell_exact_scale_point(shell_exact_point *ep, double c) {
   for (int k = 0; k < 36; ++k) ep->Cq[k] *= c;
 }
 
+/* Point p of pts, frs: its state s and its measures' evaluation ep (order
+ * as shell_exact_point_eval: 1 the force's terms, 2 also the Jacobian's);
+ * with per, the point's own value (order 2: and gradient) are kept before
+ * ep is scaled by per->scale[p]. Hc, q: scratch. */
+ANCF_INLINE int shell_exact_point_at(const shell_data *d,
+                                     const shell_point *pts,
+                                     const shell_frame *frs,
+                                     const double (*lin)[3], int p,
+                                     const double *e, int order,
+                                     const shell_exact_per_point *per,
+                                     shell_state *s, shell_exact_point *ep,
+                                     double Hc[SHELL_NSHAPE], double q[3]) {
+  ANCF_CALL(shell_point_evaluate(&pts[p], e, s));
+  ANCF_CALL(shell_exact_point_eval(d, &pts[p], &frs[p], s, order,
+                                   lin ? lin[p] : NULL, ep));
+  if (per) { /* linear in lin: the point's own, then scaled */
+    if (order == 2) {
+      memset(per->grads[p], 0, sizeof per->grads[p]);
+      shell_force_from_resultants(&pts[p].sh, s, ep->Nv, ep->Mv, Hc, q,
+                                  per->grads[p]);
+    }
+    per->values[p] = ep->W;
+    shell_exact_scale_point(ep, per->scale[p]);
+  }
+  return ANCF_OK;
+}
+
 /* f = dU/de summed over np points (pts, frs), U their energies (or, with
  * lin, the linear functionals lin[p] . kappa). */
 ANCF_INLINE int shell_exact_points_force(const shell_data *d,
@@ -378,18 +405,12 @@ ANCF_INLINE int shell_exact_points_force(const shell_data *d,
   double energy = 0.0;
   memset(f, 0, SHELL_NDOF * sizeof *f);
   for (int p = 0; p < np; ++p) {
-    const shell_point *pt = &pts[p];
     shell_state s;
     shell_exact_point ep;
     double Hc[SHELL_NSHAPE], q[3];
-    ANCF_CALL(shell_point_evaluate(pt, e, &s));
-    ANCF_CALL(shell_exact_point_eval(d, pt, &frs[p], &s, 1,
-                                     lin ? lin[p] : NULL, &ep));
-    if (per) { /* linear in lin: the point's own value, then scaled */
-      per->values[p] = ep.W;
-      shell_exact_scale_point(&ep, per->scale[p]);
-    }
-    shell_force_from_resultants(&pt->sh, &s, ep.Nv, ep.Mv, Hc, q, f);
+    ANCF_CALL(shell_exact_point_at(d, pts, frs, lin, p, e, 1, per, &s, &ep,
+                                   Hc, q));
+    shell_force_from_resultants(&pts[p].sh, &s, ep.Nv, ep.Mv, Hc, q, f);
     energy += ep.W;
   }
   if (U) *U = energy;
@@ -443,20 +464,12 @@ ANCF_INLINE int shell_exact_points_jacobian(const shell_data *d,
   int rows = 0;
   memset(K, 0, SHELL_NDOF * SHELL_NDOF * sizeof *K);
   for (int p = 0; p < np; ++p) {
-    const shell_point *pt = &pts[p];
-    const shell_derivs *sh = &pt->sh;
+    const shell_derivs *sh = &pts[p].sh;
     shell_state s;
     shell_exact_point ep;
     double Hc[SHELL_NSHAPE], q[3];
-    ANCF_CALL(shell_point_evaluate(pt, e, &s));
-    ANCF_CALL(shell_exact_point_eval(d, pt, &frs[p], &s, 2,
-                                     lin ? lin[p] : NULL, &ep));
-    if (per) { /* linear in lin: the point's own, then scaled */
-      memset(per->grads[p], 0, sizeof per->grads[p]);
-      shell_force_from_resultants(sh, &s, ep.Nv, ep.Mv, Hc, q, per->grads[p]);
-      per->values[p] = ep.W;
-      shell_exact_scale_point(&ep, per->scale[p]);
-    }
+    ANCF_CALL(shell_exact_point_at(d, pts, frs, lin, p, e, 2, per, &s, &ep,
+                                   Hc, q));
     const double kappa =
         shell_force_from_resultants(sh, &s, ep.Nv, ep.Mv, Hc, q, force);
     shell_point_rank_vectors(sh, &s, U + rows);
