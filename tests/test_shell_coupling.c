@@ -226,23 +226,6 @@ static void edge_geometry(const pairing *P, double *x_edge, double *length,
   *height = a[0] - lo;
 }
 
-static void init_or_die(void *data, const double *e0, double t, double nu) {
-  ancf_element_params p;
-  memset(&p, 0, sizeof p);
-  p.E = 2.0e3;
-  p.nu = nu;
-  p.thickness = t;
-  p.rho = 1.0;
-  p.bending_exact = 1;
-  p.edge_coupling = 1;
-  p.edge_penalty = 10.0;
-  ancf_error err = {0, ""};
-  if (shell->init_reference(data, e0, &p, &err) != ANCF_OK) {
-    fprintf(stderr, "init_reference failed: %s\n", err.message);
-    exit(1);
-  }
-}
-
 typedef struct fixture {
   const pairing *P;
   void *d[2];
@@ -261,7 +244,7 @@ static void fixture_init(fixture *F, const pairing *P, double t, double nu) {
   for (int s = 2 - P->sides; s < 2; ++s) {
     F->d[s] = calloc(1, shell->data_size);
     gather(P, s, (double(*)[9])P->X, e0);
-    init_or_die(F->d[s], e0, t, nu);
+    shell_test_init(shell, F->d[s], e0, t, nu, 1, 1);
   }
   if (P->sides == 1) F->d[0] = NULL;
   /* reversed: the shared edge starts at different nodes */

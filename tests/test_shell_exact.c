@@ -84,22 +84,6 @@ static void make_fixture(fixture *fx, const char *name, int kind, double R,
   }
 }
 
-static void init_or_die(void *data, const double *e0, double t, double nu,
-                        int exact) {
-  ancf_element_params p;
-  memset(&p, 0, sizeof p);
-  p.E = 2.0e3;
-  p.nu = nu;
-  p.thickness = t;
-  p.rho = 1.0;
-  p.bending_exact = exact;
-  ancf_error err = {0, ""};
-  if (shell->init_reference(data, e0, &p, &err) != ANCF_OK) {
-    fprintf(stderr, "init_reference failed: %s\n", err.message);
-    exit(1);
-  }
-}
-
 /* Nodal coordinates of the deformed reference (test_util.h's map). */
 static void deformed_state(const shell_deformation *m, const double *e0,
                            double *e) {
@@ -156,7 +140,7 @@ static void test_fd(const fixture *fx, void *data, int *failures) {
   prng g = {4242};
   double wf = 0, wj = 0, wfj = 0;
   for (int it = 0; it < 2; ++it) {
-    init_or_die(data, fx->e0, thick[it] * fx->size, 0.3, 1);
+    shell_test_init(shell, data, fx->e0, thick[it] * fx->size, 0.3, 1, 0);
     for (int s = 0; s < 6; ++s) {
       double e[NDOF], fj_err;
       large_state(&g, fx, e);
@@ -172,7 +156,7 @@ static void test_fd(const fixture *fx, void *data, int *failures) {
 
 static void test_rigid(const fixture *fx, void *data, int *failures) {
   printf("2. exact: rigid motion (%s)\n", fx->name);
-  init_or_die(data, fx->e0, 0.05 * fx->size, 0.3, 1);
+  shell_test_init(shell, data, fx->e0, 0.05 * fx->size, 0.3, 1, 0);
   prng g = {777};
   double e[NDOF], eq[NDOF], f[NDOF], fq[NDOF], Qf[NDOF];
   static double K[NDOF * NDOF], Kq[NDOF * NDOF], QKQ[NDOF * NDOF];
@@ -211,9 +195,9 @@ static void energy_parts(void *data, const double *e0, const double *e,
                          double nu, int exact, double *Um, double *Ub) {
   double U1, U2;
   const double t1 = 0.01, t2 = 0.02;
-  init_or_die(data, e0, t1, nu, exact);
+  shell_test_init(shell, data, e0, t1, nu, exact, 0);
   shell->energy(data, e, &U1);
-  init_or_die(data, e0, t2, nu, exact);
+  shell_test_init(shell, data, e0, t2, nu, exact, 0);
   shell->energy(data, e, &U2);
   /* U = t Um + t^3 Ub */
   *Ub = (U2 / t2 - U1 / t1) / (t2 * t2 - t1 * t1);
@@ -224,7 +208,7 @@ static void test_patch(const fixture *fx, void *data, int *failures) {
   printf("3. exact: reference stress free, constant strain patch (%s)\n",
          fx->name);
   double U, f[NDOF], e[NDOF];
-  init_or_die(data, fx->e0, 0.05, 0.3, 1);
+  shell_test_init(shell, data, fx->e0, 0.05, 0.3, 1, 0);
   shell->energy(data, fx->e0, &U);
   shell->elastic_force(data, fx->e0, f);
   check(failures, "reference: |U| + |f|", fabs(U) + norm(f, NDOF), 1e-14);
@@ -296,7 +280,7 @@ static void test_cylinder(void *data, int *failures) {
         1e-5);
   /* strains op: curvature_11 = lambda/rho at the centre; the density
    * integrates (3x3 Gauss) to the energy */
-  init_or_die(data, fx.e0, 0.01, 0.0, 1);
+  shell_test_init(shell, data, fx.e0, 0.01, 0.0, 1, 0);
   double out[6], dens, U, xi[2] = {0.5, 0.5};
   shell->strains(data, e, xi, out, &dens);
   /* pointwise, the cubic's own error (lambda a/rho)^2/24 = 6e-4 remains */
@@ -327,9 +311,9 @@ static void test_agreement(const fixture *fx, void *data, int *failures) {
   const double axis[3] = {1.0, 2.0, 0.5};
   rotation(axis, 1.7, m.Q);
   deformed_state(&m, fx->e0, e);
-  init_or_die(data, fx->e0, 0.02 * fx->size, 0.3, 0);
+  shell_test_init(shell, data, fx->e0, 0.02 * fx->size, 0.3, 0, 0);
   shell->energy(data, e, &Up);
-  init_or_die(data, fx->e0, 0.02 * fx->size, 0.3, 1);
+  shell_test_init(shell, data, fx->e0, 0.02 * fx->size, 0.3, 1, 0);
   shell->energy(data, e, &Ux);
   printf("     unstretched wrap: paper %.10e, exact %.10e\n", Up, Ux);
   const double wrap = fabs(Ux - Up) / Up;
@@ -339,9 +323,9 @@ static void test_agreement(const fixture *fx, void *data, int *failures) {
     for (int i = 0; i < NDOF; ++i)
       e[i] = fx->e0[i] + amp * ((i % 9) < 3 ? fx->size : 1.0) *
                              prng_uniform(&g);
-    init_or_die(data, fx->e0, 0.02 * fx->size, 0.3, 0);
+    shell_test_init(shell, data, fx->e0, 0.02 * fx->size, 0.3, 0, 0);
     shell->energy(data, e, &Up);
-    init_or_die(data, fx->e0, 0.02 * fx->size, 0.3, 1);
+    shell_test_init(shell, data, fx->e0, 0.02 * fx->size, 0.3, 1, 0);
     shell->energy(data, e, &Ux);
     const double rel = fabs(Ux - Up) / Up;
     printf("     nodal noise %.0e: |U_exact - U_paper| / U = %.3e\n", amp, rel);

@@ -8,6 +8,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "elements/element.h"
@@ -124,6 +125,28 @@ static inline void element_kernel_times(const ancf_element_type *T,
     printf("  (timing sink not finite)\n");
   free(f);
   free(K);
+}
+
+/* The shell tests' element: E = 2e3, rho = 1, thickness t, nu, bending:
+ * exact if exact (with its edge coupling, beta = 10, if coupling), its
+ * reference from e0 into data (T->data_size bytes); exits on failure. */
+static inline void shell_test_init(const ancf_element_type *T, void *data,
+                                   const double *e0, double t, double nu,
+                                   int exact, int coupling) {
+  ancf_element_params p;
+  memset(&p, 0, sizeof p);
+  p.E = 2.0e3;
+  p.nu = nu;
+  p.thickness = t;
+  p.rho = 1.0;
+  p.bending_exact = exact;
+  p.edge_coupling = coupling;
+  p.edge_penalty = 10.0;
+  ancf_error err = {0, ""};
+  if (T->init_reference(data, e0, &p, &err) != ANCF_OK) {
+    fprintf(stderr, "init_reference failed: %s\n", err.message);
+    exit(1);
+  }
 }
 
 /* A smooth large deformation of 3-space (the shell tests' states):
