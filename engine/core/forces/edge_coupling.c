@@ -186,16 +186,19 @@ static int ec_add(ancf_scene *s, int *cap, const ec_edge *one,
       one ? one->first != two->first : 0, err);
 }
 
+/* 1 if element k's type asks for couplings of its edges */
+static int ec_wanted(const ancf_scene *s, int k) {
+  const ancf_element_type *T = s->element_type[k];
+  return T->edge_coupling_wanted &&
+         T->edge_coupling_wanted(ancf_scene_element_data(s, k));
+}
+
 int ancf_scene_add_edge_couplings(ancf_scene *s, int *bad_body,
                                   ancf_error *err) {
   int n = 0;
   *bad_body = -1;
-  for (int k = 0; k < s->nelements; k++) {
-    const ancf_element_type *T = s->element_type[k];
-    if (T->edge_coupling_wanted &&
-        T->edge_coupling_wanted(ancf_scene_element_data(s, k)))
-      n += 4;
-  }
+  for (int k = 0; k < s->nelements; k++)
+    n += 4 * ec_wanted(s, k);
   if (n == 0)
     return ANCF_OK; /* a scene pays only for what it uses */
   ec_edge *edges = malloc((size_t)n * sizeof *edges);
@@ -203,9 +206,7 @@ int ancf_scene_add_edge_couplings(ancf_scene *s, int *bad_body,
     return ancf_fail(err, ANCF_ERR_MEMORY, "out of memory");
   int m = 0;
   for (int k = 0; k < s->nelements; k++) {
-    const ancf_element_type *T = s->element_type[k];
-    if (!T->edge_coupling_wanted ||
-        !T->edge_coupling_wanted(ancf_scene_element_data(s, k)))
+    if (!ec_wanted(s, k))
       continue;
     const int *nodes = s->element_nodes + s->element_node_start[k];
     for (int e = 0; e < 4; e++) {
